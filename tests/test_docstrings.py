@@ -1,0 +1,155 @@
+"""The public functions of the core carry numpydoc docstrings, and their examples run.
+
+What is checked, for every public function and method of the modules below (griffe reads them, as
+the API reference does): a docstring; a ``Parameters`` section naming exactly the signature's
+parameters, each with a description; every float parameter's unit in brackets (``[m/s]``, ``[-]``
+for a ratio); a ``Returns`` section unless the function returns None; a ``References`` section when
+the function cites an equation (``Eq. 25`` in its docstring or its code); an ``Examples`` section in
+the main entry points. Then every ``>>>`` example of these modules runs as a doctest.
+"""
+
+from __future__ import annotations
+
+import doctest
+import importlib
+import re
+from collections.abc import Iterator
+from pathlib import Path
+
+import griffe
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+# the packages and modules whose public functions are the library's interface (issue: the facade,
+# hydro, hull, mass, propulsion and dynamics; the simulation, metrics and stability with them)
+CHECKED = (
+    "auvsim_core.api",
+    "auvsim_core.hydro",
+    "auvsim_core.hull",
+    "auvsim_core.mass",
+    "auvsim_core.propulsion",
+    "auvsim_core.dynamics",
+    "auvsim_core.simulation",
+    "auvsim_core.metrics",
+    "auvsim_core.stability",
+)
+
+# the entry points a reader meets first: each shows itself in an Examples section
+WITH_EXAMPLES = (
+    "auvsim_core.api.load_design",
+    "auvsim_core.api.geometry",
+    "auvsim_core.api.derivatives",
+    "auvsim_core.api.parse_scenario",
+    "auvsim_core.api.simulate",
+    "auvsim_core.api.stability",
+    "auvsim_core.stability.stability",
+)
+
+EQUATION = re.compile(r"\bEqs?\.\s*\(?\d")
+VAR_POSITIONAL, VAR_KEYWORD = griffe.ParameterKind.var_positional, griffe.ParameterKind.var_keyword
+FLOAT = re.compile(r"\bfloat\b|FloatArray|NDArray")
+
+
+def _modules() -> list[griffe.Module]:
+    found: list[griffe.Module] = []
+    for name in CHECKED:
+        root = griffe.load(name, docstring_parser="numpy", search_paths=[str(ROOT)])
+        stack = [root]
+        while stack:
+            module = stack.pop()
+            if isinstance(module, griffe.Module):
+                found.append(module)
+                stack.extend(m for m in module.modules.values() if not m.is_alias)
+    return sorted(found, key=lambda m: m.path)
+
+
+MODULES = _modules()
+
+
+def _public(module: griffe.Module) -> Iterator[griffe.Function]:
+    for member in module.members.values():
+        if member.is_alias or member.name.startswith("_"):
+            continue
+        if member.is_function:
+            yield member  # type: ignore[misc]
+        elif member.is_class:
+            for method in member.members.values():
+                if method.is_function and not method.is_alias and not method.name.startswith("_"):
+                    yield method  # type: ignore[misc]
+
+
+def _sections(fn: griffe.Function) -> dict[str, list[object]]:
+    parsed = fn.docstring.parse("numpy", warnings=False) if fn.docstring else []
+    out: dict[str, list[object]] = {}
+    for section in parsed:
+        value = section.value if isinstance(section.value, list) else [section.value]
+        out.setdefault(section.kind.value, []).extend(value)
+    return out
+
+
+def _problems(fn: griffe.Function) -> list[str]:
+    if fn.docstring is None:
+        return ["no docstring"]
+    if "property" in fn.labels or fn.name.startswith("_"):
+        return []
+    problems = []
+    sections = _sections(fn)
+    wanted = [
+        p
+        for p in fn.parameters
+        if p.name not in ("self", "cls") and p.kind not in (VAR_POSITIONAL, VAR_KEYWORD)
+    ]
+    documented: dict[str, griffe.DocstringParameter] = {}
+    for entry in sections.get("parameters", []):
+        assert isinstance(entry, griffe.DocstringParameter)
+        for name in entry.name.split(","):
+            documented[name.strip()] = entry
+    names = [p.name for p in wanted]
+    missing = [n for n in names if n not in documented]
+    extra = [n for n in documented if n not in names and not n.startswith("*")]
+    if missing:
+        problems.append(f"parameters not documented: {', '.join(missing)}")
+    if extra:
+        problems.append(f"documented but not parameters: {', '.join(extra)}")
+    for p in wanted:
+        entry = documented.get(p.name)
+        if entry is None:
+            continue
+        if not entry.description.strip():
+            problems.append(f"{p.name}: no description (numpydoc: `name : type` then an indented line)")
+        elif FLOAT.search(str(p.annotation or "")) and "[" not in entry.description:
+            problems.append(f"{p.name}: a float without its unit in brackets ([m/s], [-])")
+    returns = str(fn.returns or "")
+    if returns not in ("None", "") and fn.name != "__init__" and "returns" not in sections:
+        problems.append("no Returns section")
+    source = fn.source if fn.lineno is not None else ""
+    if EQUATION.search(source) and "references" not in sections:
+        problems.append("cites an equation without a References section")
+    if fn.path in WITH_EXAMPLES and "examples" not in sections:
+        problems.append("an entry point without an Examples section")
+    return problems
+
+
+@pytest.mark.parametrize("module", MODULES, ids=[m.path for m in MODULES])
+def test_public_functions_have_numpydoc_docstrings(module: griffe.Module) -> None:
+    found = {fn.path: _problems(fn) for fn in _public(module)}
+    bad = {path: p for path, p in found.items() if p}
+    assert not bad, "\n".join(f"{path}: {'; '.join(p)}" for path, p in sorted(bad.items()))
+
+
+@pytest.mark.parametrize("module", MODULES, ids=[m.path for m in MODULES])
+def test_docstring_examples_run(module: griffe.Module) -> None:
+    imported = importlib.import_module(module.path)
+    flags = doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE
+    failed, _ = doctest.testmod(imported, optionflags=flags, report=True)
+    assert failed == 0, f"{failed} example(s) of {module.path} printed something else (see above)"
+
+
+def test_entry_points_have_examples_that_run() -> None:
+    checked = {}
+    for path in WITH_EXAMPLES:
+        module_name, _, name = path.rpartition(".")
+        obj = getattr(importlib.import_module(module_name), name)
+        checked[path] = len(doctest.DocTestFinder().find(obj)[0].examples)
+    assert all(n > 0 for n in checked.values()), checked
