@@ -1,12 +1,23 @@
-"""The axisymmetric hull: a radius function r(x) over the length, x from the nose tip."""
+"""The axisymmetric hull: a radius function r(x) over the length, x from the nose tip.
+
+A design family is a subclass that declares, once, what the catalog serves and the design document
+may give: its parameters as fields (:func:`~auvsim_core.hull.parameter.parameter`), its ``TITLE``,
+``REFERENCE`` and ``CONSTRAINTS``, and the checks of those constraints (``_check``).
+"""
 
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from collections.abc import Mapping
 from dataclasses import dataclass, field
+from typing import Any, ClassVar, Self
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+
+from auvsim_core.errors import DesignError
+from auvsim_core.hull.parameter import family_parameters
+from auvsim_core.validate import join, number, section
 
 FloatArray = NDArray[np.float64]
 
@@ -17,34 +28,123 @@ class Hull(ABC):
 
     Parameters
     ----------
-    length_m : float — overall length, nose tip to tail end [m]
-    diameter_m : float — maximum diameter [m]
+    length_m : float
+        Overall length, nose tip to tail end [m].
+    diameter_m : float
+        Maximum diameter [m].
     """
 
     length_m: float
     diameter_m: float
     family: str = field(init=False, default="")
 
+    TITLE: ClassVar[str] = ""
+    """The family's name in the catalog."""
+
+    REFERENCE: ClassVar[str] = ""
+    """Where the profile is published."""
+
+    CONSTRAINTS: ClassVar[tuple[str, ...]] = ()
+    """The family's constraints in words, as the catalog serves them; ``_check`` enforces them."""
+
+    @classmethod
+    def from_document(cls, doc: Mapping[str, Any], path: str) -> Self:
+        """The hull of the design's ``hull`` object (its ``family`` already read).
+
+        ``length_m`` and ``diameter_m`` with L > D, then the family's parameters from its sub-object
+        (defaults and ranges as the fields declare them), then the family's constraints.
+
+        Parameters
+        ----------
+        doc : Mapping[str, Any]
+            The ``hull`` object of the design document.
+        path : str
+            Its path in the document, for the messages (``hull``).
+
+        Returns
+        -------
+        Hull
+            The hull, of this family.
+
+        Raises
+        ------
+        DesignError
+            A value out of its range or a constraint of the family not met, naming the field.
+        """
+        length = number(doc, "length_m", path, gt=0.0, le=1e3)
+        diameter = number(doc, "diameter_m", path, gt=0.0, le=1e2)
+        if length <= diameter:
+            raise DesignError(join(path, "length_m"), length, f"> diameter_m ({diameter:g} m)")
+        values: dict[str, float] = {}
+        declared = family_parameters(cls)
+        if declared:
+            sub = section(doc, cls.family, path, required=False)
+            sub_path = join(path, cls.family)
+            for p in declared:
+                gt, ge = (p.minimum, None) if p.exclusive_minimum else (None, p.minimum)
+                values[p.name] = number(sub, p.name, sub_path, default=p.default, gt=gt, ge=ge, le=p.maximum)
+        hull = cls(length, diameter, **values)
+        hull._check(path)
+        return hull
+
+    def _check(self, path: str) -> None:
+        """Raise :class:`DesignError` where the family's ``CONSTRAINTS`` do not hold (none here)."""
+        return None
+
     @abstractmethod
     def _radius(self, x: FloatArray) -> FloatArray:
         """Radius [m] at ``x`` [m] from the nose, for x already clipped to [0, L]."""
 
     def radius(self, x_m: ArrayLike) -> FloatArray:
-        """Local hull radius r(x) [m] at axial positions ``x_m`` [m] from the nose tip (0 outside)."""
+        """Local hull radius r(x), 0 outside the hull.
+
+        Parameters
+        ----------
+        x_m : ArrayLike
+            Axial positions from the nose tip [m].
+
+        Returns
+        -------
+        FloatArray
+            r(x) [m], of the shape of ``x_m``.
+        """
         x = np.asarray(x_m, dtype=float)
         inside = (x >= 0.0) & (x <= self.length_m)
         r = self._radius(np.clip(x, 0.0, self.length_m))
         return np.where(inside, np.maximum(r, 0.0), 0.0)
 
     def joins_m(self) -> tuple[float, ...]:
-        """Axial positions [m] where one piece of the profile meets the next."""
+        """Axial positions where one piece of the profile meets the next.
+
+        Returns
+        -------
+        tuple of float
+            Positions from the nose tip [m] (none for a profile in one piece).
+        """
         return ()
 
     def parameters(self) -> dict[str, float]:
-        """Family parameters that the geometry report repeats (lengths in m, angles in deg)."""
+        """Family parameters that the geometry report repeats.
+
+        Returns
+        -------
+        dict of str to float
+            Name to value, lengths in m, angles in deg (the name carries the unit).
+        """
         return {}
 
     def stations(self, n: int = 2001) -> FloatArray:
-        """``n`` axial stations [m] over [0, L], clustered at both ends (cosine spacing)."""
+        """Axial stations over [0, L], clustered at both ends (cosine spacing).
+
+        Parameters
+        ----------
+        n : int
+            Number of stations [-].
+
+        Returns
+        -------
+        FloatArray
+            ``n`` stations from the nose tip [m], increasing, 0 and L included.
+        """
         s = 0.5 * (1.0 - np.cos(np.linspace(0.0, np.pi, n)))
         return s * self.length_m

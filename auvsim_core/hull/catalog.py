@@ -1,88 +1,83 @@
-"""What each hull family takes: parameters, units, defaults and ranges (also served as a catalog)."""
+"""What each hull family takes, as the design document reads it and the catalog serves it.
+
+The families' own classes declare it (``hull/base.py``): this registry names them and builds each
+catalog entry from the class.
+"""
 
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass
 
+from auvsim_core.hull.base import Hull
+from auvsim_core.hull.drdc import DrdcHull
+from auvsim_core.hull.myring import MyringHull
+from auvsim_core.hull.offsets import OffsetsHull
+from auvsim_core.hull.parameter import Parameter, family_parameters
+from auvsim_core.hull.series58 import Series58Hull
+from auvsim_core.hull.suboff import SuboffHull
 
-@dataclass(frozen=True)
-class Parameter:
-    """One family parameter: ``name`` [``unit``], ``default``, allowed ``minimum``..``maximum``."""
-
-    name: str
-    unit: str
-    default: float
-    minimum: float
-    maximum: float
-    exclusive_minimum: bool
-    description: str
+HULL_TYPES: dict[str, type[Hull]] = {
+    cls.family: cls for cls in (MyringHull, SuboffHull, DrdcHull, Series58Hull, OffsetsHull)
+}
+"""Each design family's class by its ``hull.family`` name, in the catalog's order."""
 
 
 @dataclass(frozen=True)
 class Family:
+    """One hull family as the catalog serves it.
+
+    Parameters
+    ----------
+    name : str
+        ``hull.family`` in the design document.
+    title : str
+        The family in a few words.
+    reference : str
+        Where the profile is published.
+    parameters : tuple of Parameter
+        What the family's sub-object may give, with defaults and ranges.
+    constraints : tuple of str
+        The rules between the values, in words.
+    """
+
     name: str
     title: str
     reference: str
     parameters: tuple[Parameter, ...]
     constraints: tuple[str, ...]
 
+    @classmethod
+    def of(cls, hull_type: type[Hull]) -> Family:
+        """The catalog entry that a family's class declares.
+
+        Parameters
+        ----------
+        hull_type : type of Hull
+            The family's class.
+
+        Returns
+        -------
+        Family
+            Its name, title, reference, parameters and constraints.
+        """
+        return cls(
+            hull_type.family,
+            hull_type.TITLE,
+            hull_type.REFERENCE,
+            family_parameters(hull_type),
+            hull_type.CONSTRAINTS,
+        )
+
     def to_dict(self) -> dict[str, object]:
+        """The JSON of ``GET /catalog/hull-families`` for this family.
+
+        Returns
+        -------
+        dict of str to object
+            The fields above, the parameters as objects.
+        """
         return asdict(self)
 
 
-FAMILIES: dict[str, Family] = {
-    f.name: f
-    for f in (
-        Family(
-            "myring",
-            "Myring (elliptic-power nose, cylinder, cubic tail)",
-            "Myring (1976); paper Table 4",
-            (
-                Parameter("nose_length_m", "m", 0.2, 0.0, 1e3, True, "virtual nose length a"),
-                Parameter("tail_length_m", "m", 0.5, 0.0, 1e3, True, "virtual tail length c"),
-                Parameter("n", "-", 2.0, 0.0, 20.0, True, "nose shape exponent"),
-                Parameter("tail_half_angle_deg", "deg", 25.0, 0.0, 89.0, False, "tail half-angle θ"),
-                Parameter("nose_offset_m", "m", 0.0, 0.0, 1e3, False, "length cut from the nose tip"),
-                Parameter("tail_offset_m", "m", 0.0, 0.0, 1e3, False, "length cut from the tail tip"),
-            ),
-            (
-                "nose_length_m + tail_length_m <= length_m + nose_offset_m + tail_offset_m",
-                "nose_offset_m < nose_length_m, tail_offset_m < tail_length_m",
-                "tan(tail_half_angle) <= 1.5 diameter_m / tail_length_m (tail never above D/2)",
-            ),
-        ),
-        Family(
-            "suboff",
-            "DARPA SUBOFF bare hull, scaled",
-            "Groves, Huang & Chang (1989), DTRC/SHD-1298-01",
-            (),
-            ("length_m / diameter_m is free: the model (8.575) is scaled axially and radially",),
-        ),
-        Family(
-            "drdc",
-            "DRDC standard body",
-            "Mackay (2003), DRDC Atlantic; paper Table 4",
-            (),
-            ("length_m >= 5 diameter_m (2D nose, 3D tail)",),
-        ),
-        Family(
-            "series58",
-            "Series 58 body of revolution",
-            "Gertler (1950), DTMB report 806",
-            (
-                Parameter("m", "-", 0.4, 0.0, 1.0, True, "position of maximum section, fraction of L"),
-                Parameter("r0", "-", 0.5, 0.0, 10.0, False, "nose radius parameter"),
-                Parameter("r1", "-", 0.1, 0.0, 10.0, False, "tail radius parameter"),
-                Parameter("cp", "-", 0.65, 0.0, 1.0, True, "prismatic coefficient"),
-            ),
-            ("0 <= (r/D)² <= 1/4 over the length: cp within the range that m, r0, r1 allow",),
-        ),
-        Family(
-            "offsets",
-            "User offsets (monotone cubic interpolation)",
-            "Fritsch & Carlson (1980), PCHIP",
-            (),
-            ("x_m strictly increasing from 0 to length_m", "r_m >= 0, max(2 r_m) = diameter_m within 1 %"),
-        ),
-    )
-}
+FAMILIES: dict[str, Family] = {name: Family.of(cls) for name, cls in HULL_TYPES.items()}
+"""The catalog: every design family's entry by name."""

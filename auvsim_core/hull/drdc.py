@@ -4,11 +4,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 import numpy as np
 from scipy.optimize import brentq
 
+from auvsim_core.errors import DesignError
 from auvsim_core.hull.base import FloatArray, Hull
+from auvsim_core.validate import join
 
 
 def _nose_over_d(s: FloatArray | float) -> FloatArray:
@@ -30,9 +33,28 @@ NOSE_SCALE = 0.5 / float(_nose_over_d(NOSE_PEAK))
 
 @dataclass(frozen=True)
 class DrdcHull(Hull):
-    """DRDC standard body; the cylinder length is L − 5D."""
+    """DRDC standard body; the cylinder length is L − 5D.
+
+    Parameters
+    ----------
+    length_m : float
+        Overall length L, at least 5 D [m].
+    diameter_m : float
+        Maximum diameter D [m].
+    """
 
     family: str = field(init=False, default="drdc")
+
+    TITLE: ClassVar[str] = "DRDC standard body"
+    REFERENCE: ClassVar[str] = "Mackay (2003), DRDC Atlantic; paper Table 4"
+    CONSTRAINTS: ClassVar[tuple[str, ...]] = ("length_m >= 5 diameter_m (2D nose, 3D tail)",)
+
+    def _check(self, path: str) -> None:
+        length, diameter = self.length_m, self.diameter_m
+        if length < 5.0 * diameter:
+            raise DesignError(
+                join(path, "length_m"), length, f">= 5 diameter_m = {5 * diameter:g} m for the DRDC body"
+            )
 
     def _radius(self, x: FloatArray) -> FloatArray:
         d, length = self.diameter_m, self.length_m
@@ -42,9 +64,24 @@ class DrdcHull(Hull):
         return np.where(x < 2.0 * d, nose, np.where(x <= length - 3.0 * d, 0.5 * d, tail))
 
     def joins_m(self) -> tuple[float, ...]:
+        """The end of the nose and the start of the tail.
+
+        Returns
+        -------
+        tuple of float
+            (2 D, L − 3 D) from the nose tip [m].
+        """
         return (2.0 * self.diameter_m, self.length_m - 3.0 * self.diameter_m)
 
     def parameters(self) -> dict[str, float]:
+        """The lengths of the three pieces and the constants of the nose's fit.
+
+        Returns
+        -------
+        dict of str to float
+            Lengths in m, the tail's end half-angle in deg, ``nose_scale`` and
+            ``nose_peak_x_over_d`` [-].
+        """
         return {
             "nose_length_m": 2.0 * self.diameter_m,
             "midbody_length_m": self.length_m - 5.0 * self.diameter_m,

@@ -4,10 +4,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 import numpy as np
 
+from auvsim_core.errors import DesignError
 from auvsim_core.hull.base import FloatArray, Hull
+from auvsim_core.hull.parameter import parameter
+from auvsim_core.validate import join
 
 
 @dataclass(frozen=True)
@@ -16,21 +20,72 @@ class MyringHull(Hull):
 
     Parameters
     ----------
-    nose_length_m : float — nose length a of the virtual (sharp) profile [m]
-    tail_length_m : float — tail length c of the virtual (sharp) profile [m]
-    n : float — nose shape exponent [-]
-    tail_half_angle_deg : float — tail half-angle θ at the virtual tail tip [deg]
-    nose_offset_m : float — length cut from the virtual nose tip (blunt nose) [m]
-    tail_offset_m : float — length cut from the virtual tail tip (blunt tail) [m]
+    length_m : float
+        Overall length L, nose tip to tail end (after the offsets) [m].
+    diameter_m : float
+        Maximum diameter D [m].
+    nose_length_m : float
+        Nose length a of the virtual (sharp) profile [m].
+    tail_length_m : float
+        Tail length c of the virtual (sharp) profile [m].
+    n : float
+        Nose shape exponent [-].
+    tail_half_angle_deg : float
+        Tail half-angle θ at the virtual tail tip [deg].
+    nose_offset_m : float
+        Length cut from the virtual nose tip (blunt nose) [m].
+    tail_offset_m : float
+        Length cut from the virtual tail tip (blunt tail) [m].
+
+    References
+    ----------
+    Myring, D. F. (1976). A theoretical study of body drag in subcritical axisymmetric flow.
+    Aeronautical Quarterly 27(3).
+
+    Hasanvand, A., Seif, M. S. (2026). SUT-AUVSIM. Modares Mechanical Engineering 26(12), Table 4.
     """
 
-    nose_length_m: float = 0.2
-    tail_length_m: float = 0.5
-    n: float = 2.0
-    tail_half_angle_deg: float = 25.0
-    nose_offset_m: float = 0.0
-    tail_offset_m: float = 0.0
+    nose_length_m: float = parameter(
+        0.2, "m", "virtual nose length a", minimum=0.0, maximum=1e3, exclusive_minimum=True
+    )
+    tail_length_m: float = parameter(
+        0.5, "m", "virtual tail length c", minimum=0.0, maximum=1e3, exclusive_minimum=True
+    )
+    n: float = parameter(2.0, "-", "nose shape exponent", minimum=0.0, maximum=20.0, exclusive_minimum=True)
+    tail_half_angle_deg: float = parameter(25.0, "deg", "tail half-angle θ", minimum=0.0, maximum=89.0)
+    nose_offset_m: float = parameter(0.0, "m", "length cut from the nose tip", minimum=0.0, maximum=1e3)
+    tail_offset_m: float = parameter(0.0, "m", "length cut from the tail tip", minimum=0.0, maximum=1e3)
     family: str = field(init=False, default="myring")
+
+    TITLE: ClassVar[str] = "Myring (elliptic-power nose, cylinder, cubic tail)"
+    REFERENCE: ClassVar[str] = "Myring (1976); paper Table 4"
+    CONSTRAINTS: ClassVar[tuple[str, ...]] = (
+        "nose_length_m + tail_length_m <= length_m + nose_offset_m + tail_offset_m",
+        "nose_offset_m < nose_length_m, tail_offset_m < tail_length_m",
+        "tan(tail_half_angle) <= 1.5 diameter_m / tail_length_m (tail never above D/2)",
+    )
+
+    def _check(self, path: str) -> None:
+        sub = join(path, self.family)
+        a, c = self.nose_length_m, self.tail_length_m
+        if self.nose_offset_m >= a:
+            raise DesignError(join(sub, "nose_offset_m"), self.nose_offset_m, f"< nose_length_m ({a:g} m)")
+        if self.tail_offset_m >= c:
+            raise DesignError(join(sub, "tail_offset_m"), self.tail_offset_m, f"< tail_length_m ({c:g} m)")
+        room = self.length_m + self.nose_offset_m + self.tail_offset_m - c
+        if a > room:
+            raise DesignError(
+                join(sub, "nose_length_m"),
+                a,
+                f"<= {room:g} m (length_m + offsets − tail_length_m: the mid-body cannot be negative)",
+            )
+        theta_max = self.max_tail_half_angle_deg(self.diameter_m, c)
+        if self.tail_half_angle_deg > theta_max:
+            raise DesignError(
+                join(sub, "tail_half_angle_deg"),
+                self.tail_half_angle_deg,
+                f"<= {theta_max:.2f} deg (atan(1.5 D / tail_length); steeper bulges the tail above D/2)",
+            )
 
     @property
     def midbody_length_m(self) -> float:
@@ -53,10 +108,24 @@ class MyringHull(Hull):
         return np.where(xv < a, nose, np.where(xv <= tail_start, 0.5 * d, tail))
 
     def joins_m(self) -> tuple[float, ...]:
+        """Where the nose meets the mid-body and the mid-body the tail.
+
+        Returns
+        -------
+        tuple of float
+            (a − nose offset, that + mid-body length), from the nose tip [m].
+        """
         x_nose_end = self.nose_length_m - self.nose_offset_m
         return (x_nose_end, x_nose_end + self.midbody_length_m)
 
     def parameters(self) -> dict[str, float]:
+        """The profile's parameters for the geometry report, the derived mid-body length with them.
+
+        Returns
+        -------
+        dict of str to float
+            Name to value, lengths in m, the half-angle in deg, ``n`` [-].
+        """
         return {
             "nose_length_m": self.nose_length_m,
             "midbody_length_m": self.midbody_length_m,
@@ -69,8 +138,20 @@ class MyringHull(Hull):
 
     @staticmethod
     def max_tail_half_angle_deg(diameter_m: float, tail_length_m: float) -> float:
-        """Largest tail half-angle [deg] for which the cubic tail never rises above D/2.
+        """Largest tail half-angle for which the cubic tail never rises above D/2.
 
         The tail slope near its start is −2(3D/(2c²) − tanθ/c)ξ, so tanθ ≤ 3D/(2c).
+
+        Parameters
+        ----------
+        diameter_m : float
+            Maximum diameter D [m].
+        tail_length_m : float
+            Tail length c of the virtual profile [m].
+
+        Returns
+        -------
+        float
+            atan(1.5 D / c) [deg].
         """
         return math.degrees(math.atan(1.5 * diameter_m / tail_length_m))

@@ -2,21 +2,101 @@
 
 from __future__ import annotations
 
+import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
+from typing import Any, ClassVar, Self
 
 import numpy as np
 from scipy.interpolate import PchipInterpolator
 
+from auvsim_core.errors import DesignError
 from auvsim_core.hull.base import FloatArray, Hull
+from auvsim_core.validate import check_number, join, number_list, section
 
 
 @dataclass(frozen=True)
 class OffsetsHull(Hull):
-    """Hull from offsets ``x_m`` (strictly increasing, from 0 to L) and radii ``r_m`` (>= 0) [m]."""
+    """Hull from a table of offsets.
+
+    Parameters
+    ----------
+    length_m : float
+        Overall length L, the last offset's x [m].
+    diameter_m : float
+        Maximum diameter D, 2 max(r) [m].
+    x_m : tuple of float
+        Axial positions from the nose tip, strictly increasing from 0 to L [m].
+    r_m : tuple of float
+        Radii at ``x_m``, each >= 0 [m].
+    """
 
     x_m: tuple[float, ...] = ()
     r_m: tuple[float, ...] = ()
     family: str = field(init=False, default="offsets")
+
+    TITLE: ClassVar[str] = "User offsets (monotone cubic interpolation)"
+    REFERENCE: ClassVar[str] = "Fritsch & Carlson (1980), PCHIP"
+    CONSTRAINTS: ClassVar[tuple[str, ...]] = (
+        "x_m strictly increasing from 0 to length_m",
+        "r_m >= 0, max(2 r_m) = diameter_m within 1 %",
+    )
+
+    @classmethod
+    def from_document(cls, doc: Mapping[str, Any], path: str) -> Self:
+        """The hull of the design's ``hull`` object: its ``offsets`` table gives L and D.
+
+        ``length_m`` and ``diameter_m`` may be given beside the table; they must then agree with
+        it within 1 %.
+
+        Parameters
+        ----------
+        doc : Mapping[str, Any]
+            The ``hull`` object of the design document.
+        path : str
+            Its path in the document, for the messages (``hull``).
+
+        Returns
+        -------
+        OffsetsHull
+            The hull of the table.
+
+        Raises
+        ------
+        DesignError
+            A table that is not a profile (``CONSTRAINTS``), naming the entry.
+        """
+        sub = section(doc, "offsets", path)
+        sub_path = join(path, "offsets")
+        xs = number_list(sub, "x_m", sub_path, min_length=3)
+        if xs[0] != 0.0:
+            raise DesignError(join(sub_path, "x_m[0]"), xs[0], "0 (x is measured from the nose tip)")
+        for i in range(1, len(xs)):
+            if xs[i] <= xs[i - 1]:
+                raise DesignError(
+                    f"{sub_path}.x_m[{i}]", xs[i], f"> x_m[{i - 1}] = {xs[i - 1]:g} (strictly increasing)"
+                )
+        rs = number_list(sub, "r_m", sub_path, min_length=3)
+        if len(xs) != len(rs):
+            raise DesignError(
+                join(sub_path, "r_m"), f"<{len(rs)} items>", f"as long as x_m ({len(xs)} items)"
+            )
+        for i, r in enumerate(rs):
+            check_number(f"{sub_path}.r_m[{i}]", r, ge=0.0)
+        length = xs[-1]
+        diameter = 2.0 * max(rs)
+        if diameter <= 0.0:
+            raise DesignError(join(sub_path, "r_m"), rs, "a table with at least one radius > 0")
+        for key, derived in (("length_m", length), ("diameter_m", diameter)):
+            if key in doc:
+                given = check_number(join(path, key), doc[key], gt=0.0)
+                if not math.isclose(given, derived, rel_tol=0.01):
+                    raise DesignError(
+                        join(path, key), given, f"{derived:g} m as the offsets give (within 1 %)"
+                    )
+        if length <= diameter:
+            raise DesignError(join(path, "length_m"), length, f"> diameter_m ({diameter:g} m)")
+        return cls(length, diameter, x_m=tuple(xs), r_m=tuple(rs))
 
     def _radius(self, x: FloatArray) -> FloatArray:
         # Fritsch–Carlson monotone cubic (PCHIP): between two offsets r stays within their range.
@@ -24,7 +104,26 @@ class OffsetsHull(Hull):
         return np.nan_to_num(np.asarray(interpolant(x), dtype=float))
 
     def stations(self, n: int = 2001) -> FloatArray:
+        """Cosine-clustered stations with the offsets themselves among them.
+
+        Parameters
+        ----------
+        n : int
+            Number of cosine-spaced stations before the offsets are added [-].
+
+        Returns
+        -------
+        FloatArray
+            Stations from the nose tip [m], increasing, the offsets' x included.
+        """
         return np.union1d(super().stations(n), np.asarray(self.x_m))
 
     def parameters(self) -> dict[str, float]:
+        """The table's size, for the geometry report.
+
+        Returns
+        -------
+        dict of str to float
+            ``n_offsets``, the number of rows [-].
+        """
         return {"n_offsets": float(len(self.x_m))}

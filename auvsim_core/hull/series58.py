@@ -6,10 +6,14 @@ The paper prints R(x) as the polynomial itself; it is (r/D)² that is (Gertler 1
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 import numpy as np
 
+from auvsim_core.errors import DesignError
 from auvsim_core.hull.base import FloatArray, Hull
+from auvsim_core.hull.parameter import parameter
+from auvsim_core.validate import join
 
 _POWERS = np.arange(1, 7)
 
@@ -19,10 +23,24 @@ def series58_coefficients(m: float, r0: float, r1: float, cp: float) -> FloatArr
 
     Parameters
     ----------
-    m : float — position of maximum section, as a fraction of L [-]
-    r0 : float — nose radius of curvature parameter, a1 = 2 r0 [-]
-    r1 : float — tail radius of curvature parameter, slope −2 r1 at x = 1 [-]
-    cp : float — prismatic coefficient, ∫₀¹ (r/D)² dx = Cp/4 [-]
+    m : float
+        Position of maximum section, as a fraction of L [-].
+    r0 : float
+        Nose radius of curvature parameter, a1 = 2 r0 [-].
+    r1 : float
+        Tail radius of curvature parameter, slope −2 r1 at x = 1 [-].
+    cp : float
+        Prismatic coefficient, ∫₀¹ (r/D)² dx = Cp/4 [-].
+
+    Returns
+    -------
+    FloatArray
+        (a1, …, a6) [-].
+
+    References
+    ----------
+    Gertler, M. (1950). Resistance experiments on a systematic series of streamlined bodies of
+    revolution, for application to the design of high-speed submarines. DTMB report 806.
     """
     k = _POWERS.astype(float)
     rows = [
@@ -38,7 +56,20 @@ def series58_coefficients(m: float, r0: float, r1: float, cp: float) -> FloatArr
 
 
 def series58_square_radius(coefficients: FloatArray, x: FloatArray) -> FloatArray:
-    """(r/D)² at x = X/L."""
+    """(r/D)² = Σ a_k x^k at x = X/L.
+
+    Parameters
+    ----------
+    coefficients : FloatArray
+        (a1, …, a6) of :func:`series58_coefficients` [-].
+    x : FloatArray
+        Axial positions as fractions of the length, X/L [-].
+
+    Returns
+    -------
+    FloatArray
+        (r/D)² at each x [-].
+    """
     x = np.asarray(x, dtype=float)
     return np.asarray(np.polynomial.polynomial.polyval(x, np.concatenate(([0.0], coefficients))))
 
@@ -47,6 +78,22 @@ def series58_cp_range(m: float, r0: float, r1: float, n: int = 4001) -> tuple[fl
     """The interval of Cp for which 0 <= (r/D)² <= 1/4 on [0, 1] (empty if lo > hi).
 
     (r/D)² is linear in Cp, f = f₀ + Cp·g, so each station bounds Cp on one side.
+
+    Parameters
+    ----------
+    m : float
+        Position of maximum section, as a fraction of L [-].
+    r0 : float
+        Nose radius parameter [-].
+    r1 : float
+        Tail radius parameter [-].
+    n : int
+        Stations on [0, 1] at which the bounds are taken [-].
+
+    Returns
+    -------
+    tuple of float
+        (lo, hi) of Cp [-]; lo > hi when no Cp gives a valid profile.
     """
     x = np.linspace(0.0, 1.0, n)[1:-1]
     f0 = series58_square_radius(series58_coefficients(m, r0, r1, 0.0), x)
@@ -71,17 +118,49 @@ class Series58Hull(Hull):
 
     Parameters
     ----------
-    m, r0, r1, cp : float — Gertler's parameters (see :func:`series58_coefficients`) [-]
+    length_m : float
+        Overall length L [m].
+    diameter_m : float
+        Maximum diameter D [m].
+    m, r0, r1, cp : float
+        Gertler's parameters (see :func:`series58_coefficients`) [-].
     """
 
-    m: float = 0.4
-    r0: float = 0.5
-    r1: float = 0.1
-    cp: float = 0.65
+    m: float = parameter(
+        0.4,
+        "-",
+        "position of maximum section, fraction of L",
+        minimum=0.0,
+        maximum=1.0,
+        exclusive_minimum=True,
+    )
+    r0: float = parameter(0.5, "-", "nose radius parameter", minimum=0.0, maximum=10.0)
+    r1: float = parameter(0.1, "-", "tail radius parameter", minimum=0.0, maximum=10.0)
+    cp: float = parameter(
+        0.65, "-", "prismatic coefficient", minimum=0.0, maximum=1.0, exclusive_minimum=True
+    )
     family: str = field(init=False, default="series58")
+
+    TITLE: ClassVar[str] = "Series 58 body of revolution"
+    REFERENCE: ClassVar[str] = "Gertler (1950), DTMB report 806"
+    CONSTRAINTS: ClassVar[tuple[str, ...]] = (
+        "0 <= (r/D)² <= 1/4 over the length: cp within the range that m, r0, r1 allow",
+    )
+
+    def _check(self, path: str) -> None:
+        m, r0, r1, cp = self.m, self.r0, self.r1, self.cp
+        lo, hi = series58_cp_range(m, r0, r1)
+        if not lo <= cp <= hi:
+            allowed = (
+                f"within [{lo:.4f}, {hi:.4f}] for m={m:g}, r0={r0:g}, r1={r1:g} (else (r/D)² leaves [0, 1/4])"
+                if lo <= hi
+                else f"none: no cp gives a valid profile for m={m:g}, r0={r0:g}, r1={r1:g}"
+            )
+            raise DesignError(join(path, "series58.cp"), cp, allowed)
 
     @property
     def coefficients(self) -> FloatArray:
+        """(a1, …, a6) of this body's (r/D)² [-] (:func:`series58_coefficients`)."""
         return series58_coefficients(self.m, self.r0, self.r1, self.cp)
 
     def _radius(self, x: FloatArray) -> FloatArray:
@@ -89,6 +168,13 @@ class Series58Hull(Hull):
         return self.diameter_m * np.sqrt(np.clip(f, 0.0, None))
 
     def parameters(self) -> dict[str, float]:
+        """Gertler's parameters and the polynomial's coefficients, for the geometry report.
+
+        Returns
+        -------
+        dict of str to float
+            ``m``, ``r0``, ``r1``, ``cp`` and ``a1`` … ``a6`` [-].
+        """
         out = {"m": self.m, "r0": self.r0, "r1": self.r1, "cp": self.cp}
         out.update({f"a{i}": float(a) for i, a in enumerate(self.coefficients, start=1)})
         return out

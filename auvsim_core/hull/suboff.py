@@ -8,6 +8,7 @@ R_max = 0.8333333 ft); the paper's printed nose equation is garbled: this is the
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 import numpy as np
 
@@ -24,7 +25,23 @@ D_MODEL_M = 2.0 * R_MAX_FT * FT  # 0.508 m
 
 
 def suboff_radius_ft(x: FloatArray) -> FloatArray:
-    """Model-scale SUBOFF radius [ft] at ``x`` [ft] from the nose (Groves et al. 1989, Eq. 1–4)."""
+    """Model-scale SUBOFF radius: forebody, parallel middle body, afterbody and cap.
+
+    Parameters
+    ----------
+    x : FloatArray
+        Axial positions from the nose at model scale [ft].
+
+    Returns
+    -------
+    FloatArray
+        Radius at model scale [ft] (Groves et al. 1989, Eq. 1–4).
+
+    References
+    ----------
+    Groves, N. C., Huang, T. T., Chang, M. S. (1989). Geometric characteristics of DARPA SUBOFF
+    models. DTRC/SHD-1298-01.
+    """
     rh, k0, k1 = 0.1175, 10.0, 44.6244
     # Forebody, 0 <= x <= 3.333333 ft
     a = 0.3 * x - 1.0
@@ -52,9 +69,23 @@ def suboff_radius_ft(x: FloatArray) -> FloatArray:
 
 @dataclass(frozen=True)
 class SuboffHull(Hull):
-    """The SUBOFF bare hull scaled axially to ``length_m`` and radially to ``diameter_m``."""
+    """The SUBOFF bare hull scaled axially to ``length_m`` and radially to ``diameter_m``.
+
+    Parameters
+    ----------
+    length_m : float
+        Overall length L [m]; the model's is 4.356 m.
+    diameter_m : float
+        Maximum diameter D [m]; the model's is 0.508 m.
+    """
 
     family: str = field(init=False, default="suboff")
+
+    TITLE: ClassVar[str] = "DARPA SUBOFF bare hull, scaled"
+    REFERENCE: ClassVar[str] = "Groves, Huang & Chang (1989), DTRC/SHD-1298-01"
+    CONSTRAINTS: ClassVar[tuple[str, ...]] = (
+        "length_m / diameter_m is free: the model (8.575) is scaled axially and radially",
+    )
 
     @property
     def _sx(self) -> float:
@@ -65,9 +96,23 @@ class SuboffHull(Hull):
         return r_ft * (self.diameter_m / (2.0 * R_MAX_FT))
 
     def joins_m(self) -> tuple[float, ...]:
+        """The ends of the forebody and of the parallel middle body and the start of the cap.
+
+        Returns
+        -------
+        tuple of float
+            Three positions from the nose tip [m], the model's scaled to ``length_m``.
+        """
         return tuple(x / self._sx for x in (X_FORE_END_FT, X_AFT_START_FT, X_CAP_START_FT))
 
     def parameters(self) -> dict[str, float]:
+        """The scale factors of this hull against the model.
+
+        Returns
+        -------
+        dict of str to float
+            ``scale_axial`` L / 4.356 m and ``scale_radial`` D / 0.508 m [-].
+        """
         return {
             "scale_axial": self.length_m / L_MODEL_M,
             "scale_radial": self.diameter_m / D_MODEL_M,
