@@ -153,13 +153,14 @@ def estimate_derivatives(design: Design, *, geometry: Geometry | None = None) ->
     }
     x_r = pairs["rudders"].x_m if "rudders" in pairs else 0.0
     x_s = pairs["stern_planes"].x_m if "stern_planes" in pairs else 0.0
+    hull_lift, hull_lift_used = body_lift(design, strips, geo)
 
     # Primary parts per source (body lift is a primary part of the composite names Yuv, Zuw, Nuv, Muw).
     primary: dict[str, dict[str, float]] = {
         "body": body_added_mass(design, strips, geo)
         | damping.body_cross_flow(strips, rho)
         | {"Xuu": damping.body_axial_drag(geo, rho, nu, u, method)}
-        | body_lift(design, strips, geo),
+        | hull_lift,
         "rudders": {},
         "stern_planes": {},
     }
@@ -198,7 +199,7 @@ def estimate_derivatives(design: Design, *, geometry: Geometry | None = None) ->
         propeller=propeller,
         trim=trim,
         geometry=geo,
-        assumptions=_assumptions(design, geo, pairs, section.name),
+        assumptions=_assumptions(design, geo, pairs, fins, section.name, eq25) | hull_lift_used,
     )
 
 
@@ -229,12 +230,15 @@ def body_added_mass(design: Design, strips: HullStrips, geo: Geometry) -> dict[s
     }
 
 
-def body_lift(design: Design, strips: HullStrips, geo: Geometry) -> dict[str, float]:
+def body_lift(design: Design, strips: HullStrips, geo: Geometry) -> tuple[dict[str, float], dict[str, float]]:
     """The hull's linear lift by ``hydro.body_lift``: slender-body with separation, or Hoerner's constant."""
     rho = design.fluid.density_kg_m3
     if design.hydro.body_lift == "hoerner":
-        return lift.body_lift(geo, rho)
-    return lift.slender_body_lift(strips, rho, lift.separation_station(strips, geo.length_m))
+        cyd, x_cp = lift.hoerner_body_lift_constants(geo)
+        return lift.body_lift(geo, rho), {"body_lift_cyd_per_rad": cyd, "body_lift_x_cp_m": x_cp}
+    x0 = lift.separation_station(strips, geo.length_m)
+    used = {"body_lift_separation_x_m": x0, "body_lift_separation_from_nose_m": geo.cb_from_nose_m - x0}
+    return lift.slender_body_lift(strips, rho, x0), used
 
 
 def _assemble(primary: Mapping[str, float], x_r: float, x_s: float, eq25: bool) -> dict[str, float]:
@@ -277,12 +281,18 @@ def _check_positive_definite(matrix: np.ndarray, override: Mapping[str, float]) 
         )
 
 
-def _assumptions(design: Design, geo: Geometry, pairs: Mapping[str, FinPair], section: str) -> dict[str, Any]:
-    """The constants the estimate used, reported beside the numbers."""
+def _assumptions(
+    design: Design,
+    geo: Geometry,
+    pairs: Mapping[str, FinPair],
+    fins: Mapping[str, lift.FinModel],
+    section: str,
+    eq25: bool,
+) -> dict[str, Any]:
+    """The constants the estimate used, reported beside the numbers (the body lift's apart)."""
     u, nu, opts = design.speed_m_s, design.fluid.kinematic_viscosity_m2_s, design.hydro
     re = u * geo.length_m / nu
-    strips = HullStrips.of(design.hull, geo.cb_from_nose_m)
-    out: dict[str, Any] = {
+    return {
         "hydro": opts.to_dict(),
         "strip_origin": "centre of buoyancy, x forward",
         "cross_flow_cd_cylinder": damping.CYLINDER_CD,
@@ -292,22 +302,8 @@ def _assumptions(design: Design, geo: Geometry, pairs: Mapping[str, FinPair], se
         "fin_section": section,
         "fin_x_from_cb_m": {k: p.x_m for k, p in pairs.items()},
         "fin_hull_radius_m": {k: p.hull_radius_m for k, p in pairs.items()},
-        "fin_effective_aspect_ratio": {
-            k: opts.fin_aspect_ratio_factor * p.planform.aspect_ratio for k, p in pairs.items()
-        },
+        "fin_effective_aspect_ratio": {k: fins[p.name].effective_aspect_ratio for k, p in pairs.items()},
         "lamb_k1_k2_kprime": list(am.lamb_coefficients(geo.length_to_diameter)),
         "added_mass_end_correction": am.end_corrections(geo) if opts.added_mass == "spheroid" else None,
-        "linear_damping": "Eq. 25 at 1 m/s and 1 rad/s"
-        if design.method == "seed" and opts.linear_damping == "eq25"
-        else "none",
+        "linear_damping": "Eq. 25 at 1 m/s and 1 rad/s" if eq25 else "none",
     }
-    if opts.body_lift == "hoerner":
-        out["body_lift_cyd_per_rad"] = (
-            lift.BODY_LIFT_PER_DEG_PER_LD * geo.length_to_diameter * 180.0 / math.pi
-        )
-        out["body_lift_x_cp_m"] = geo.cb_from_nose_m - lift.BODY_CENTRE_OF_PRESSURE * geo.length_m
-    else:
-        x0 = lift.separation_station(strips, geo.length_m)
-        out["body_lift_separation_x_m"] = x0
-        out["body_lift_separation_from_nose_m"] = geo.cb_from_nose_m - x0
-    return out

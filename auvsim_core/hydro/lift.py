@@ -179,15 +179,21 @@ def fin_incidence(v: Mapping[str, float], x_r: float, x_s: float) -> Parts:
     }
 
 
+def hoerner_body_lift_constants(geometry: Geometry) -> tuple[float, float]:
+    """Hoerner's body lift slope c_ydβ [1/rad] and its centre of pressure x_cp [m from the CB]."""
+    cyd = BODY_LIFT_PER_DEG_PER_LD * geometry.length_to_diameter * 180.0 / math.pi  # per rad
+    x_cp = geometry.cb_from_nose_m - BODY_CENTRE_OF_PRESSURE * geometry.length_m
+    return cyd, x_cp
+
+
 def body_lift(geometry: Geometry, rho: float) -> Parts:
     """Hoerner body lift: Yuv = Zuw = −½ ρ D² c_ydβ, acting at x_cp (0.65 L from the nose) [kg/m, kg].
 
     c_ydβ = 0.003 (L/D) per degree (Prestero 2001, after Hoerner 1965). Moments about the CB:
     Nuv = x_cp Yuv, Muw = −x_cp Zuw; no rotary terms.
     """
-    cyd = BODY_LIFT_PER_DEG_PER_LD * geometry.length_to_diameter * 180.0 / math.pi  # per rad
+    cyd, x_cp = hoerner_body_lift_constants(geometry)
     force = -0.5 * rho * geometry.diameter_m**2 * cyd
-    x_cp = geometry.cb_from_nose_m - BODY_CENTRE_OF_PRESSURE * geometry.length_m
     return {"Yuv": force, "Zuw": force, "Nuv": x_cp * force, "Muw": -x_cp * force}
 
 
