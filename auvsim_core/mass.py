@@ -13,13 +13,25 @@ from auvsim_core.hull.geometry import Geometry
 def rigid_body_matrix(
     mass_kg: float, xg_m: float, zg_m: float, inertia_kg_m2: tuple[float, float, float]
 ) -> np.ndarray:
-    """M_RB (6×6) about the CB with r_g = (x_g, 0, z_g) (Fossen 2011, Eq. 3.44) [kg, kg m, kg m²].
+    """M_RB (6×6) about the CB with r_g = (x_g, 0, z_g) (Fossen 2011, Eq. 3.44).
 
     Parameters
     ----------
-    mass_kg : float — vehicle mass m [kg]
-    xg_m, zg_m : float — centre of gravity from the CB, x forward, z down [m]
-    inertia_kg_m2 : (Ixx, Iyy, Izz) — principal moments about the CB axes [kg m²]
+    mass_kg : float
+        Vehicle mass m [kg].
+    xg_m, zg_m : float
+        Centre of gravity from the CB, x forward, z down [m].
+    inertia_kg_m2 : tuple[float, float, float]
+        (Ixx, Iyy, Izz), principal moments about the CB axes [kg m²].
+
+    Returns
+    -------
+    np.ndarray
+        M_RB, rows and columns u v w p q r [kg, kg m, kg m²].
+
+    References
+    ----------
+    Fossen, T. I. (2011). Handbook of Marine Craft Hydrodynamics and Motion Control. Wiley, Eq. 3.44.
     """
     m, xg, zg = mass_kg, xg_m, zg_m
     ixx, iyy, izz = inertia_kg_m2
@@ -41,14 +53,22 @@ class MassProperties:
 
     Parameters
     ----------
-    mass_kg : float — vehicle mass m [kg]
-    volume_m3 : float — displaced volume ∇ of the hull [m³] (fin volume neglected)
-    weight_n : float — W = m g [N]
-    buoyancy_n : float — B = ρ g ∇ [N]
-    xg_m, zg_m : float — centre of gravity from the CB, forward and down [m]
-    ixx_kg_m2, iyy_kg_m2, izz_kg_m2 : float — moments of inertia about the CB axes [kg m²]
-    cb_from_nose_m : float — CB (origin of the body axes) from the nose tip [m]
-    mass_given, inertia_given : bool — False where the value is estimated (m = ρ∇; Eq. 30–31)
+    mass_kg : float
+        Vehicle mass m [kg].
+    volume_m3 : float
+        Displaced volume ∇ of the hull [m³] (fin volume neglected).
+    weight_n : float
+        W = m g [N].
+    buoyancy_n : float
+        B = ρ g ∇ [N].
+    xg_m, zg_m : float
+        Centre of gravity from the CB, forward and down [m].
+    ixx_kg_m2, iyy_kg_m2, izz_kg_m2 : float
+        Moments of inertia about the CB axes [kg m²].
+    cb_from_nose_m : float
+        CB (origin of the body axes) from the nose tip [m].
+    mass_given, inertia_given : bool
+        False where the value is estimated (m = ρ∇; Eq. 30–31).
     """
 
     mass_kg: float
@@ -65,11 +85,24 @@ class MassProperties:
     inertia_given: bool
 
     def rigid_body_matrix(self) -> np.ndarray:
-        """M_RB (6×6) of these properties (:func:`rigid_body_matrix`) [kg, kg m, kg m²]."""
+        """M_RB (6×6) of these properties (:func:`rigid_body_matrix`).
+
+        Returns
+        -------
+        np.ndarray
+            M_RB about the CB, rows and columns u v w p q r [kg, kg m, kg m²].
+        """
         inertia = (self.ixx_kg_m2, self.iyy_kg_m2, self.izz_kg_m2)
         return rigid_body_matrix(self.mass_kg, self.xg_m, self.zg_m, inertia)
 
     def to_dict(self) -> dict[str, float | bool]:
+        """The JSON of the mass properties (``Derivatives.to_dict()["mass_properties"]``).
+
+        Returns
+        -------
+        dict of str to float or bool
+            The fields above by name (units in the names, :data:`UNITS`).
+        """
         return {
             "mass_kg": self.mass_kg,
             "volume_m3": self.volume_m3,
@@ -104,6 +137,23 @@ def mass_properties(design: Design, geometry: Geometry) -> MassProperties:
     """Mass properties of ``design``: given values, else m = ρ∇ (neutral) and the ITTC radii of gyration.
 
     Eq. 30–31: I_xx = (0.3 D)² m, I_yy = I_zz = (0.25 L)² m.
+
+    Parameters
+    ----------
+    design : Design
+        The design (its ``mass`` and ``fluid``).
+    geometry : Geometry
+        The bare hull's geometry (∇, L, D, the CB).
+
+    Returns
+    -------
+    MassProperties
+        Mass, weight, buoyancy, CG and inertia about the CB.
+
+    References
+    ----------
+    Hasanvand, A., Seif, M. S. (2026). SUT-AUVSIM. Modares Mechanical Engineering
+    26(12), 935–947, Eq. 30–31.
     """
     rho, g = design.fluid.density_kg_m3, design.fluid.gravity_m_s2
     volume = geometry.volume_m3

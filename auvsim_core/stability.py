@@ -86,20 +86,34 @@ class PlaneStability:
 
     Parameters
     ----------
-    plane : str — ``horizontal`` (sway–yaw) or ``vertical`` (heave–pitch)
-    states : tuple[str, ...] — the state names of x, with their units
-    mass_matrix : (n, n) array — M [kg, kg m, kg m², 1 for θ]
-    system_matrix : (n, n) array — A [kg/s, kg m/s, …, N m/rad]
-    coefficients : dict[str, float] — the linear coefficients at U (Y_v = Yv + Yuv U, …) [SI]
-    eigenvalues : (n,) complex array — roots of det(λM − A), sorted by real part, then imaginary [1/s]
-    polynomial : tuple[float, ...] — det(λM − A), highest power first [kg² m²/s^k] (``hurwitz_units``)
-    index : float — the classic speed-only stability index, det A of the (v, r) or (w, q) part [kg² m²/s²]
-    index_nondimensional : float — ``index`` in the prime system (½ρL²U, ½ρL³U, ½ρL⁴U) [-]
-    hurwitz : dict[str, float] — the Routh–Hurwitz quantities, all > 0 ⇔ every Re λ < 0
-    neutral_point_m : float — x of the neutral point from the CB, positive forward [m]
-    static_margin_m : float — x_g − x_np, positive when the neutral point lies aft of the CG [m]
-    length_m : float — hull length L [m]
-    extra : dict[str, Any] — further JSON keys of the plane (what is omitted; the vertical restoring terms)
+    plane : str
+        ``horizontal`` (sway–yaw) or ``vertical`` (heave–pitch).
+    states : tuple[str, ...]
+        The state names of x, with their units.
+    mass_matrix : (n, n) array
+        M [kg, kg m, kg m², 1 for θ].
+    system_matrix : (n, n) array
+        A [kg/s, kg m/s, …, N m/rad].
+    coefficients : dict[str, float]
+        The linear coefficients at U (Y_v = Yv + Yuv U, …) [SI].
+    eigenvalues : (n,) complex array
+        Roots of det(λM − A), sorted by real part, then imaginary [1/s].
+    polynomial : tuple[float, ...]
+        det(λM − A), highest power first [kg² m²/s^k] (``hurwitz_units``).
+    index : float
+        The classic speed-only stability index, det A of the (v, r) or (w, q) part [kg² m²/s²].
+    index_nondimensional : float
+        ``index`` in the prime system (½ρL²U, ½ρL³U, ½ρL⁴U) [-].
+    hurwitz : dict[str, float]
+        The Routh–Hurwitz quantities, all > 0 ⇔ every Re λ < 0.
+    neutral_point_m : float
+        x of the neutral point from the CB, positive forward [m].
+    static_margin_m : float
+        x_g − x_np, positive when the neutral point lies aft of the CG [m].
+    length_m : float
+        Hull length L [m].
+    extra : dict[str, Any]
+        Further JSON keys of the plane (what is omitted; the vertical restoring terms).
     """
 
     plane: str
@@ -195,7 +209,14 @@ class PlaneStability:
         return f"{name} {'> 0' if self.index > 0 else '<= 0'}; {cond}; {np_text}"
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON of this plane (units in the key names where physical)."""
+        """JSON of this plane (units in the key names where physical).
+
+        Returns
+        -------
+        dict of str to Any
+            Roots, verdict and reason, index, Routh–Hurwitz terms, neutral point, static margin,
+            coefficients with their units, M, A and M⁻¹A, and the ``extra`` keys.
+        """
         return {
             "states": list(self.states),
             "eigenvalues": [{"re": float(z.real), "im": float(z.imag)} for z in self.eigenvalues],
@@ -230,11 +251,16 @@ class Stability:
 
     Parameters
     ----------
-    design_name, method : str — the design's name and derivative method
-    speed_m_s : float — the speed U of the straight run [m/s]
-    derivatives_speed_m_s : float — the speed the derivatives were estimated at [m/s]
-    horizontal, vertical : PlaneStability — sway–yaw and heave–pitch
-    user_given : tuple[str, ...] — derivative names the design overrode
+    design_name, method : str
+        The design's name and derivative method.
+    speed_m_s : float
+        The speed U of the straight run [m/s].
+    derivatives_speed_m_s : float
+        The speed the derivatives were estimated at [m/s].
+    horizontal, vertical : PlaneStability
+        Sway–yaw and heave–pitch.
+    user_given : tuple[str, ...]
+        Derivative names the design overrode.
     """
 
     design_name: str
@@ -246,7 +272,14 @@ class Stability:
     user_given: tuple[str, ...] = ()
 
     def to_dict(self) -> dict[str, Any]:
-        """The JSON of ``auvsim stability --format json`` and ``GET /designs/{id}/stability``."""
+        """The JSON of ``auvsim stability --format json`` and ``GET /designs/{id}/stability``.
+
+        Returns
+        -------
+        dict of str to Any
+            The design, method, speeds, both planes (:meth:`PlaneStability.to_dict`), the
+            user-given names and the model's assumptions in words.
+        """
         return {
             "design": self.design_name,
             "method": self.method,
@@ -259,7 +292,13 @@ class Stability:
         }
 
     def to_text(self) -> str:
-        """A plain-text table: per plane the roots, indices, neutral point and verdict."""
+        """A plain-text table: per plane the roots, indices, neutral point and verdict.
+
+        Returns
+        -------
+        str
+            The table, the model's assumptions as comments at the end, ending in a newline.
+        """
         lines = [
             f"# stability of the straight level run: {self.design_name} ({self.method}), "
             f"U = {self.speed_m_s:g} m/s (derivatives at {self.derivatives_speed_m_s:g} m/s)",
@@ -314,17 +353,30 @@ def stability(derivatives: Derivatives, design: Design, speed_m_s: float = 1.0) 
 
     Parameters
     ----------
-    derivatives : Derivatives — the design's derivative set (``estimate_derivatives(design)``)
-    design : Design — the design (name, fluid density, hull length)
-    speed_m_s : float — speed U of the straight run [m/s], 0.01 ≤ U ≤ 20
+    derivatives : Derivatives
+        The design's derivative set (``estimate_derivatives(design)``).
+    design : Design
+        The design (name, fluid density).
+    speed_m_s : float
+        Speed U of the straight run, 0.01 ≤ U ≤ 20 [m/s].
 
     Returns
     -------
-    Stability — with ``horizontal`` and ``vertical`` :class:`PlaneStability`
+    Stability
+        With ``horizontal`` and ``vertical`` :class:`PlaneStability`.
 
     Raises
     ------
-    DesignError — ``speed_m_s`` not a finite number in [0.01, 20]
+    DesignError
+        ``speed_m_s`` not a finite number in [0.01, 20].
+
+    References
+    ----------
+    Fossen, T. I. (2011). Handbook of Marine Craft Hydrodynamics and Motion Control. Wiley, §7.5
+    and Eq. 4.6.
+
+    Prestero, T. (2001). Verification of a six-degree of freedom simulation model for the REMUS
+    autonomous underwater vehicle. MS thesis, MIT/WHOI, ch. 5.
 
     Examples
     --------

@@ -12,11 +12,17 @@ class FinPlanform:
 
     Parameters
     ----------
-    area_m2 : float — planform area S of one fin [m²]
-    span_m : float — exposed span b of one fin, root (on the hull) to tip [m]
-    taper_ratio : float — tip chord / root chord λ [-]
-    sweep_deg : float — quarter-chord sweep angle Ω [deg]
-    position_from_nose_m : float — axial position of the fin's lift point (mid root chord) [m]
+    area_m2 : float
+        Planform area S of one fin [m²].
+    span_m : float
+        Exposed span b of one fin, root (on the hull) to tip [m].
+    taper_ratio : float
+        Tip chord / root chord λ [-].
+    sweep_deg : float
+        Quarter-chord sweep angle Ω [deg].
+    position_from_nose_m : float
+        Axial position of the middle of the root chord from the nose tip [m] (the fin's lift point
+        under ``hydro.fin_lift_point: fin_position``).
     """
 
     area_m2: float
@@ -53,9 +59,18 @@ class FinPlanform:
 
     @property
     def sweep_rad(self) -> float:
+        """Quarter-chord sweep angle Ω [rad]."""
         return math.radians(self.sweep_deg)
 
     def to_dict(self) -> dict[str, float]:
+        """The JSON of one fin: the given planform and the chords and aspect ratio derived from it.
+
+        Returns
+        -------
+        dict of str to float
+            The fields above and ``root_chord_m``, ``tip_chord_m``, ``mean_chord_m``,
+            ``mean_aerodynamic_chord_m`` [m] and ``aspect_ratio`` [-].
+        """
         return {
             "area_m2": self.area_m2,
             "span_m": self.span_m,

@@ -21,10 +21,14 @@ class Section:
 
     Parameters
     ----------
-    name : str — NACA0009, NACA0012, NACA0015 or ELLIPSE
-    thickness_ratio : float — maximum thickness over chord t/c [-]
-    stall_angle_deg : float — angle of attack past which the lift no longer grows [deg]
-    source : str — where the numbers come from
+    name : str
+        NACA0009, NACA0012, NACA0015 or ELLIPSE.
+    thickness_ratio : float
+        Maximum thickness over chord t/c [-].
+    stall_angle_deg : float
+        Angle of attack past which the lift no longer grows [deg].
+    source : str
+        Where the numbers come from.
     """
 
     name: str
@@ -38,6 +42,13 @@ class Section:
         return math.radians(self.stall_angle_deg)
 
     def to_dict(self) -> dict[str, float | str]:
+        """The JSON of the section.
+
+        Returns
+        -------
+        dict of str to float or str
+            The fields above by name.
+        """
         return {
             "name": self.name,
             "thickness_ratio": self.thickness_ratio,
@@ -67,7 +78,23 @@ SECTIONS: dict[str, Section] = {
 
 
 def fin_section(name: str) -> Section:
-    """The :class:`Section` called ``name`` (one of :data:`SECTIONS`)."""
+    """The :class:`Section` called ``name``.
+
+    Parameters
+    ----------
+    name : str
+        One of :data:`SECTIONS` (``fins.section`` of the design).
+
+    Returns
+    -------
+    Section
+        Its thickness ratio, stall angle and source.
+
+    Raises
+    ------
+    DesignError
+        An unknown name (``fins.section``).
+    """
     try:
         return SECTIONS[name]
     except KeyError:
@@ -83,5 +110,12 @@ LIFT_MODELS = {
 
 
 def catalog() -> list[dict[str, object]]:
-    """Every section with its thickness ratio, stall angle, source and the lift model of each method."""
+    """Every section with its thickness ratio, stall angle, source and the lift model of each method.
+
+    Returns
+    -------
+    list of dict
+        One per section (``GET /catalog/fin-sections``): :meth:`Section.to_dict` and
+        ``lift_models``, the lift model of each method in words.
+    """
     return [{**section.to_dict(), "lift_models": dict(LIFT_MODELS)} for section in SECTIONS.values()]

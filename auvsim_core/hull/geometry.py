@@ -34,16 +34,30 @@ class Geometry:
 
     Parameters
     ----------
-    length_m : float — overall length L [m]
-    diameter_m : float — maximum diameter D [m]
-    volume_m3 : float — displaced volume ∇ [m³]
-    wetted_area_m2 : float — wetted surface of the hull [m²]
-    cb_from_nose_m : float — centre of buoyancy (volume centroid) from the nose tip [m]
-    frontal_area_m2 : float — maximum cross-section π D²/4 [m²]
-    projected_area_m2 : float — side-view (profile) area ∫ 2r dx [m²]
-    prismatic_coefficient : float — ∇ / (frontal area · L) [-]
-    block_coefficient : float — ∇ / (L · D · D) [-]
-    length_to_diameter : float — L/D [-]
+    family : str
+        The hull's family (``myring``, ``suboff``, …).
+    length_m : float
+        Overall length L [m].
+    diameter_m : float
+        Maximum diameter D [m].
+    volume_m3 : float
+        Displaced volume ∇ [m³].
+    wetted_area_m2 : float
+        Wetted surface of the hull [m²].
+    cb_from_nose_m : float
+        Centre of buoyancy (volume centroid) from the nose tip [m].
+    frontal_area_m2 : float
+        Maximum cross-section π D²/4 [m²].
+    projected_area_m2 : float
+        Side-view (profile) area ∫ 2r dx [m²].
+    prismatic_coefficient : float
+        ∇ / (frontal area · L) [-].
+    block_coefficient : float
+        ∇ / (L · D · D) [-].
+    length_to_diameter : float
+        L/D [-].
+    parameters : dict[str, float]
+        The family's parameters (:meth:`Hull.parameters`), the name carrying the unit.
     """
 
     family: str
@@ -60,6 +74,13 @@ class Geometry:
     parameters: dict[str, float] = field(default_factory=dict)
 
     def to_dict(self) -> dict[str, object]:
+        """The JSON of ``auvsim geometry --format json``.
+
+        Returns
+        -------
+        dict of str to object
+            Every field above by its name (SI units, in the names).
+        """
         return {
             "family": self.family,
             "length_m": self.length_m,
@@ -76,7 +97,13 @@ class Geometry:
         }
 
     def to_text(self) -> str:
-        """A two-column table, one property a line with its unit."""
+        """A two-column table, one property a line with its unit.
+
+        Returns
+        -------
+        str
+            The table, the family's parameters after the properties, ending in a newline.
+        """
         lines = [f"# geometry of a {self.family} hull", f"# {'property':<24} {'value':>14}  unit"]
         for key, unit in UNITS.items():
             lines.append(f"{key:<26} {getattr(self, key):>14.6g}  {unit}")
@@ -86,7 +113,20 @@ class Geometry:
 
 
 def hull_geometry(hull: Hull, n: int = N_STATIONS) -> Geometry:
-    """Integrate the hull's profile: frustum sums on cosine-clustered stations."""
+    """Integrate the hull's profile: frustum sums on cosine-clustered stations.
+
+    Parameters
+    ----------
+    hull : Hull
+        The hull of revolution.
+    n : int
+        Stations along the length (:meth:`Hull.stations`); the sums converge as 1/n² [-].
+
+    Returns
+    -------
+    Geometry
+        Volume, wetted area, centre of buoyancy, areas and coefficients of the bare hull.
+    """
     x = hull.stations(n)
     r = hull.radius(x)
     dx = np.diff(x)
@@ -118,6 +158,19 @@ def hull_geometry(hull: Hull, n: int = N_STATIONS) -> Geometry:
 
 
 def profile_points(hull: Hull, n: int = 201) -> dict[str, list[float]]:
-    """Points (x, r) [m] of the profile for drawing: cosine-clustered, ends included."""
+    """Points (x, r) of the profile for drawing: cosine-clustered, ends included.
+
+    Parameters
+    ----------
+    hull : Hull
+        The hull of revolution.
+    n : int
+        Number of points [-].
+
+    Returns
+    -------
+    dict of str to list of float
+        ``x_m`` from the nose tip [m] and ``r_m`` the radius there [m].
+    """
     x = hull.stations(n)
     return {"x_m": [float(v) for v in x], "r_m": [float(v) for v in hull.radius(x)]}

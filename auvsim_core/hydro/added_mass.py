@@ -37,11 +37,25 @@ Parts = dict[str, float]
 
 
 def lamb_coefficients(length_to_diameter: float) -> tuple[float, float, float]:
-    """Lamb's (1932, §373) added-mass factors (k1, k2, k′) of a prolate spheroid of axis ratio a/b [-].
+    """Lamb's (1932, §373) added-mass factors (k1, k2, k′) of a prolate spheroid.
 
     With e = √(1 − (b/a)²), α₀ = 2(1 − e²)/e³ (atanh e − e), β₀ = 1/e² − (1 − e²)/e³ atanh e:
     k1 = α₀/(2 − α₀) (axial), k2 = β₀/(2 − β₀) (lateral),
     k′ = e⁴(β₀ − α₀) / ((2 − e²)(2e² − (2 − e²)(β₀ − α₀))) (rotation about a transverse axis).
+
+    Parameters
+    ----------
+    length_to_diameter : float
+        Axis ratio a/b of the spheroid (L/D) [-]; 1 is a sphere.
+
+    Returns
+    -------
+    tuple of float
+        (k1, k2, k′) [-].
+
+    References
+    ----------
+    Lamb, H. (1932). Hydrodynamics, §373.
     """
     e = math.sqrt(max(0.0, 1.0 - 1.0 / length_to_diameter**2))
     if e < 1e-3:  # a sphere: the closed forms cancel catastrophically
@@ -55,13 +69,40 @@ def lamb_coefficients(length_to_diameter: float) -> tuple[float, float, float]:
 
 
 def equivalent_spheroid(geometry: Geometry) -> tuple[float, float]:
-    """Semi-axes (a, b) [m] of the prolate spheroid with the hull's length and volume."""
+    """Semi-axes of the prolate spheroid with the hull's length and volume.
+
+    Parameters
+    ----------
+    geometry : Geometry
+        The bare hull's geometry (L and ∇).
+
+    Returns
+    -------
+    tuple of float
+        (a, b) = (L/2, √(3∇ / (4π a))) [m].
+    """
     a = 0.5 * geometry.length_m
     return a, math.sqrt(3.0 * geometry.volume_m3 / (4.0 * math.pi * a))
 
 
 def end_corrections(geometry: Geometry) -> dict[str, float]:
-    """Factors exact / strip of the equivalent spheroid (module doc) and its k-factors [-]."""
+    """Factors exact / strip of the equivalent spheroid (module doc) and its k-factors.
+
+    Parameters
+    ----------
+    geometry : Geometry
+        The bare hull's geometry (L and ∇).
+
+    Returns
+    -------
+    dict of str to float
+        ``k1``, ``k2``, ``kprime``, the ``lateral`` (k2) and ``rotation`` (k′ (1 + b²/a²)) factors
+        [-], and the spheroid's semi-axes ``spheroid_a_m``, ``spheroid_b_m`` [m].
+
+    References
+    ----------
+    Lamb, H. (1932). Hydrodynamics, §373.
+    """
     a, b = equivalent_spheroid(geometry)
     k1, k2, kprime = lamb_coefficients(a / b)
     return {"k1": k1, "k2": k2, "kprime": kprime, "lateral": k2, "rotation": kprime * (1.0 + (b / a) ** 2),
@@ -69,13 +110,38 @@ def end_corrections(geometry: Geometry) -> dict[str, float]:
 
 
 def axial_added_mass(geometry: Geometry, rho: float, method: str, model: str = "spheroid") -> float:
-    """Xudot [kg] from an equivalent prolate spheroid (strip theory cannot give it).
+    """Xudot from an equivalent prolate spheroid (strip theory cannot give it).
 
     spheroid (default): −k1 ρ∇ at the a/b of the spheroid with the hull's length and volume
     (Lamb 1932, §373).
     strip, seed: −k1 ρ∇ with k1 at the hull's geometric L/D (the paper's reading).
     strip, prestero: −k1 ρ (4π/3)(L/2)(D/2)², the spheroid of length L and diameter D (Prestero 2001,
     after Blevins 1979, whose tabulated factor is Lamb's k1).
+
+    Parameters
+    ----------
+    geometry : Geometry
+        The bare hull's geometry.
+    rho : float
+        Water density ρ [kg/m³].
+    method : str
+        ``seed`` or ``prestero`` (read with ``model`` ``strip`` only).
+    model : str
+        ``hydro.added_mass``: ``spheroid`` or ``strip``.
+
+    Returns
+    -------
+    float
+        Xudot [kg].
+
+    References
+    ----------
+    Lamb, H. (1932). Hydrodynamics, §373.
+
+    Prestero, T. (2001). Verification of a six-degree of freedom simulation model for the REMUS
+    autonomous underwater vehicle. MS thesis, MIT/WHOI.
+
+    Blevins, R. D. (1979). Formulas for Natural Frequency and Mode Shape.
     """
     if model == "spheroid":
         return -end_corrections(geometry)["k1"] * rho * geometry.volume_m3
@@ -88,7 +154,28 @@ def axial_added_mass(geometry: Geometry, rho: float, method: str, model: str = "
 def body_added_mass(strips: HullStrips, rho: float, geometry: Geometry | None = None) -> Parts:
     """Cross-flow added mass of the bare hull from circular sections m_a = π ρ R² (Eq. 18–20).
 
-    With ``geometry`` given, the strip integrals carry the end correction of the module doc.
+    Parameters
+    ----------
+    strips : HullStrips
+        The hull's stations about the CB.
+    rho : float
+        Water density ρ [kg/m³].
+    geometry : Geometry or None
+        The bare hull's geometry: given, the strip integrals carry the end correction of the
+        module doc; None, plain strip theory.
+
+    Returns
+    -------
+    dict of str to float
+        ``Yvdot``, ``Yrdot``, ``Nvdot``, ``Nrdot``, ``Zwdot``, ``Zqdot``, ``Mwdot``, ``Mqdot`` and
+        ``Kpdot`` (0) [kg, kg m, kg m²].
+
+    References
+    ----------
+    Hasanvand, A., Seif, M. S. (2026). SUT-AUVSIM. Modares Mechanical Engineering
+    26(12), 935–947, Eq. 18–20.
+
+    Lamb, H. (1932). Hydrodynamics, §373.
     """
     x = strips.x_m
     ma = math.pi * rho * strips.r_m**2  # Eq. 18
@@ -100,7 +187,18 @@ def body_added_mass(strips: HullStrips, rho: float, geometry: Geometry | None = 
 
 
 def parts_from_matrix(matrix: np.ndarray) -> Parts:
-    """Added-mass derivatives from a 6×6 M_A (the inverse of :func:`added_mass_matrix`'s layout)."""
+    """Added-mass derivatives from a 6×6 M_A (the inverse of :func:`added_mass_matrix`'s layout).
+
+    Parameters
+    ----------
+    matrix : np.ndarray
+        M_A (6×6) [kg, kg m, kg m²]; the off-diagonal pairs are averaged.
+
+    Returns
+    -------
+    dict of str to float
+        The ten added-mass derivatives of :func:`added_mass_matrix` [kg, kg m, kg m²].
+    """
     m = np.asarray(matrix, dtype=float)
     yr, zq = -0.5 * float(m[1, 5] + m[5, 1]), -0.5 * float(m[2, 4] + m[4, 2])
     diagonal = ("Xudot", "Yvdot", "Zwdot", "Kpdot", "Mqdot", "Nrdot")
@@ -120,6 +218,33 @@ def fin_added_mass(pair: FinPair, hull: Hull, cb_from_nose_m: float, rho: float,
     m_af = π ρ (a² − R² + R⁴/a²), a = R + h(x), replacing the body's π ρ R²: the pair adds
     π ρ (a − R²/a)². h(x) is the fin height the section cuts through the trapezoidal planform
     (:meth:`FinPair.sections`). Roll: Kpdot = −(2/π) ρ a⁴ per unit length for a cruciform; half per pair.
+
+    Parameters
+    ----------
+    pair : FinPair
+        The fin pair.
+    hull : Hull
+        The hull the fins stand on (its radius along the fin, prestero).
+    cb_from_nose_m : float
+        Centre of buoyancy from the nose tip [m].
+    rho : float
+        Water density ρ [kg/m³].
+    method : str
+        ``seed`` or ``prestero``.
+
+    Returns
+    -------
+    dict of str to float
+        ``Yvdot``, ``Yrdot``, ``Nvdot``, ``Nrdot`` (rudders) or ``Zwdot``, ``Zqdot``, ``Mwdot``,
+        ``Mqdot`` (stern planes), and ``Kpdot`` [kg, kg m, kg m²].
+
+    References
+    ----------
+    Hasanvand, A., Seif, M. S. (2026). SUT-AUVSIM. Modares Mechanical Engineering
+    26(12), 935–947, Eq. 21–22.
+
+    Prestero, T. (2001). Verification of a six-degree of freedom simulation model for the REMUS
+    autonomous underwater vehicle. MS thesis, MIT/WHOI.
     """
     plan = pair.planform
     sway = pair.name == "rudder"
@@ -149,7 +274,19 @@ def _lateral_parts(m0: float, m1: float, m2: float, *, sway: bool) -> Parts:
 
 
 def added_mass_matrix(v: Mapping[str, float]) -> np.ndarray:
-    """M_A (6×6) [kg, kg m, kg m²] from the added-mass derivatives in ``v`` (docs/architecture.md)."""
+    """M_A (6×6) from the added-mass derivatives (docs/architecture.md).
+
+    Parameters
+    ----------
+    v : Mapping[str, float]
+        Derivatives holding ``Xudot``, ``Yvdot``, ``Zwdot``, ``Kpdot``, ``Mqdot``, ``Nrdot``,
+        ``Yrdot``, ``Nvdot``, ``Zqdot``, ``Mwdot`` [kg, kg m, kg m²].
+
+    Returns
+    -------
+    np.ndarray
+        M_A = −[[Xudot, …], …], rows and columns u v w p q r [kg, kg m, kg m²].
+    """
     return 0.0 - np.array(  # 0.0 − x: no negative zeros in the output
         [
             [v["Xudot"], 0.0, 0.0, 0.0, 0.0, 0.0],
@@ -172,6 +309,23 @@ def coupling_terms(v: Mapping[str, float]) -> Parts:
     N = (Yvdot − Xudot) uv + Yrdot ur + Mwdot wp + (Mqdot − Kpdot) pq (the Munk moments in uw, uv);
     K = (Zwdot − Yvdot) vw − (Yrdot + Mwdot) wr + (Zqdot + Nvdot) vq + (Nrdot − Mqdot) qr, which vanishes
     only when the rudders and the stern planes are alike (M_A axisymmetric).
+
+    Parameters
+    ----------
+    v : Mapping[str, float]
+        Derivatives holding the ten added-mass names of :func:`added_mass_matrix` [kg, kg m, kg m²].
+
+    Returns
+    -------
+    dict of str to float
+        The cross terms ``Xvr``, ``Yur``, ``Muw``, ``Nuv``, ``Kqr``, … [SI, see sname.UNITS].
+
+    References
+    ----------
+    Fossen, T. I. (2011). Handbook of Marine Craft Hydrodynamics and Motion Control. Wiley, §6.3.
+
+    Prestero, T. (2001). Verification of a six-degree of freedom simulation model for the REMUS
+    autonomous underwater vehicle. MS thesis, MIT/WHOI.
     """
     return {
         "Xvr": -v["Yvdot"],

@@ -60,20 +60,29 @@ class BemResult:
 
     Parameters
     ----------
-    matrix : ndarray (6, 6) — M_A [kg, kg m, kg m²] about the CB in body axes (x forward, y starboard,
-        z down), rows and columns surge, sway, heave, roll, pitch, yaw; positive definite; the layout of
-        ``added_mass.added_mass_matrix`` (M_A[1, 5] = −Yrdot, M_A[2, 4] = −Zqdot, ...). Symmetric: the
-        symmetric part of the panel solution. Positive definite in the five dofs that move fluid; roll
-        about the axis of a body of revolution moves none, so M_A[3, 3] = Kpdot ≈ 0 (|·| < 1e-9 of the rest)
-    asymmetry : float — max |M − Mᵀ| / max |M| of the panel solution before symmetrising [-]: a measure of
-        its discretisation error
-    rho : float — water density [kg/m³]
-    n_axial : int — requested panels along the meridian, nose to tail [-]
-    n_meridian : int — panels along the meridian as meshed: the joins and the caps' rings added [-]
-    n_theta : int — panels around the hull [-]
-    n_panels : int — panels of the whole mesh [-]
-    solve_time_s : float — wall time of meshing, matrices and solution [s]
-    capytaine_version : str — the solver's version
+    matrix : ndarray (6, 6)
+        M_A [kg, kg m, kg m²] about the CB in body axes (x forward, y starboard, z down), rows and
+        columns surge, sway, heave, roll, pitch, yaw; the layout of ``added_mass.added_mass_matrix``
+        (M_A[1, 5] = −Yrdot, M_A[2, 4] = −Zqdot, ...). Symmetric: the symmetric part of the panel
+        solution. Positive definite in the five dofs that move fluid; roll about the axis of a body
+        of revolution moves none, so M_A[3, 3] = Kpdot ≈ 0 (|·| < 1e-9 of the rest).
+    asymmetry : float
+        max |M − Mᵀ| / max |M| of the panel solution before symmetrising [-]: a measure of its
+        discretisation error.
+    rho : float
+        Water density [kg/m³].
+    n_axial : int
+        Requested panels along the meridian, nose to tail [-].
+    n_meridian : int
+        Panels along the meridian as meshed: the joins and the caps' rings added [-].
+    n_theta : int
+        Panels around the hull [-].
+    n_panels : int
+        Panels of the whole mesh [-].
+    solve_time_s : float
+        Wall time of meshing, matrices and solution [s].
+    capytaine_version : str
+        The solver's version.
     """
 
     matrix: FloatArray
@@ -87,10 +96,23 @@ class BemResult:
     capytaine_version: str
 
     def derivatives(self) -> dict[str, float]:
-        """The SNAME added-mass derivatives [kg, kg m, kg m²]: Xudot = −M_A[0, 0], Yrdot = −M_A[1, 5], ..."""
+        """The SNAME added-mass derivatives: Xudot = −M_A[0, 0], Yrdot = −M_A[1, 5], ...
+
+        Returns
+        -------
+        dict of str to float
+            The ten added-mass derivatives of :data:`SNAME_ENTRIES` [kg, kg m, kg m²].
+        """
         return {name: 0.0 - float(self.matrix[i, j]) for name, (i, j) in SNAME_ENTRIES.items()}
 
     def to_dict(self) -> dict[str, Any]:
+        """The JSON of the result.
+
+        Returns
+        -------
+        dict of str to Any
+            The fields above (``rho_kg_m3`` for ``rho``), the dof names and :meth:`derivatives`.
+        """
         return {
             "dofs": list(DOFS),
             "matrix": [[float(v) for v in row] for row in self.matrix],
@@ -113,16 +135,29 @@ def bem_added_mass(
 
     Parameters
     ----------
-    hull : Hull — the hull of revolution (``hull.radius(x)`` from the nose tip)
-    cb_from_nose_m : float — centre of buoyancy from the nose tip, the origin of the body axes [m]
-    rho : float — water density [kg/m³]
-    n_axial : int — panels along the meridian, nose to tail, cosine-clustered toward the ends [-];
-        the joins of the profile are added, and a blunt end gets a disc cap with its own rings
-    n_theta : int — panels around the hull [-]
+    hull : Hull
+        The hull of revolution (``hull.radius(x)`` from the nose tip).
+    cb_from_nose_m : float
+        Centre of buoyancy from the nose tip, the origin of the body axes [m].
+    rho : float
+        Water density [kg/m³].
+    n_axial : int
+        Panels along the meridian, nose to tail, cosine-clustered toward the ends [-]; the joins of
+        the profile are added, and a blunt end gets a disc cap with its own rings.
+    n_theta : int
+        Panels around the hull [-].
 
     Returns
     -------
-    BemResult — M_A and the mesh sizes, panel count and time
+    BemResult
+        M_A and the mesh sizes, panel count and time.
+
+    Raises
+    ------
+    DesignError
+        A mesh size too small, a CB outside the hull or a density not > 0.
+    BemUnavailableError
+        capytaine is not installed.
 
     References
     ----------
@@ -186,6 +221,22 @@ def hull_mesh(hull: Hull, cb_from_nose_m: float, *, n_axial: int = N_AXIAL, n_th
     Axes. capytaine's rotation symmetry is about its z axis, so the hull's axis is put on z_c with the
     nose toward +z_c and the CB at the origin: z_c = x_CB − x_nose, the SNAME x. The SNAME body axes
     are then e_x = +z_c, e_y = +y_c, e_z = −x_c (``SNAME_AXES``; a proper rotation, e_x × e_y = e_z).
+
+    Parameters
+    ----------
+    hull : Hull
+        The hull of revolution.
+    cb_from_nose_m : float
+        Centre of buoyancy from the nose tip, put at capytaine's origin [m].
+    n_axial : int
+        Panels along the meridian (:func:`meridian`) [-].
+    n_theta : int
+        Panels around the hull [-].
+
+    Returns
+    -------
+    capytaine.RotationSymmetricMesh
+        The mesh, normals out of the body.
     """
     cpt = _capytaine()
     x_from_nose, r = meridian(hull, n_axial)
@@ -202,6 +253,18 @@ def meridian(hull: Hull, n_axial: int) -> tuple[FloatArray, FloatArray]:
     Stations are cosine-clustered toward both ends (the curvature of a rounded end and the edge of a
     blunt one are there), plus the joins of the profile. A blunt end of radius r_e gets rings
     r = r_e sin(½π k/n_c), k = 0 … n_c − 1, clustered toward the edge, with n_c ≈ 2 n_axial r_e / L.
+
+    Parameters
+    ----------
+    hull : Hull
+        The hull of revolution.
+    n_axial : int
+        Panels along the meridian before the joins and the caps are added [-].
+
+    Returns
+    -------
+    tuple of FloatArray
+        (x from the nose [m], r [m]), nose to tail, caps included.
     """
     length = hull.length_m
     s = 0.5 * (1.0 - np.cos(np.linspace(0.0, np.pi, n_axial + 1)))

@@ -45,20 +45,70 @@ RE_FLOOR = 1.0e4
 
 
 def fin_cross_flow_cd(taper_ratio: float) -> float:
-    """Cross-flow drag coefficient of a low aspect-ratio fin c_df = 0.1 + 0.7 λ [-].
+    """Cross-flow drag coefficient of a low aspect-ratio fin c_df = 0.1 + 0.7 λ.
 
-    Whicker & Fehlner (1958), as used by Prestero (2001); λ is the taper ratio.
+    Whicker & Fehlner (1958), as used by Prestero (2001).
+
+    Parameters
+    ----------
+    taper_ratio : float
+        Tip chord over root chord λ [-].
+
+    Returns
+    -------
+    float
+        c_df [-].
+
+    References
+    ----------
+    Whicker, L. F., Fehlner, L. F. (1958). Free-stream characteristics of a family of low-aspect-ratio
+    control surfaces. DTMB report 933.
+
+    Prestero, T. (2001). Verification of a six-degree of freedom simulation model for the REMUS
+    autonomous underwater vehicle. MS thesis, MIT/WHOI.
     """
     return 0.1 + 0.7 * taper_ratio
 
 
 def ittc57(reynolds: float) -> float:
-    """ITTC-1957 friction line C_F = 0.075 / (log₁₀ Re − 2)² [-]."""
+    """ITTC-1957 friction line C_F = 0.075 / (log₁₀ Re − 2)².
+
+    Parameters
+    ----------
+    reynolds : float
+        Reynolds number Re [-]; below :data:`RE_FLOOR` the value there is used.
+
+    Returns
+    -------
+    float
+        C_F [-].
+    """
     return 0.075 / (math.log10(max(reynolds, RE_FLOOR)) - 2.0) ** 2
 
 
 def body_cross_flow(strips: HullStrips, rho: float) -> Parts:
-    """Quadratic cross-flow damping of the bare hull (Eq. 24 as corrected) [SI, see sname.UNITS]."""
+    """Quadratic cross-flow damping of the bare hull (Eq. 24 as corrected, docs/errata.md).
+
+    Parameters
+    ----------
+    strips : HullStrips
+        The hull's stations about the CB.
+    rho : float
+        Water density ρ [kg/m³].
+
+    Returns
+    -------
+    dict of str to float
+        ``Yvv``, ``Zww``, ``Nvv``, ``Mww``, ``Yrr``, ``Zqq``, ``Nrr``, ``Mqq`` and ``Kpp`` (0)
+        [SI, see sname.UNITS].
+
+    References
+    ----------
+    Hasanvand, A., Seif, M. S. (2026). SUT-AUVSIM. Modares Mechanical Engineering
+    26(12), 935–947, Eq. 24.
+
+    Hoerner, S. F. (1965). Fluid-Dynamic Drag, ch. 3.
+    """
     x, r = strips.x_m, strips.r_m
     q = 0.5 * rho * CYLINDER_CD
     i0 = strips.integrate(2.0 * r)
@@ -88,6 +138,31 @@ def cross_flow_stations(
     k = ½ ρ c_df S n for a fin pair at its lift point, lateral (k_y) for the rudders, vertical (k_z)
     for the stern planes. Summed with v or w alone the rows give Yvv, Zww, Nvv, Mww of the
     derivative table (to the quadrature's accuracy); the split form drops the cross terms.
+
+    Parameters
+    ----------
+    hull : Hull
+        The hull of revolution.
+    cb_from_nose_m : float
+        Centre of buoyancy from the nose tip [m].
+    rho : float
+        Water density ρ [kg/m³].
+    pairs : Iterable[FinPair]
+        The fin pairs, one row each.
+
+    Returns
+    -------
+    np.ndarray
+        (n, 3) rows (x from the CB [m], k_y [kg/m], k_z [kg/m]): the hull's
+        :data:`STATION_PANELS` × :data:`STATION_POINTS` stations, then one per pair.
+
+    References
+    ----------
+    Hasanvand, A., Seif, M. S. (2026). SUT-AUVSIM. Modares Mechanical Engineering
+    26(12), 935–947, Eq. 23–24.
+
+    Whicker, L. F., Fehlner, L. F. (1958). Free-stream characteristics of a family of low-aspect-ratio
+    control surfaces. DTMB report 933.
     """
     k = np.arange(STATION_PANELS + 1)
     edges = 0.5 * hull.length_m * (1.0 - np.cos(np.pi * k / STATION_PANELS))
@@ -110,6 +185,27 @@ def fin_cross_flow(pair: FinPair, rho: float) -> Parts:
     Cross flow: D = ½ ρ c_df S n (both fins); rudders: Yvv = −D, Nvv = −D x_f, Yrr = −D x_f|x_f|,
     Nrr = −D x_f²|x_f|; stern planes: Zww = −D, Mww = D x_f, Zqq = D x_f|x_f|, Mqq = −D x_f²|x_f|.
     Roll: a span station at height y moves with p y: Kpp = −½ ρ c_df c n ∫_R^{R+b} y³ dy (c = S/b).
+
+    Parameters
+    ----------
+    pair : FinPair
+        The fin pair.
+    rho : float
+        Water density ρ [kg/m³].
+
+    Returns
+    -------
+    dict of str to float
+        ``Yvv``, ``Nvv``, ``Yrr``, ``Nrr`` (rudders) or ``Zww``, ``Mww``, ``Zqq``, ``Mqq`` (stern
+        planes), and ``Kpp`` [SI, see sname.UNITS].
+
+    References
+    ----------
+    Whicker, L. F., Fehlner, L. F. (1958). Free-stream characteristics of a family of low-aspect-ratio
+    control surfaces. DTMB report 933.
+
+    Prestero, T. (2001). Verification of a six-degree of freedom simulation model for the REMUS
+    autonomous underwater vehicle. MS thesis, MIT/WHOI.
     """
     plan = pair.planform
     cdf = fin_cross_flow_cd(plan.taper_ratio)
@@ -135,16 +231,59 @@ def linear_damping(v: Parts, eq25: bool) -> Parts:
     1 m/s it outweighs the Munk moment and even a bare hull comes out directionally stable; the
     default leaves the small-motion damping to the lift terms, as Prestero (2001), whose method
     has no linear damping either.
+
+    Parameters
+    ----------
+    v : Parts
+        Derivatives holding the quadratic terms ``Yvv``, ``Zww``, ``Mqq``, ``Nrr``, ``Kpp``
+        [SI, see sname.UNITS].
+    eq25 : bool
+        True for Eq. 25; False gives zeros.
+
+    Returns
+    -------
+    dict of str to float
+        ``Yv``, ``Zw``, ``Mq``, ``Nr``, ``Kp`` [SI, see sname.UNITS].
+
+    References
+    ----------
+    Hasanvand, A., Seif, M. S. (2026). SUT-AUVSIM. Modares Mechanical Engineering
+    26(12), 935–947, Eq. 25.
     """
     factor = LINEAR_REFERENCE_SPEED_M_S if eq25 else 0.0
     return {name: factor * k * v.get(quad, 0.0) for name, (quad, k) in LINEAR_FACTORS.items()}
 
 
 def body_axial_drag(geometry: Geometry, rho: float, nu: float, speed_m_s: float, method: str) -> float:
-    """Xuu [kg/m] of the bare hull: ITTC-57 friction at Re = U L/ν with a form factor.
+    """Xuu of the bare hull: ITTC-57 friction at Re = U L/ν with a form factor.
 
     seed: −½ρ C_F (1 + 1.5 (D/L)^1.5 + 7 (D/L)³) S_wet (Hoerner 1965, ch. 6, on the wetted area).
     prestero: −½ρ C_F π L D (1 + 60 (D/L)³ + 0.0025 L/D) (Prestero 2001, after PNA).
+
+    Parameters
+    ----------
+    geometry : Geometry
+        The bare hull's geometry.
+    rho : float
+        Water density ρ [kg/m³].
+    nu : float
+        Kinematic viscosity ν [m²/s].
+    speed_m_s : float
+        Speed U of the Reynolds number [m/s].
+    method : str
+        ``seed`` or ``prestero``.
+
+    Returns
+    -------
+    float
+        Xuu [kg/m].
+
+    References
+    ----------
+    Hoerner, S. F. (1965). Fluid-Dynamic Drag, ch. 6.
+
+    Prestero, T. (2001). Verification of a six-degree of freedom simulation model for the REMUS
+    autonomous underwater vehicle. MS thesis, MIT/WHOI.
     """
     cf = ittc57(speed_m_s * geometry.length_m / nu)
     dl = geometry.diameter_m / geometry.length_m
@@ -155,9 +294,31 @@ def body_axial_drag(geometry: Geometry, rho: float, nu: float, speed_m_s: float,
 
 
 def fin_axial_drag(pair: FinPair, section: Section, rho: float, nu: float, speed_m_s: float) -> float:
-    """Xuu [kg/m] of a fin pair: C_D0 = 2 C_F (1 + 2 t/c + 60 (t/c)⁴) on the planform area.
+    """Xuu of a fin pair: C_D0 = 2 C_F (1 + 2 t/c + 60 (t/c)⁴) on the planform area.
 
     Hoerner (1965), ch. 6: profile drag of a section, friction on both sides, ITTC-57 at Re = U c/ν.
+
+    Parameters
+    ----------
+    pair : FinPair
+        The fin pair (planform area, mean chord).
+    section : Section
+        The fin section (thickness ratio t/c).
+    rho : float
+        Water density ρ [kg/m³].
+    nu : float
+        Kinematic viscosity ν [m²/s].
+    speed_m_s : float
+        Speed U of the Reynolds number [m/s].
+
+    Returns
+    -------
+    float
+        Xuu of both fins [kg/m].
+
+    References
+    ----------
+    Hoerner, S. F. (1965). Fluid-Dynamic Drag, ch. 6.
     """
     plan = pair.planform
     tc = section.thickness_ratio

@@ -56,23 +56,38 @@ class Derivatives:
 
     Parameters
     ----------
-    design_name, method : str — the design's name and estimation method (seed | prestero)
-    speed_m_s : float — design speed U used for Reynolds numbers, the trim and the prime form [m/s]
-    values : dict[str, float] — every name of ``sname.py``, dimensional SI totals, overrides applied
-    user_given : frozenset[str] — names whose value the design gave (or mirrored from one it gave)
-    components : dict[str, dict[str, float]] — computed parts per source: body, rudders, stern_planes
-        (by name) and propeller (thrust coefficients Tnn, Tnu, Tuu)
-    added_mass_matrix : np.ndarray — M_A (6×6) from ``values`` [kg, kg m, kg m²]
-    coupling : dict[str, float] — the part of each total that −C_A(ν)ν gives from M_A
-    fin_incidence : dict[str, float] — the part of Yuv … Muq from fin lift due to the vehicle's motion
-    fins : dict[str, FinModel] — ``rudder`` and ``stern_plane`` lift models (absent: no such pair)
-    cross_flow_stations : np.ndarray — (n, 3) rows (x from the CB [m], lateral and vertical
-        ½ρ c_d × width × weight [kg/m]) of the cross-flow drag along the hull and the fins
+    design_name, method : str
+        The design's name and estimation method (seed | prestero).
+    speed_m_s : float
+        Design speed U used for Reynolds numbers, the trim and the prime form [m/s].
+    values : dict[str, float]
+        Every name of ``sname.py``, dimensional SI totals, overrides applied.
+    user_given : frozenset[str]
+        Names whose value the design gave (or mirrored from one it gave).
+    components : dict[str, dict[str, float]]
+        Computed parts per source: body, rudders, stern_planes (by name) and propeller (thrust
+        coefficients Tnn, Tnu, Tuu).
+    added_mass_matrix : np.ndarray
+        M_A (6×6) from ``values`` [kg, kg m, kg m²].
+    coupling : dict[str, float]
+        The part of each total that −C_A(ν)ν gives from M_A.
+    fin_incidence : dict[str, float]
+        The part of Yuv … Muq from fin lift due to the vehicle's motion.
+    fins : dict[str, FinModel]
+        ``rudder`` and ``stern_plane`` lift models (absent: no such pair).
+    cross_flow_stations : np.ndarray
+        (n, 3) rows (x from the CB [m], lateral and vertical ½ρ c_d × width × weight [kg/m]) of the
+        cross-flow drag along the hull and the fins.
     mass_properties : MassProperties
+        Mass, weight, buoyancy, CG and inertia.
     propeller : Propeller
-    trim : dict[str, float] — self-propulsion point at ``speed_m_s``
-    geometry : Geometry — the bare hull's geometry
-    assumptions : dict[str, Any] — the constants and coefficients the estimate used
+        The thrust model.
+    trim : dict[str, float]
+        Self-propulsion point at ``speed_m_s``.
+    geometry : Geometry
+        The bare hull's geometry.
+    assumptions : dict[str, Any]
+        The constants and coefficients the estimate used.
     """
 
     design_name: str
@@ -104,7 +119,14 @@ class Derivatives:
         return nondimensional(self.values, rho, self.geometry.length_m, self.speed_m_s)
 
     def to_dict(self) -> dict[str, Any]:
-        """The JSON of ``auvsim derivatives --format json``."""
+        """The JSON of ``auvsim derivatives --format json``.
+
+        Returns
+        -------
+        dict of str to Any
+            The values with units, parts, prime form, M_A, mass properties, fins, propeller, trim,
+            geometry and assumptions.
+        """
         return {
             "design": self.design_name,
             "method": self.method,
@@ -137,9 +159,41 @@ class Derivatives:
 def estimate_derivatives(design: Design, *, geometry: Geometry | None = None) -> Derivatives:
     """Estimate every derivative of ``design`` by its ``method`` (seed | prestero), overrides applied.
 
-    ``geometry`` may be passed when already computed (it must be ``hull_geometry(design.hull)``).
-    Raises :class:`DesignError` when the overrides make M_A not symmetric positive definite, or when
-    the propeller cannot balance the drag at the design speed.
+    Parameters
+    ----------
+    design : Design
+        The design (``parse_design``).
+    geometry : Geometry or None
+        ``hull_geometry(design.hull)`` when already computed, else None.
+
+    Returns
+    -------
+    Derivatives
+        The totals with their parts per source, M_A, the fin models, mass properties and the trim.
+
+    Raises
+    ------
+    DesignError
+        When the overrides make M_A not symmetric positive semi-definite, or when the propeller
+        cannot balance the drag at the design speed.
+
+    References
+    ----------
+    Hasanvand, A., Seif, M. S. (2026). SUT-AUVSIM. Modares Mechanical Engineering
+    26(12), 935–947, §4 (Eq. 18–29).
+
+    Prestero, T. (2001). Verification of a six-degree of freedom simulation model for the REMUS
+    autonomous underwater vehicle. MS thesis, MIT/WHOI.
+
+    Examples
+    --------
+    >>> from auvsim_core import library
+    >>> from auvsim_core.design import parse_design
+    >>> d = estimate_derivatives(parse_design(library.load("designs", "fig5-myring")))
+    >>> d.method, sorted(d.fins)
+    ('seed', ['rudder', 'stern_plane'])
+    >>> d.units["Yvdot"], round(d.values["Yvdot"], 1)
+    ('kg', -35.7)
     """
     geo = hull_geometry(design.hull) if geometry is None else geometry
     rho, nu, u = design.fluid.density_kg_m3, design.fluid.kinematic_viscosity_m2_s, design.speed_m_s
@@ -204,7 +258,20 @@ def estimate_derivatives(design: Design, *, geometry: Geometry | None = None) ->
 
 
 def fin_pairs(design: Design, cb_from_nose_m: float) -> dict[str, FinPair]:
-    """The design's fin pairs by component name (a pair the design lacks is absent)."""
+    """The design's fin pairs by component name (a pair the design lacks is absent).
+
+    Parameters
+    ----------
+    design : Design
+        The design (its fins, hull and ``hydro.fin_lift_point``).
+    cb_from_nose_m : float
+        Centre of buoyancy from the nose tip [m].
+
+    Returns
+    -------
+    dict of str to FinPair
+        ``rudders`` and ``stern_planes``.
+    """
     point = design.hydro.fin_lift_point
     given = (
         ("rudders", "rudder", design.fins.rudder),
@@ -218,7 +285,29 @@ def fin_pairs(design: Design, cb_from_nose_m: float) -> dict[str, FinPair]:
 
 
 def body_added_mass(design: Design, strips: HullStrips, geo: Geometry) -> dict[str, float]:
-    """The hull's added mass by ``hydro.added_mass``: strip, end-corrected strip, or 3-D BEM."""
+    """The hull's added mass by ``hydro.added_mass``: strip, end-corrected strip, or 3-D BEM.
+
+    Parameters
+    ----------
+    design : Design
+        The design (fluid, method, ``hydro.added_mass``).
+    strips : HullStrips
+        The hull's stations about the CB.
+    geo : Geometry
+        The bare hull's geometry.
+
+    Returns
+    -------
+    dict of str to float
+        The added-mass derivatives of the bare hull [kg, kg m, kg m²].
+
+    References
+    ----------
+    Hasanvand, A., Seif, M. S. (2026). SUT-AUVSIM. Modares Mechanical Engineering
+    26(12), 935–947, Eq. 18–20.
+
+    Lamb, H. (1932). Hydrodynamics, §373.
+    """
     rho, model = design.fluid.density_kg_m3, design.hydro.added_mass
     if model == "bem":
         from auvsim_core.hydro.bem import bem_added_mass
@@ -231,7 +320,34 @@ def body_added_mass(design: Design, strips: HullStrips, geo: Geometry) -> dict[s
 
 
 def body_lift(design: Design, strips: HullStrips, geo: Geometry) -> tuple[dict[str, float], dict[str, float]]:
-    """The hull's linear lift by ``hydro.body_lift``: slender-body with separation, or Hoerner's constant."""
+    """The hull's linear lift by ``hydro.body_lift``: slender-body with separation, or Hoerner's constant.
+
+    Parameters
+    ----------
+    design : Design
+        The design (fluid, ``hydro.body_lift``).
+    strips : HullStrips
+        The hull's stations about the CB.
+    geo : Geometry
+        The bare hull's geometry.
+
+    Returns
+    -------
+    parts : dict of str to float
+        ``Yuv``, ``Nuv``, ``Zuw``, ``Muw`` (and the rotary terms of slender-body lift) [SI].
+    used : dict of str to float
+        The constants the model used, for ``Derivatives.assumptions``: the separation station
+        (``body_lift_separation_x_m``, ``body_lift_separation_from_nose_m`` [m]) or Hoerner's
+        ``body_lift_cyd_per_rad`` [1/rad] and ``body_lift_x_cp_m`` [m].
+
+    References
+    ----------
+    Hopkins, E. J. (1951). A semi-empirical method for calculating the pitching moment of bodies of
+    revolution at low Mach numbers. NACA RM A51C14.
+
+    Prestero, T. (2001). Verification of a six-degree of freedom simulation model for the REMUS
+    autonomous underwater vehicle. MS thesis, MIT/WHOI.
+    """
     rho = design.fluid.density_kg_m3
     if design.hydro.body_lift == "hoerner":
         cyd, x_cp = lift.hoerner_body_lift_constants(geo)

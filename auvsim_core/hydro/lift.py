@@ -43,10 +43,29 @@ x₁ the station (from the nose) where dS/dx is most negative [-]."""
 
 
 def clipped_cubic(alpha: ArrayLike, k_per_rad2: float, stall_angle_rad: float) -> NDArray[np.float64]:
-    """c(α) = a + k a³ with a = clip(α, −α_s, α_s) [rad]: seed Eq. 27's cubic, held past the stall.
+    """c(α) = a + k a³ with a = clip(α, −α_s, α_s): seed Eq. 27's cubic, held past the stall.
 
     The one numpy definition of the fin's normalised lift (``FinModel``, ``dynamics.model.FinLift``);
     the compiled kernel's ``_lift`` is held to it by the tests (kernel against the numpy reference).
+
+    Parameters
+    ----------
+    alpha : ArrayLike
+        Effective angle of attack α [rad].
+    k_per_rad2 : float
+        Cubic coefficient over the lift slope, k = C_L,cubic / C_Lα [1/rad²].
+    stall_angle_rad : float
+        α_s, past which c is held [rad].
+
+    Returns
+    -------
+    NDArray[np.float64]
+        c(α) [rad], of the shape of ``alpha``.
+
+    References
+    ----------
+    Hasanvand, A., Seif, M. S. (2026). SUT-AUVSIM. Modares Mechanical Engineering
+    26(12), 935–947, Eq. 27.
     """
     a = np.clip(np.asarray(alpha, dtype=float), -stall_angle_rad, stall_angle_rad)
     return np.asarray(a + k_per_rad2 * a**3, dtype=float)
@@ -58,16 +77,26 @@ class FinModel:
 
     Parameters
     ----------
-    name : str — ``rudder`` or ``stern_plane``
-    x_m : float — lift point from the CB, negative aft [m]
-    area_m2 : float — planform area of one fin [m²]
-    n_fins : int — fins in the pair (2)
-    lift_slope_per_rad : float — 3-D lift slope C_Lα of one fin [1/rad]
-    cubic_per_rad3 : float — cubic coefficient k of C_L = C_Lα α + k α³ (seed 2.1, prestero 0) [1/rad³]
-    stall_angle_rad : float — α_s, past which the lift is held [rad]
-    aspect_ratio : float — geometric aspect ratio b²/S of one fin [-]
-    section : str — section name
-    effective_aspect_ratio : float — f·AR used in the lift slope [-]
+    name : str
+        ``rudder`` or ``stern_plane``.
+    x_m : float
+        Lift point from the CB, negative aft [m].
+    area_m2 : float
+        Planform area of one fin [m²].
+    n_fins : int
+        Fins in the pair (2).
+    lift_slope_per_rad : float
+        3-D lift slope C_Lα of one fin [1/rad].
+    cubic_per_rad3 : float
+        Cubic coefficient k of C_L = C_Lα α + k α³ (seed 2.1, prestero 0) [1/rad³].
+    stall_angle_rad : float
+        α_s, past which the lift is held [rad].
+    aspect_ratio : float
+        Geometric aspect ratio b²/S of one fin [-].
+    section : str
+        Section name.
+    effective_aspect_ratio : float
+        f·AR used in the lift slope [-].
     """
 
     name: str
@@ -82,15 +111,32 @@ class FinModel:
     effective_aspect_ratio: float = 0.0
 
     def normalized_lift(self, alpha: ArrayLike) -> NDArray[np.float64]:
-        """c(α) = C_L(α)/C_Lα [rad] at the effective angle α [rad] (array in, array out).
+        """c(α) = C_L(α)/C_Lα at the effective angle α (array in, array out).
 
         With k = cubic_per_rad3 / lift_slope_per_rad and α_s = stall_angle_rad:
         c(α) = α + k α³ for |α| ≤ α_s, and c(α) = sign(α)(α_s + k α_s³) beyond (held, never growing).
         c is odd, c′(0) = 1, and monotone on [−α_s, α_s] for k ≥ 0.
+
+        Parameters
+        ----------
+        alpha : ArrayLike
+            Effective angle of attack α [rad].
+
+        Returns
+        -------
+        NDArray[np.float64]
+            c(α) [rad] (:func:`clipped_cubic`).
         """
         return clipped_cubic(alpha, self.cubic_per_rad3 / self.lift_slope_per_rad, self.stall_angle_rad)
 
     def to_dict(self) -> dict[str, float | int | str]:
+        """The JSON of the pair's lift model (``Derivatives.to_dict()["fins"]``).
+
+        Returns
+        -------
+        dict of str to float, int or str
+            The fields above by name, and ``stall_angle_deg`` [deg].
+        """
         return {
             "name": self.name,
             "x_m": self.x_m,
@@ -107,10 +153,29 @@ class FinModel:
 
 
 def seed_lift_slope(pair: FinPair, section: Section, ar_factor: float = 1.0) -> float:
-    """Paper Eq. 27's linear part: C_Lα = 2π AR (1 − 3 (t/c)²) / (2.6 + cos Ω √(2 + AR²/cos²Ω)) [1/rad].
+    """Paper Eq. 27's linear part: C_Lα = 2π AR (1 − 3 (t/c)²) / (2.6 + cos Ω √(2 + AR²/cos²Ω)).
 
     AR = f b²/S, the effective aspect ratio of one exposed fin (f = ``ar_factor``; the paper's
     literal reading is f = 1), Ω the quarter-chord sweep, t/c the section's thickness ratio.
+
+    Parameters
+    ----------
+    pair : FinPair
+        The fin pair (its planform: aspect ratio and sweep).
+    section : Section
+        The fin section (its thickness ratio t/c).
+    ar_factor : float
+        Effective over geometric aspect ratio f [-].
+
+    Returns
+    -------
+    float
+        C_Lα of one fin [1/rad].
+
+    References
+    ----------
+    Hasanvand, A., Seif, M. S. (2026). SUT-AUVSIM. Modares Mechanical Engineering
+    26(12), 935–947, Eq. 27.
     """
     ar = ar_factor * pair.planform.aspect_ratio
     cos_o = math.cos(pair.planform.sweep_rad)
@@ -119,9 +184,28 @@ def seed_lift_slope(pair: FinPair, section: Section, ar_factor: float = 1.0) -> 
 
 
 def prestero_lift_slope(pair: FinPair, ar_factor: float = 2.0) -> float:
-    """Hoerner's C_Lα = [1/(2π a) + 1/(π AR_e)]⁻¹, AR_e = f AR (f = 2: the hull as reflection plane) [1/rad].
+    """Hoerner's C_Lα = [1/(2π a) + 1/(π AR_e)]⁻¹, AR_e = f AR (f = 2: the hull as reflection plane).
 
-    Prestero (2001), after Hoerner & Borst (1985).
+    Prestero (2001), after Hoerner & Borst (1985); a = :data:`HOERNER_EFFICIENCY`.
+
+    Parameters
+    ----------
+    pair : FinPair
+        The fin pair (its planform's aspect ratio).
+    ar_factor : float
+        Effective over geometric aspect ratio f [-].
+
+    Returns
+    -------
+    float
+        C_Lα of one fin [1/rad].
+
+    References
+    ----------
+    Prestero, T. (2001). Verification of a six-degree of freedom simulation model for the REMUS
+    autonomous underwater vehicle. MS thesis, MIT/WHOI.
+
+    Hoerner, S. F., Borst, H. V. (1985). Fluid-Dynamic Lift, ch. 3.
     """
     ar_e = ar_factor * pair.planform.aspect_ratio
     return 1.0 / (1.0 / (2.0 * math.pi * HOERNER_EFFICIENCY) + 1.0 / (math.pi * ar_e))
@@ -130,7 +214,30 @@ def prestero_lift_slope(pair: FinPair, ar_factor: float = 2.0) -> float:
 def fin_model(pair: FinPair, section: Section, method: str, ar_factor: float = 2.0) -> FinModel:
     """The :class:`FinModel` of ``pair`` for ``method`` (seed: Eq. 27 with its cubic; prestero: Hoerner).
 
-    ``ar_factor`` is the effective / geometric aspect ratio f of a hull-mounted fin.
+    Parameters
+    ----------
+    pair : FinPair
+        The fin pair.
+    section : Section
+        The fin section (thickness ratio, stall angle).
+    method : str
+        ``seed`` (:func:`seed_lift_slope` and the cubic 2.1 α³) or ``prestero``
+        (:func:`prestero_lift_slope`, linear).
+    ar_factor : float
+        Effective over geometric aspect ratio f of a hull-mounted fin [-].
+
+    Returns
+    -------
+    FinModel
+        The pair's lift model.
+
+    References
+    ----------
+    Hasanvand, A., Seif, M. S. (2026). SUT-AUVSIM. Modares Mechanical Engineering
+    26(12), 935–947, Eq. 27.
+
+    Prestero, T. (2001). Verification of a six-degree of freedom simulation model for the REMUS
+    autonomous underwater vehicle. MS thesis, MIT/WHOI.
     """
     seed = method == "seed"
     return FinModel(
@@ -150,10 +257,28 @@ def fin_model(pair: FinPair, section: Section, method: str, ar_factor: float = 2
 
 
 def fin_lift_derivatives(fin: FinModel, rho: float) -> Parts:
-    """Control derivatives of a pair, Eq. 26 with n fins: L = n ½ ρ S C_Lα u² δ [kg/(m rad), kg/rad].
+    """Control derivatives of a pair, Eq. 26 with n fins: L = n ½ ρ S C_Lα u² δ.
 
     Rudders: Yuudr = −n ½ρ S C_Lα < 0, Nuudr = x_r Yuudr > 0. Stern planes: Zuuds = −n ½ρ S C_Lα < 0,
     Muuds = −x_s Zuuds < 0 (for fins aft of the CB).
+
+    Parameters
+    ----------
+    fin : FinModel
+        The pair's lift model.
+    rho : float
+        Water density ρ [kg/m³].
+
+    Returns
+    -------
+    dict of str to float
+        ``Yuudr`` [kg/(m rad)] and ``Nuudr`` [kg/rad] for the rudders, ``Zuuds`` and ``Muuds`` for
+        the stern planes.
+
+    References
+    ----------
+    Hasanvand, A., Seif, M. S. (2026). SUT-AUVSIM. Modares Mechanical Engineering
+    26(12), 935–947, Eq. 26.
     """
     force = -fin.n_fins * 0.5 * rho * fin.area_m2 * fin.lift_slope_per_rad
     if fin.name == "rudder":
@@ -166,6 +291,25 @@ def fin_incidence(v: Mapping[str, float], x_r: float, x_s: float) -> Parts:
 
     δr_eff ≈ δr + (v + x_r r)/u and δs_eff ≈ δs + (w − x_s q)/u, so Yuv_f = Yuudr, Yur_f = Yuudr x_r,
     Nuv_f = Nuudr, Nur_f = Nuudr x_r, Zuw_f = Zuuds, Zuq_f = −Zuuds x_s, Muw_f = Muuds, Muq_f = −Muuds x_s.
+
+    Parameters
+    ----------
+    v : Mapping[str, float]
+        Derivatives holding ``Yuudr``, ``Nuudr``, ``Zuuds``, ``Muuds`` [SI, see sname.UNITS].
+    x_r : float
+        Rudders' lift point from the CB, negative aft [m].
+    x_s : float
+        Stern planes' lift point from the CB, negative aft [m].
+
+    Returns
+    -------
+    dict of str to float
+        ``Yuv``, ``Yur``, ``Nuv``, ``Nur``, ``Zuw``, ``Zuq``, ``Muw``, ``Muq`` [SI, see sname.UNITS].
+
+    References
+    ----------
+    Hasanvand, A., Seif, M. S. (2026). SUT-AUVSIM. Modares Mechanical Engineering
+    26(12), 935–947, Eq. 28–29.
     """
     return {
         "Yuv": v["Yuudr"],
@@ -180,17 +324,54 @@ def fin_incidence(v: Mapping[str, float], x_r: float, x_s: float) -> Parts:
 
 
 def hoerner_body_lift_constants(geometry: Geometry) -> tuple[float, float]:
-    """Hoerner's body lift slope c_ydβ [1/rad] and its centre of pressure x_cp [m from the CB]."""
+    """Hoerner's body lift slope c_ydβ = 0.003 (L/D) per degree and its centre of pressure, 0.65 L.
+
+    Parameters
+    ----------
+    geometry : Geometry
+        The bare hull's geometry (L/D, L and the CB).
+
+    Returns
+    -------
+    tuple of float
+        (c_ydβ [1/rad], x_cp from the CB, forward positive [m]).
+
+    References
+    ----------
+    Prestero, T. (2001). Verification of a six-degree of freedom simulation model for the REMUS
+    autonomous underwater vehicle. MS thesis, MIT/WHOI.
+
+    Hoerner, S. F. (1965). Fluid-Dynamic Drag.
+    """
     cyd = BODY_LIFT_PER_DEG_PER_LD * geometry.length_to_diameter * 180.0 / math.pi  # per rad
     x_cp = geometry.cb_from_nose_m - BODY_CENTRE_OF_PRESSURE * geometry.length_m
     return cyd, x_cp
 
 
 def body_lift(geometry: Geometry, rho: float) -> Parts:
-    """Hoerner body lift: Yuv = Zuw = −½ ρ D² c_ydβ, acting at x_cp (0.65 L from the nose) [kg/m, kg].
+    """Hoerner body lift: Yuv = Zuw = −½ ρ D² c_ydβ, acting at x_cp (0.65 L from the nose).
 
     c_ydβ = 0.003 (L/D) per degree (Prestero 2001, after Hoerner 1965). Moments about the CB:
     Nuv = x_cp Yuv, Muw = −x_cp Zuw; no rotary terms.
+
+    Parameters
+    ----------
+    geometry : Geometry
+        The bare hull's geometry.
+    rho : float
+        Water density ρ [kg/m³].
+
+    Returns
+    -------
+    dict of str to float
+        ``Yuv``, ``Zuw`` [kg/m] and ``Nuv``, ``Muw`` [kg].
+
+    References
+    ----------
+    Prestero, T. (2001). Verification of a six-degree of freedom simulation model for the REMUS
+    autonomous underwater vehicle. MS thesis, MIT/WHOI.
+
+    Hoerner, S. F. (1965). Fluid-Dynamic Drag.
     """
     cyd, x_cp = hoerner_body_lift_constants(geometry)
     force = -0.5 * rho * geometry.diameter_m**2 * cyd
@@ -198,10 +379,27 @@ def body_lift(geometry: Geometry, rho: float) -> Parts:
 
 
 def separation_station(strips: HullStrips, length_m: float) -> float:
-    """x₀ [m from the CB, forward positive]: where the slender-body potential lift ends (Hopkins 1951).
+    """x₀: where the slender-body potential lift ends (Hopkins 1951).
 
     x₁ is the station of the most negative dS/dx along the hull from the nose (S = π R²), and
     x₀/L = 0.378 + 0.527 x₁/L, both from the nose; never past the tail.
+
+    Parameters
+    ----------
+    strips : HullStrips
+        The hull's stations about the CB.
+    length_m : float
+        Hull length L [m].
+
+    Returns
+    -------
+    float
+        x₀ from the CB, forward positive [m].
+
+    References
+    ----------
+    Hopkins, E. J. (1951). A semi-empirical method for calculating the pitching moment of bodies of
+    revolution at low Mach numbers. NACA RM A51C14.
     """
     x = strips.x_m  # from the CB, decreasing nose → tail
     s = math.pi * strips.r_m**2
@@ -213,7 +411,7 @@ def separation_station(strips: HullStrips, length_m: float) -> float:
 
 
 def slender_body_lift(strips: HullStrips, rho: float, x0: float) -> Parts:
-    """Body lift of slender-body theory with the flow separated aft of x₀ [SI, see sname.UNITS].
+    """Body lift of slender-body theory with the flow separated aft of x₀.
 
     A section moving sideways with V(x) = v + x r at forward speed u carries the fluid momentum
     m_a V, m_a = π ρ R² (Munk 1924); in steady motion the section force is f = u d(m_a V)/dx
@@ -227,6 +425,30 @@ def slender_body_lift(strips: HullStrips, rho: float, x0: float) -> Parts:
 
     and in the vertical plane (w − x q) Zuw = Yuv, Muw = −Nuv, Zuq = −Yur, Muq = Nur. The viscous
     cross flow aft of x₀ is the quadratic cross-flow drag (``damping.py``).
+
+    Parameters
+    ----------
+    strips : HullStrips
+        The hull's stations about the CB.
+    rho : float
+        Water density ρ [kg/m³].
+    x0 : float
+        Separation station from the CB, forward positive (:func:`separation_station`) [m].
+
+    Returns
+    -------
+    dict of str to float
+        ``Yuv``, ``Nuv``, ``Yur``, ``Nur``, ``Zuw``, ``Muw``, ``Zuq``, ``Muq`` [SI, see sname.UNITS].
+
+    References
+    ----------
+    Munk, M. M. (1924). The aerodynamic forces on airship hulls. NACA Report 184.
+
+    Allen, H. J., Perkins, E. W. (1951). A study of effects of viscosity on flow over slender inclined
+    bodies of revolution. NACA Report 1048.
+
+    Hopkins, E. J. (1951). A semi-empirical method for calculating the pitching moment of bodies of
+    revolution at low Mach numbers. NACA RM A51C14.
     """
     x = strips.x_m
     ma = math.pi * rho * strips.r_m**2

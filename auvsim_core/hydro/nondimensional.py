@@ -19,7 +19,23 @@ ANGULAR = "pqr"
 
 
 def scaling(name: str) -> tuple[int, int]:
-    """Exponents (of L, of U) of the ½ρ L^a U^b that makes ``name`` dimensionless."""
+    """Exponents (of L, of U) of the ½ρ L^a U^b that makes ``name`` dimensionless.
+
+    Parameters
+    ----------
+    name : str
+        A derivative's SNAME name (``Yvdot``, ``Nuv``, ``Nuudr``, …).
+
+    Returns
+    -------
+    tuple of int
+        (a, b).
+
+    Raises
+    ------
+    ValueError
+        A name whose variables are not u, v, w, p, q, r (and a trailing ``dot``, ``dr``, ``ds``).
+    """
     moment = name[0] in "KMN"
     rest = name[1:]
     n_v = n_w = n_a = n_alpha = 0
@@ -45,7 +61,18 @@ def scaling(name: str) -> tuple[int, int]:
 
 
 def scaling_text(name: str) -> str:
-    """The scale of ``name`` as text, e.g. ``1/2 rho L^3`` or ``1/2 rho L^4 U``."""
+    """The scale of ``name`` as text.
+
+    Parameters
+    ----------
+    name : str
+        A derivative's SNAME name.
+
+    Returns
+    -------
+    str
+        e.g. ``1/2 rho L^3`` or ``1/2 rho L^4 U``.
+    """
     l_exp, u_exp = scaling(name)
     u = "" if u_exp == 0 else (" U" if u_exp == 1 else f" U^{u_exp}")
     return f"1/2 rho L^{l_exp}{u}"
@@ -54,7 +81,24 @@ def scaling_text(name: str) -> str:
 def nondimensional(
     values: Mapping[str, float], rho: float, length_m: float, speed_m_s: float
 ) -> dict[str, float]:
-    """Prime form of every derivative in ``values`` (SNAME 1950), with L the hull length and U the speed."""
+    """Prime form of every derivative in ``values`` (SNAME 1950), with L the hull length and U the speed.
+
+    Parameters
+    ----------
+    values : Mapping[str, float]
+        Dimensional derivatives by name [SI, see sname.UNITS].
+    rho : float
+        Water density ρ [kg/m³].
+    length_m : float
+        Reference length L, the hull's [m].
+    speed_m_s : float
+        Reference speed U [m/s].
+
+    Returns
+    -------
+    dict of str to float
+        C′ = C / (½ρ L^a U^b) by name [-].
+    """
     out = {}
     for name, value in values.items():
         l_exp, u_exp = scaling(name)

@@ -31,12 +31,34 @@ CSV_COLUMNS = (
 
 
 def derivatives_to_json(d: Derivatives) -> str:
-    """``d.to_dict()`` as indented JSON; a NaN anywhere is a bug and raises ValueError."""
+    """``d.to_dict()`` as indented JSON; a NaN anywhere is a bug and raises ValueError.
+
+    Parameters
+    ----------
+    d : Derivatives
+        The derivative set.
+
+    Returns
+    -------
+    str
+        The JSON, ending in a newline.
+    """
     return json.dumps(d.to_dict(), indent=2, allow_nan=False) + "\n"
 
 
 def derivatives_to_csv(d: Derivatives) -> str:
-    """One row per derivative: value, unit, user-given (1/0), parts, C_A and fin-incidence parts, prime."""
+    """One row per derivative: value, unit, user-given (1/0), parts, C_A and fin-incidence parts, prime.
+
+    Parameters
+    ----------
+    d : Derivatives
+        The derivative set.
+
+    Returns
+    -------
+    str
+        The CSV, header :data:`CSV_COLUMNS`, values as ``repr`` (round-trip exact).
+    """
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow(CSV_COLUMNS)
@@ -64,7 +86,18 @@ def _switches(d: Derivatives) -> str:
 
 
 def derivatives_to_text(d: Derivatives) -> str:
-    """A readable report: the derivative table with units and user-given marks, M_A, mass and trim."""
+    """A readable report: the derivative table with units and user-given marks, M_A, mass and trim.
+
+    Parameters
+    ----------
+    d : Derivatives
+        The derivative set.
+
+    Returns
+    -------
+    str
+        The report, ending in a newline.
+    """
     prime = d.nondimensional
     out = [
         f"# hydrodynamic derivatives of {d.design_name!r} (method {d.method}, U = {d.speed_m_s:g} m/s)",

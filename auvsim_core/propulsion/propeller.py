@@ -15,11 +15,16 @@ class Propeller:
 
     Parameters
     ----------
-    diameter_m : float — propeller diameter D [m]
-    kt : tuple[float, float, float] — K_T(J) = k0 + k1 J + k2 J² (Eq. 14) [-]
-    wake_fraction : float — Taylor wake w: advance speed u_a = (1 − w) u [-]
-    thrust_deduction : float — t: net thrust (1 − t) T [-]
-    density_kg_m3 : float — water density ρ [kg/m³]
+    diameter_m : float
+        Propeller diameter D [m].
+    kt : tuple[float, float, float]
+        (k0, k1, k2) of K_T(J) = k0 + k1 J + k2 J² (Eq. 14) [-].
+    wake_fraction : float
+        Taylor wake w: advance speed u_a = (1 − w) u [-].
+    thrust_deduction : float
+        t: net thrust (1 − t) T [-].
+    density_kg_m3 : float
+        Water density ρ [kg/m³].
     """
 
     diameter_m: float
@@ -30,6 +35,20 @@ class Propeller:
 
     @classmethod
     def from_spec(cls, spec: PropellerSpec, density_kg_m3: float) -> Propeller:
+        """The propeller of a design's ``propeller`` object in water of density ρ.
+
+        Parameters
+        ----------
+        spec : PropellerSpec
+            The design's propeller (diameter, K_T(J), wake fraction, thrust deduction).
+        density_kg_m3 : float
+            Water density ρ [kg/m³].
+
+        Returns
+        -------
+        Propeller
+            The thrust model.
+        """
         return cls(spec.diameter_m, spec.kt, spec.wake_fraction, spec.thrust_deduction, density_kg_m3)
 
     @property
@@ -49,29 +68,88 @@ class Propeller:
         }
 
     def advance_ratio(self, n_rps: float, u_m_s: float) -> float:
-        """J = u_a / (n D) [-] (inf when n = 0)."""
+        """Advance ratio J = u_a / (n D), u_a = (1 − w) u.
+
+        Parameters
+        ----------
+        n_rps : float
+            Propeller speed n [rev/s].
+        u_m_s : float
+            Surge speed u [m/s].
+
+        Returns
+        -------
+        float
+            J [-]; inf when n = 0.
+        """
         if n_rps == 0.0:
             return math.inf
         return (1.0 - self.wake_fraction) * u_m_s / (n_rps * self.diameter_m)
 
     def gross_thrust_n(self, n_rps: float, u_m_s: float) -> float:
-        """T = K_T(J) ρ n² D⁴ [N] (Eq. 13), at n [rev/s] and surge speed u [m/s].
+        """Gross thrust T = K_T(J) ρ n² D⁴ (Eq. 13).
 
         Written as ρ(k0 D⁴ n|n| + k1 D³ |n| u_a + k2 D² u_a|u_a|), which equals Eq. 13–14 for n, u ≥ 0,
         stays finite at n = 0 and keeps the sign of n for a reversed propeller (not a four-quadrant model).
+
+        Parameters
+        ----------
+        n_rps : float
+            Propeller speed n [rev/s].
+        u_m_s : float
+            Surge speed u [m/s].
+
+        Returns
+        -------
+        float
+            T [N].
+
+        References
+        ----------
+        Hasanvand, A., Seif, M. S. (2026). SUT-AUVSIM. Modares Mechanical Engineering
+        26(12), 935–947, Eq. 13–14.
         """
         return self.thrust_n(n_rps, u_m_s) / (1.0 - self.thrust_deduction)
 
     def thrust_n(self, n_rps: float, u_m_s: float) -> float:
-        """Net thrust (1 − t) T [N] at n [rev/s] and surge speed u [m/s]."""
+        """Net thrust (1 − t) T = Tnn n|n| + Tnu |n| u + Tuu u|u| (:attr:`coefficients`).
+
+        Parameters
+        ----------
+        n_rps : float
+            Propeller speed n [rev/s].
+        u_m_s : float
+            Surge speed u [m/s].
+
+        Returns
+        -------
+        float
+            (1 − t) T [N].
+        """
         c = self.coefficients
         return c["Tnn"] * n_rps * abs(n_rps) + c["Tnu"] * abs(n_rps) * u_m_s + c["Tuu"] * u_m_s * abs(u_m_s)
 
     def trim_rps(self, speed_m_s: float, xuu: float) -> float:
-        """The rps n > 0 at which the net thrust balances the axial drag −Xuu u|u| at ``speed_m_s`` [rev/s].
+        """The rps n > 0 at which the net thrust balances the axial drag −Xuu u|u|.
 
         Closed form: the positive root of Tnn n² + Tnu u n + (Tuu u² + Xuu u²) = 0 (u > 0).
-        Raises :class:`DesignError` when K_T(J) never reaches the drag.
+
+        Parameters
+        ----------
+        speed_m_s : float
+            Forward speed u of the straight run [m/s].
+        xuu : float
+            Axial drag derivative Xuu of the whole vehicle [kg/m].
+
+        Returns
+        -------
+        float
+            n [rev/s].
+
+        Raises
+        ------
+        DesignError
+            When K_T(J) never reaches the drag (``propeller.kt``).
         """
         u = speed_m_s
         drag = -xuu * u * abs(u)
@@ -96,7 +174,26 @@ class Propeller:
         return n
 
     def trim(self, speed_m_s: float, xuu: float) -> dict[str, float]:
-        """The self-propulsion point at ``speed_m_s`` [m/s] for the axial drag derivative ``xuu`` [kg/m]."""
+        """The self-propulsion point at ``speed_m_s`` for the axial drag derivative ``xuu``.
+
+        Parameters
+        ----------
+        speed_m_s : float
+            Forward speed u of the straight run [m/s].
+        xuu : float
+            Axial drag derivative Xuu of the whole vehicle [kg/m].
+
+        Returns
+        -------
+        dict of str to float
+            Speed, rps, rpm, J, K_T, advance speed, gross and net thrust and drag (units in
+            :data:`TRIM_UNITS`).
+
+        Raises
+        ------
+        DesignError
+            When K_T(J) never reaches the drag (:meth:`trim_rps`).
+        """
         n = self.trim_rps(speed_m_s, xuu)
         j = self.advance_ratio(n, speed_m_s)
         k0, k1, k2 = self.kt
@@ -113,6 +210,14 @@ class Propeller:
         }
 
     def to_dict(self) -> dict[str, object]:
+        """The JSON of the propeller (``Derivatives.to_dict()["propeller"]``).
+
+        Returns
+        -------
+        dict of str to object
+            The fields above but the density, and the net thrust coefficients ``Tnn``, ``Tnu``,
+            ``Tuu`` (:data:`COEFFICIENT_UNITS`).
+        """
         return {
             "diameter_m": self.diameter_m,
             "kt": list(self.kt),
