@@ -134,12 +134,12 @@ class PlaneStability:
     @property
     def tolerance_per_s(self) -> float:
         """|Re λ| at or below which a root counts as 0 [1/s] (:data:`ZERO_ROOT_TOLERANCE` × max |λ|)."""
-        return ZERO_ROOT_TOLERANCE * float(np.max(np.abs(self.eigenvalues), initial=0.0))
+        return _zero_tolerance(self.eigenvalues)
 
     @property
     def stable(self) -> bool:
         """Every root's real part < 0 (a root at 0 within the tolerance is not stable)."""
-        return bool(np.all(self.eigenvalues.real < -self.tolerance_per_s))
+        return _all_decay(self.eigenvalues)
 
     @property
     def marginal(self) -> bool:
@@ -198,6 +198,11 @@ class PlaneStability:
         return f"{self.words[1]}: {what} ({_time_text(worst)})"
 
     @property
+    def index_name(self) -> str:
+        """``C_h`` (horizontal) or ``C_v`` (vertical), the index's classic symbol."""
+        return "C_h" if self.plane == "horizontal" else "C_v"
+
+    @property
     def reason(self) -> str:
         """Why, in terms of the index and the neutral point."""
         where = "ahead of" if self.static_margin_m < 0 else "aft of"
@@ -205,8 +210,7 @@ class PlaneStability:
         np_text = f"the neutral point lies {abs(self.static_margin_m):.3g} m {where} the CG ({margin})"
         failed = [k for k, v in self.hurwitz.items() if not v > 0]
         cond = "all Routh-Hurwitz terms > 0" if not failed else f"Routh-Hurwitz {', '.join(failed)} not > 0"
-        name = "C_h" if self.plane == "horizontal" else "C_v"
-        return f"{name} {'> 0' if self.index > 0 else '<= 0'}; {cond}; {np_text}"
+        return f"{self.index_name} {'> 0' if self.index > 0 else '<= 0'}; {cond}; {np_text}"
 
     def to_dict(self) -> dict[str, Any]:
         """JSON of this plane (units in the key names where physical).
@@ -219,7 +223,7 @@ class PlaneStability:
         """
         return {
             "states": list(self.states),
-            "eigenvalues": [{"re": float(z.real), "im": float(z.imag)} for z in self.eigenvalues],
+            "eigenvalues": _roots_json(self.eigenvalues),
             "eigenvalue_unit": "1/s",
             "stable": self.stable,
             "marginal": self.marginal,
@@ -311,7 +315,7 @@ class Stability:
                 (f"eigenvalue {i + 1}", _root_text(z, pair=False).removesuffix(" /s"), "1/s")
                 for i, z in enumerate(plane.eigenvalues)
             ]
-            index_name = "C_h" if plane.plane == "horizontal" else "C_v"
+            index_name = plane.index_name
             rows += [
                 ("stable", "yes" if plane.stable else "no", ""),
                 (f"index {index_name}", f"{plane.index:.6g}", INDEX_UNIT),
@@ -396,7 +400,7 @@ def stability(derivatives: Derivatives, design: Design, speed_m_s: float = 1.0) 
     m, xg, zg, weight = mp.mass_kg, mp.xg_m, mp.zg_m, mp.weight_n
     length = derivatives.geometry.length_m
     rho = design.fluid.density_kg_m3
-    half = 0.5 * rho
+    index_scale = (0.5 * rho) ** 2 * length**6 * u**2  # the prime system's (½ρL³U)²
 
     # sway-yaw (Fossen 2011 §7.5; Prestero 2001 ch. 5): totals at U, rigid-body Coriolis -m U r, -m x_g U r
     yv, yr = v["Yv"] + v["Yuv"] * u, v["Yur"] * u
@@ -415,7 +419,7 @@ def stability(derivatives: Derivatives, design: Design, speed_m_s: float = 1.0) 
         eigenvalues=_roots(m_h, a_h),
         polynomial=poly_h,
         index=c_h,
-        index_nondimensional=c_h / (half**2 * length**6 * u**2),
+        index_nondimensional=c_h / index_scale,
         hurwitz={"a2": poly_h[0], "a1": poly_h[1], "a0": poly_h[2]},
         neutral_point_m=x_np_h,
         static_margin_m=xg - x_np_h,
@@ -451,7 +455,7 @@ def stability(derivatives: Derivatives, design: Design, speed_m_s: float = 1.0) 
         eigenvalues=_roots(m_v, a_v),
         polynomial=poly_v,
         index=c_v,
-        index_nondimensional=c_v / (half**2 * length**6 * u**2),
+        index_nondimensional=c_v / index_scale,
         hurwitz={"a3": a3, "a2": a2, "a1": a1, "a0": a0, "a2*a1-a3*a0": a2 * a1 - a3 * a0},
         neutral_point_m=x_np_v,
         static_margin_m=xg - x_np_v,
@@ -495,11 +499,10 @@ def _with_roll(derivatives: Derivatives, m_h: FloatArray, a_h: FloatArray, u: fl
     system[:3, 3] = (w - b, -zg * w, mp.xg_m * w)
     system[3, 1] = 1.0
     lam = _roots(mass, system)
-    tol = ZERO_ROOT_TOLERANCE * float(np.max(np.abs(lam), initial=0.0))
     return {
         "states": ["v_m_s", "p_rad_s", "r_rad_s", "phi_rad"],
-        "eigenvalues": [{"re": float(z.real), "im": float(z.imag)} for z in lam],
-        "stable": bool(np.all(lam.real < -tol)),
+        "eigenvalues": _roots_json(lam),
+        "stable": _all_decay(lam),
         "largest_real_part_per_s": float(lam.real.max()),
         "mass_matrix": mass.tolist(),
         "system_matrix": system.tolist(),
@@ -507,15 +510,29 @@ def _with_roll(derivatives: Derivatives, m_h: FloatArray, a_h: FloatArray, u: fl
 
 
 def _checked_speed(speed_m_s: float) -> float:
+    allowed = f"a number in [{MIN_SPEED_M_S:g}, {MAX_SPEED_M_S:g}] m/s"
     try:
         u = float(speed_m_s)
     except (TypeError, ValueError):
-        raise DesignError(
-            "speed_m_s", speed_m_s, f"a number in [{MIN_SPEED_M_S:g}, {MAX_SPEED_M_S:g}] m/s"
-        ) from None
+        raise DesignError("speed_m_s", speed_m_s, allowed) from None
     if not (math.isfinite(u) and MIN_SPEED_M_S <= u <= MAX_SPEED_M_S):
-        raise DesignError("speed_m_s", speed_m_s, f"a number in [{MIN_SPEED_M_S:g}, {MAX_SPEED_M_S:g}] m/s")
+        raise DesignError("speed_m_s", speed_m_s, allowed)
     return u
+
+
+def _zero_tolerance(lam: ComplexArray) -> float:
+    """|Re λ| at or below which a root counts as 0: :data:`ZERO_ROOT_TOLERANCE` × max |λ| [1/s]."""
+    return ZERO_ROOT_TOLERANCE * float(np.max(np.abs(lam), initial=0.0))
+
+
+def _all_decay(lam: ComplexArray) -> bool:
+    """Every root's real part below −tolerance (a root at 0 is not stable)."""
+    return bool(np.all(lam.real < -_zero_tolerance(lam)))
+
+
+def _roots_json(lam: ComplexArray) -> list[dict[str, float]]:
+    """The roots as JSON objects ``{"re": …, "im": …}`` [1/s]."""
+    return [{"re": float(z.real), "im": float(z.imag)} for z in lam]
 
 
 def _roots(mass: FloatArray, system: FloatArray) -> ComplexArray:

@@ -18,7 +18,7 @@ import numpy as np
 from auvsim_core.fins.sections import Section
 from auvsim_core.hull.base import Hull
 from auvsim_core.hull.geometry import Geometry
-from auvsim_core.hydro.strips import FinPair, HullStrips
+from auvsim_core.hydro.strips import FinPair, HullStrips, panel_quadrature
 
 Parts = dict[str, float]
 
@@ -166,14 +166,11 @@ def cross_flow_stations(
     """
     k = np.arange(STATION_PANELS + 1)
     edges = 0.5 * hull.length_m * (1.0 - np.cos(np.pi * k / STATION_PANELS))
-    nodes, weights = np.polynomial.legendre.leggauss(STATION_POINTS)
-    half, mid = 0.5 * np.diff(edges), 0.5 * (edges[1:] + edges[:-1])
-    xi = (mid[:, None] + half[:, None] * nodes[None, :]).ravel()
-    w = (half[:, None] * weights[None, :]).ravel()
+    xi, w = panel_quadrature(edges, STATION_POINTS)
     kb = 0.5 * rho * CYLINDER_CD * 2.0 * hull.radius(xi) * w
     rows = [np.column_stack([cb_from_nose_m - xi, kb, kb])]
     for pair in pairs:
-        d = 0.5 * rho * fin_cross_flow_cd(pair.planform.taper_ratio) * pair.planform.area_m2 * pair.n_fins
+        d = _fin_cross_flow_drag(pair, rho)
         lateral = pair.name == "rudder"
         rows.append(np.array([[pair.x_m, d if lateral else 0.0, 0.0 if lateral else d]]))
     return np.ascontiguousarray(np.vstack(rows), dtype=np.float64)
@@ -208,10 +205,16 @@ def fin_cross_flow(pair: FinPair, rho: float) -> Parts:
     autonomous underwater vehicle. MS thesis, MIT/WHOI.
     """
     plan = pair.planform
-    cdf = fin_cross_flow_cd(plan.taper_ratio)
-    d = 0.5 * rho * cdf * plan.area_m2 * pair.n_fins
+    d = _fin_cross_flow_drag(pair, rho)
     xf = pair.x_m
-    kpp = -0.5 * rho * cdf * plan.mean_chord_m * pair.n_fins * pair.roll_arm_moments()[1]
+    kpp = (
+        -0.5
+        * rho
+        * fin_cross_flow_cd(plan.taper_ratio)
+        * plan.mean_chord_m
+        * pair.n_fins
+        * pair.roll_arm_moments()[1]
+    )
     if pair.name == "rudder":
         return {
             "Yvv": -d,
@@ -221,6 +224,11 @@ def fin_cross_flow(pair: FinPair, rho: float) -> Parts:
             "Kpp": kpp,
         }
     return {"Zww": -d, "Mww": d * xf, "Zqq": d * xf * abs(xf), "Mqq": -d * xf * xf * abs(xf), "Kpp": kpp}
+
+
+def _fin_cross_flow_drag(pair: FinPair, rho: float) -> float:
+    """D = ½ ρ c_df S n of a fin pair [kg/m]: its cross-flow drag is −D (·)|·|."""
+    return 0.5 * rho * fin_cross_flow_cd(pair.planform.taper_ratio) * pair.planform.area_m2 * pair.n_fins
 
 
 def linear_damping(v: Parts, eq25: bool) -> Parts:

@@ -70,6 +70,28 @@ class HullStrips:
         return float(np.sum(0.5 * (f[1:] + f[:-1]) * (x[:-1] - x[1:])))
 
 
+def panel_quadrature(edges: FloatArray, n: int) -> tuple[FloatArray, FloatArray]:
+    """Gauss–Legendre nodes and weights, ``n`` on each panel between consecutive ``edges``.
+
+    Parameters
+    ----------
+    edges : FloatArray
+        Panel edges, increasing [m].
+    n : int
+        Points per panel [-].
+
+    Returns
+    -------
+    tuple of FloatArray
+        (nodes [m], weights [m]), panel by panel; Σ w f(x) integrates f over [edges[0], edges[-1]].
+    """
+    nodes, weights = np.polynomial.legendre.leggauss(n)
+    half, mid = 0.5 * np.diff(edges), 0.5 * (edges[1:] + edges[:-1])
+    xi = (mid[:, None] + half[:, None] * nodes[None, :]).ravel()
+    w = (half[:, None] * weights[None, :]).ravel()
+    return xi, w
+
+
 def lift_point_from_nose_m(plan: FinPlanform) -> float:
     """Quarter chord of the mean aerodynamic chord, from the nose.
 
@@ -199,12 +221,7 @@ class FinPair:
             (x from the CB [m], weights [m], hull radius R(x) [m], h(x) [m]).
         """
         le_r, te_r, le_t, te_t = self.edges_from_nose_m()
-        breaks = np.unique([le_r, te_r, le_t, te_t])
-        nodes, weights = np.polynomial.legendre.leggauss(n)
-        half = 0.5 * np.diff(breaks)
-        mid = 0.5 * (breaks[1:] + breaks[:-1])
-        xi = (mid[:, None] + half[:, None] * nodes[None, :]).ravel()
-        w = (half[:, None] * weights[None, :]).ravel()
+        xi, w = panel_quadrature(np.unique([le_r, te_r, le_t, te_t]), n)
         lo, hi = np.zeros_like(xi), np.ones_like(xi)
         # LE(t) = le_r + (le_t − le_r) t ≤ ξ and TE(t) = te_r + (te_t − te_r) t ≥ ξ, t = y/b ∈ [0, 1]
         for alpha, beta in ((xi - le_r, le_r - le_t), (te_r - xi, te_t - te_r)):  # alpha + beta t ≥ 0
