@@ -31,7 +31,7 @@ import numpy as np
 
 from auvsim_core import library
 from auvsim_core.dynamics import kernel
-from auvsim_core.dynamics.integrate import integrate, start_memory
+from auvsim_core.dynamics.integrate import integrate_run, start_memory
 from auvsim_core.dynamics.rhs import reference_run
 from auvsim_core.maneuvers.scenario import parse_scenario
 from auvsim_core.simulation.runner import initial_state, simulate, vehicle_model
@@ -73,12 +73,12 @@ def measure(repeats: int = 20) -> dict[str, Any]:
     plan, y0, table = scenario.plan(), initial_state(scenario), scenario.current.table()
 
     def fast() -> np.ndarray:
-        return integrate(model, plan, y0, scenario.n_steps, scenario.dt_s, 1, n_rps, table)
+        return integrate_run(model, plan, y0, scenario.n_steps, scenario.dt_s, 1, n_rps, table).rows
 
     split_model = vehicle_model(scenario.design, "split")
 
     def split() -> np.ndarray:
-        return integrate(split_model, plan, y0, scenario.n_steps, scenario.dt_s, 1, n_rps, table)
+        return integrate_run(split_model, plan, y0, scenario.n_steps, scenario.dt_s, 1, n_rps, table).rows
 
     fast()  # compile or load from the cache
     split()

@@ -13,7 +13,7 @@ from scipy.integrate import solve_ivp
 
 from auvsim_core.dynamics import kernel
 from auvsim_core.dynamics.current import Current
-from auvsim_core.dynamics.integrate import integrate
+from auvsim_core.dynamics.integrate import integrate_run
 from auvsim_core.dynamics.kinematics import rotation_matrix
 from auvsim_core.dynamics.rhs import reference_rhs
 from auvsim_core.errors import SimulationCancelled, SimulationError
@@ -75,7 +75,7 @@ def test_kinetic_energy_is_conserved_without_forces(nu0: tuple[float, ...], step
     )
     y0 = np.zeros(12)
     y0[:6] = nu0
-    rows = integrate(model, Gains().apply(constant(0.0), constant(0.0)), y0, steps, 0.01)
+    rows = integrate_run(model, Gains().apply(constant(0.0), constant(0.0)), y0, steps, 0.01).rows
     nu = rows[:, 1:7]
     energy = 0.5 * np.einsum("ni,ij,nj->n", nu, model.mass_matrix(), nu)
     assert np.max(np.abs(energy / energy[0] - 1.0)) < 1e-6
@@ -120,9 +120,9 @@ def test_a_current_alone_drifts_the_vehicle_at_the_current_velocity() -> None:
     y0 = np.zeros(12)
     y0[8], y0[11] = 2.0, math.radians(30.0)
     y0[:3] = rotation_matrix(0.0, 0.0, y0[11]).T @ np.array([vn, ve, 0.0])
-    rows = integrate(
+    rows = integrate_run(
         model, Gains().apply(constant(0.0), constant(0.0)), y0, 6000, 0.01, 10, current_table=current.table()
-    )
+    ).rows
     t = rows[:, COL["t"]]
     np.testing.assert_allclose(rows[:, COL["x"]], 0.3 * math.cos(math.radians(45.0)) * t, atol=1e-9)
     np.testing.assert_allclose(rows[:, COL["y"]], 0.3 * math.sin(math.radians(45.0)) * t, atol=1e-9)
@@ -142,8 +142,8 @@ def test_a_uniform_current_only_adds_its_drift_to_a_maneuver() -> None:
     still[0], still[8] = 1.0, 3.0
     drifting = still.copy()
     drifting[:3] += np.array([vn, ve, 0.0])  # heading 0: body axes = NED
-    a = integrate(model, plan, still, 3000, 0.01, 10, n)
-    b = integrate(model, plan, drifting, 3000, 0.01, 10, n, current.table())
+    a = integrate_run(model, plan, still, 3000, 0.01, 10, n).rows
+    b = integrate_run(model, plan, drifting, 3000, 0.01, 10, n, current.table()).rows
     t = a[:, COL["t"]]
     np.testing.assert_allclose(b[:, COL["x"]] - a[:, COL["x"]], vn * t, atol=1e-8)
     np.testing.assert_allclose(b[:, COL["y"]] - a[:, COL["y"]], ve * t, atol=1e-8)
@@ -160,7 +160,7 @@ def test_halving_dt_converges_at_fourth_order() -> None:
     n = model.trim_rps(1.0)
 
     def run(dt: float, every: int) -> np.ndarray:
-        return integrate(model, plan, y0, round(8.0 / dt), dt, every, n)
+        return integrate_run(model, plan, y0, round(8.0 / dt), dt, every, n).rows
 
     exact = run(0.0003125, 25_600)[-1, 1:13]
     errors = [np.max(np.abs(run(dt, round(8.0 / dt))[-1, 1:13] - exact)) for dt in (0.02, 0.01, 0.005)]
@@ -180,7 +180,7 @@ def test_a_diverging_run_names_the_time_and_the_state() -> None:
     y0 = np.zeros(12)
     y0[0], y0[4], y0[8] = 1.0, 0.01, 5.0
     with pytest.raises(SimulationError, match=r"diverged at t = [0-9.]+ s: .*pitch.*theta = -?[0-9.]+ deg"):
-        integrate(
+        integrate_run(
             unstable, Gains().apply(constant(0.0), constant(0.0)), y0, 100_000, 0.01, 1, model.trim_rps(1.0)
         )
 
@@ -204,8 +204,8 @@ def test_a_depth_profile_current_drifts_the_vehicle_at_its_depth() -> None:
     assert (vn, ve) == pytest.approx((0.2, 0.1), abs=1e-15)
     y0 = np.zeros(12)
     y0[:3], y0[8] = (vn, ve, 0.0), 5.0
-    rows = integrate(model, Gains().apply(constant(0.0), constant(0.0)), y0, 3000, 0.01, 10,
-                     current_table=current.table())  # fmt: skip
+    rows = integrate_run(model, Gains().apply(constant(0.0), constant(0.0)), y0, 3000, 0.01, 10,
+                     current_table=current.table()).rows  # fmt: skip
     t = rows[:, COL["t"]]
     np.testing.assert_allclose(rows[:, COL["x"]], 0.2 * t, atol=1e-9)
     np.testing.assert_allclose(rows[:, COL["y"]], 0.1 * t, atol=1e-9)
@@ -222,7 +222,7 @@ def test_energy_with_restoring_forces_is_conserved() -> None:
     y0 = np.zeros(12)
     y0[:6] = (0.8, 0.1, -0.05, 0.2, 0.1, 0.05)
     y0[8:] = (3.0, math.radians(20.0), math.radians(10.0), 0.5)
-    rows = integrate(model, Gains().apply(constant(0.0), constant(0.0)), y0, 2000, 0.005)
+    rows = integrate_run(model, Gains().apply(constant(0.0), constant(0.0)), y0, 2000, 0.005).rows
     nu = rows[:, 1:7]
     z, phi, theta = rows[:, COL["z"]], rows[:, COL["phi"]], rows[:, COL["theta"]]
     w, b = model.weight_n, model.buoyancy_n
@@ -239,10 +239,12 @@ def test_adaptive_dormand_prince_meets_its_tolerance() -> None:
     plan = Gains().apply(constant(math.radians(4.0)), constant(math.radians(-2.0)))
     y0 = np.array([1.0, 0.1, -0.05, 0.2, 0.1, -0.1, 0.0, 0.0, 5.0, 0.1, 0.05, 0.0])
     n = model.trim_rps(1.0)
-    exact = integrate(model, plan, y0, 25_600, 0.0003125, 25_600, n)[-1, 1:13]
+    exact = integrate_run(model, plan, y0, 25_600, 0.0003125, 25_600, n).rows[-1, 1:13]
     errors = []
     for rtol in (1e-6, 1e-9):
-        rows = integrate(model, plan, y0, 16, 0.5, 16, n, method="dopri5", rtol=rtol)  # 0.5 s control period
+        rows = integrate_run(
+            model, plan, y0, 16, 0.5, 16, n, method="dopri5", rtol=rtol
+        ).rows  # 0.5 s control period
         errors.append(np.max(np.abs(rows[-1, 1:13] - exact)))
     assert errors[0] < 1e-5 and errors[1] < 1e-8
     assert errors[1] < 1e-2 * errors[0]  # tightening the tolerance buys accuracy
@@ -273,7 +275,10 @@ def test_both_integrators_agree_with_scipy_solve_ivp(method: str) -> None:
         method="DOP853", rtol=1e-12, atol=1e-12,
     ).y[:, -1]  # fmt: skip
     if method == "rk4":  # global error O(dt⁴): ~1e-6 in the fast (5 rad/s) roll mode at dt = 0.01 s
-        got, atol = integrate(model, plan, y0, 800, 0.01, 800, n)[-1, 1:13], 3e-6
+        got, atol = integrate_run(model, plan, y0, 800, 0.01, 800, n).rows[-1, 1:13], 3e-6
     else:
-        got, atol = integrate(model, plan, y0, 16, 0.5, 16, n, method="dopri5", rtol=1e-10)[-1, 1:13], 1e-8
+        got, atol = (
+            integrate_run(model, plan, y0, 16, 0.5, 16, n, method="dopri5", rtol=1e-10).rows[-1, 1:13],
+            1e-8,
+        )
     np.testing.assert_allclose(got, exact, rtol=0.0, atol=atol)

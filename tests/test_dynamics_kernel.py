@@ -10,7 +10,7 @@ from auvsim_core import library
 from auvsim_core.design import parse_design
 from auvsim_core.dynamics import kernel
 from auvsim_core.dynamics.current import Current
-from auvsim_core.dynamics.integrate import integrate, start_memory
+from auvsim_core.dynamics.integrate import integrate_run, start_memory
 from auvsim_core.dynamics.model import VehicleModel
 from auvsim_core.dynamics.rhs import reference_rhs, reference_run
 from auvsim_core.hydro.derivatives import estimate_derivatives
@@ -52,7 +52,7 @@ def test_runs_agree_with_the_reference_run() -> None:
     y0 = np.zeros(12)
     y0[0], y0[8] = 1.0, 1.0
     table = CURRENT.table()
-    fast = integrate(model, plan, y0, 2000, 0.01, 5, n, table)
+    fast = integrate_run(model, plan, y0, 2000, 0.01, 5, n, table).rows
     slow = reference_run(
         model, plan.arrays(), y0, start_memory(plan, y0, model.max_deflection_rad), 2000, 0.01, 5, n, table
     )

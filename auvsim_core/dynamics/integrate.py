@@ -12,7 +12,6 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -59,11 +58,6 @@ def start_memory(plan: ControlPlan, y0: FloatArray, max_deflection_rad: float) -
     mem = initial_memory()
     actuate.py_func(mem, dr, ds, max_deflection_rad, math.inf)
     return mem
-
-
-def integrate(*args: Any, **kwargs: Any) -> FloatArray:
-    """Raw rows of :func:`integrate_run` (same parameters), for callers that need only the rows."""
-    return integrate_run(*args, **kwargs).rows
 
 
 def integrate_run(
