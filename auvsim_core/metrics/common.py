@@ -23,7 +23,18 @@ UNIT_SUFFIXES = (
 
 
 def unit_of(name: str) -> str:
-    """The unit of metric ``name`` (``-`` when its name carries none, e.g. ``turn_direction``)."""
+    """The unit of a metric, from the suffix of its name.
+
+    Parameters
+    ----------
+    name : str
+        A metric's snake-case name (``tactical_diameter_m``).
+
+    Returns
+    -------
+    str
+        Its unit (``m``), ``-`` when its name carries none (e.g. ``turn_direction``).
+    """
     return next((unit for suffix, unit in UNIT_SUFFIXES if name.endswith(suffix)), "-")
 
 
@@ -48,11 +59,23 @@ class Metrics(dict[str, Any]):
         return {name: unit_of(name) for name in self.figures}
 
     def table(self) -> list[tuple[str, Any, str, str]]:
-        """(name, value, unit, reason) rows, in order: what a report prints."""
+        """The metrics as rows, in order: what a report prints.
+
+        Returns
+        -------
+        list of (str, value, str, str)
+            (name, value, unit, reason) of each metric; the reason is empty unless it is undefined.
+        """
         return [(k, v, unit_of(k), self.reasons.get(k, "")) for k, v in self.figures.items()]
 
     def to_dict(self) -> dict[str, Any]:
-        """The plain JSON document."""
+        """The plain JSON document.
+
+        Returns
+        -------
+        dict
+            ``maneuver``, every metric and ``undefined``, as they are.
+        """
         return dict(self)
 
 
@@ -65,6 +88,17 @@ class MetricSet:
     undefined: dict[str, str] = field(default_factory=dict)
 
     def put(self, key: str, value: float | None, reason: str = "") -> None:
+        """Set metric ``key``; a None or non-finite value is stored as None with its reason.
+
+        Parameters
+        ----------
+        key : str
+            The metric's snake-case name with its unit suffix.
+        value : float or None
+            Its value [the unit of its suffix]; None (or not finite) when undefined.
+        reason : str
+            Why it is undefined (``not finite`` if not given).
+        """
         if value is None or not math.isfinite(float(value)):
             self.values[key] = None
             self.undefined[key] = reason or "not finite"
@@ -73,11 +107,36 @@ class MetricSet:
             self.undefined.pop(key, None)
 
     def to_dict(self) -> Metrics:
+        """The set as the run's metrics.
+
+        Returns
+        -------
+        Metrics
+            ``maneuver``, the values in the order they were put, and ``undefined``.
+        """
         return Metrics({"maneuver": self.maneuver, **self.values, "undefined": dict(self.undefined)})
 
 
 def crossing_time(t: FloatArray, s: FloatArray, level: float, start: int = 0) -> float | None:
-    """First time from index ``start`` on where ``s`` reaches ``level`` from below (interpolated)."""
+    """First time from index ``start`` on where ``s`` reaches ``level`` (linearly interpolated).
+
+    Parameters
+    ----------
+    t : (n,) float array
+        Times [s].
+    s : (n,) float array
+        The signal [any unit].
+    level : float
+        The level to reach [the unit of ``s``].
+    start : int
+        The first index searched.
+
+    Returns
+    -------
+    float or None
+        The time of the first sample at or above ``level``, interpolated from the sample before
+        [s]; None if it never gets there.
+    """
     above = np.nonzero(s[start:] >= level)[0]
     if above.size == 0:
         return None
@@ -89,11 +148,42 @@ def crossing_time(t: FloatArray, s: FloatArray, level: float, start: int = 0) ->
 
 
 def value_at(t: FloatArray, a: FloatArray, time: float) -> float:
+    """The value of ``a`` at ``time``, linearly interpolated.
+
+    Parameters
+    ----------
+    t : (n,) float array
+        Increasing times [s].
+    a : (n,) float array
+        The signal [any unit].
+    time : float
+        When [s] (held at the end values outside ``t``).
+
+    Returns
+    -------
+    float
+        ``a`` at ``time`` [the unit of ``a``].
+    """
     return float(np.interp(time, t, a))
 
 
 def settle_index(s: FloatArray, final: float, band: float) -> int | None:
-    """First index after which |s − final| <= band for good; None if the last sample is outside."""
+    """First index after which ``|s − final| <= band`` for good.
+
+    Parameters
+    ----------
+    s : (n,) float array
+        The signal [any unit].
+    final : float
+        Its final value [the unit of ``s``].
+    band : float
+        Half-width of the band around ``final`` [the unit of ``s``].
+
+    Returns
+    -------
+    int or None
+        The index; None if the last sample is outside the band.
+    """
     outside = np.nonzero(np.abs(s - final) > band)[0]
     if outside.size == 0:
         return 0
@@ -102,7 +192,23 @@ def settle_index(s: FloatArray, final: float, band: float) -> int | None:
 
 
 def fit_circle(x: FloatArray, y: FloatArray) -> tuple[float, float, float]:
-    """Least-squares circle through the points (Kåsa 1976): centre (x, y) [m] and radius [m]."""
+    """Least-squares circle through the points (Kåsa 1976).
+
+    Parameters
+    ----------
+    x, y : (n,) float array
+        Coordinates of the points [m].
+
+    Returns
+    -------
+    tuple of three float
+        Centre x, centre y and radius [m].
+
+    References
+    ----------
+    Kåsa, I. (1976). A circle fitting procedure and its error analysis. IEEE Transactions on
+    Instrumentation and Measurement, IM-25(1), 8–14.
+    """
     a = np.column_stack([x, y, np.ones_like(x)])
     sol, *_ = np.linalg.lstsq(a, x * x + y * y, rcond=None)
     cx, cy = sol[0] / 2.0, sol[1] / 2.0
@@ -110,7 +216,25 @@ def fit_circle(x: FloatArray, y: FloatArray) -> tuple[float, float, float]:
 
 
 def steady_window(t: FloatArray, rate: FloatArray, i0: int) -> tuple[int | None, float, str]:
-    """(first steady index, final value, reason if not steady) of ``rate`` after index ``i0``."""
+    """Where ``rate`` becomes steady after index ``i0``.
+
+    The final value is the mean over the last 20 % of the samples from ``i0``; the signal is
+    steady from the first index after which it stays within 5 % of it.
+
+    Parameters
+    ----------
+    t : (n,) float array
+        Times [s].
+    rate : (n,) float array
+        The signal, e.g. the yaw rate [deg/s].
+    i0 : int
+        Index of the start of the maneuver.
+
+    Returns
+    -------
+    tuple
+        (first steady index or None, final value [the unit of ``rate``], reason if not steady).
+    """
     seg = rate[i0:]
     n_final = max(2, int(FINAL_WINDOW * seg.size))
     final = float(np.mean(seg[-n_final:]))
