@@ -43,8 +43,7 @@ def _run(args: argparse.Namespace) -> int:
     if progress is not None:
         sys.stderr.write("\n")
     traj = result.trajectory
-    text = {"txt": traj.to_txt, "csv": traj.to_csv, "json": traj.to_json}[fmt]()
-    write_output(text, args.out)
+    write_output(api.trajectory_text(traj, fmt), args.out)
     if args.metrics:
         write_output(dumps(result.metrics), args.metrics)
     if result.stop_reason is not None:

@@ -8,7 +8,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from auvsim_core.export.trajectory import Trajectory
+from auvsim_core.simulation.trajectory import Trajectory
 
 
 def plot_trajectory(traj: Trajectory, path: str | Path | None = None, title: str | None = None) -> Any:

@@ -34,15 +34,14 @@ from auvsim_core.dynamics import kernel
 from auvsim_core.dynamics.integrate import integrate_run, start_memory
 from auvsim_core.dynamics.rhs import reference_run
 from auvsim_core.maneuvers.scenario import parse_scenario
-from auvsim_core.simulation.runner import initial_state, simulate, vehicle_model
+from auvsim_core.metrics import compute_metrics
+from auvsim_core.simulation.runner import initial_state, run, vehicle_model
 
 FRESH = """
 import time
 t0 = time.perf_counter()
-from auvsim_core import library
-from auvsim_core.maneuvers.scenario import parse_scenario
-from auvsim_core.simulation.runner import simulate
-r = simulate(parse_scenario(library.load("scenarios", "turning")))
+from auvsim_core import api, library
+r = api.simulate(api.parse_scenario(library.load("scenarios", "turning")))
 print(time.perf_counter() - t0, len(r.trajectory))
 """
 
@@ -97,7 +96,7 @@ def measure(repeats: int = 20) -> dict[str, Any]:
     full = []
     for _ in range(repeats // 2):
         t = time.perf_counter()
-        simulate(scenario, model=model)
+        compute_metrics(run(scenario, model=model))  # what api.simulate does, the model given
         full.append(time.perf_counter() - t)
 
     arrays = kernel.pack(model, n_rps, table, scenario.dt_s, 1.0)
@@ -170,7 +169,7 @@ def main() -> None:
         f"(median {figures['turning_250s_median_ms']:.2f}, CPU {figures['turning_250s_cpu_ms']:.2f}; "
         f"{figures['step_ns']:.0f} ns per step)"
     )
-    print(f"the same through simulate() (exports, metrics):       {figures['simulate_250s_ms']} ms")
+    print(f"the same through run() and the metrics:               {figures['simulate_250s_ms']} ms")
     print(
         f"the same with the split cross-flow terms:             {figures['split_250s_ms']:.2f} ms "
         f"(integrated / split = {figures['integrated_over_split']:.2f})"

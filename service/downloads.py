@@ -1,7 +1,7 @@
 """The trajectory's txt, csv and json, written block by block (:mod:`service.jobs.blocks`).
 
-Each writer yields one piece per block; the bytes are those of the core's ``Trajectory.to_txt``,
-``to_csv`` and ``to_json`` (a test compares them), but only one block is ever in memory. The
+Each writer yields one piece per block; the bytes are those of the core's txt, csv and json
+(``api.trajectory_text``; a test compares them), but only one block is ever in memory. The
 pieces are made in a worker thread (Starlette iterates a plain iterator off the event loop), and
 making them stops when the client leaves.
 """
@@ -27,7 +27,7 @@ def _table(block: FloatArray, delimiter: str) -> bytes:
 
 def txt(stored: Rows) -> Iterator[bytes]:
     """The paper's .txt: ``#`` header naming every column and unit, then whitespace rows."""
-    yield "".join(f"# {line}\n" for line in stored.head.header_lines()).encode()
+    yield stored.head.txt_header().encode()
     for block in stored.rows():
         yield _table(block, " ")
 

@@ -10,7 +10,7 @@ import pytest
 
 from auvsim_cli.main import main
 from auvsim_core import library
-from auvsim_core.simulation.runner import COLUMNS
+from auvsim_core.simulation.trajectory import COLUMNS
 
 
 @pytest.mark.parametrize("name", library.names("scenarios"))

@@ -11,6 +11,7 @@ import pytest
 from reference_vehicles import remus100_prestero
 from scipy.integrate import solve_ivp
 
+from auvsim_core import api
 from auvsim_core.dynamics import kernel
 from auvsim_core.dynamics.current import Current
 from auvsim_core.dynamics.integrate import integrate_run
@@ -19,7 +20,7 @@ from auvsim_core.dynamics.rhs import reference_rhs
 from auvsim_core.errors import SimulationCancelled, SimulationError
 from auvsim_core.maneuvers.base import Gains, constant, step
 from auvsim_core.maneuvers.scenario import parse_scenario
-from auvsim_core.simulation.runner import simulate, vehicle_model
+from auvsim_core.simulation.runner import run, vehicle_model
 
 COL = {name: i for i, name in enumerate(kernel.RAW_COLUMNS)}
 FREE = ("damping", "lift", "fins", "restoring", "propulsion")
@@ -48,7 +49,7 @@ def test_no_input_gives_a_straight_level_run_at_constant_speed(
     maneuver = {"type": "straight", "hold_depth": autopilot, "hold_heading": autopilot}
     scenario = parse_scenario(neutral_fig5(maneuver, duration_s=duration_s, speed_m_s=1.2))
     model = remus100_prestero(neutral=True) if vehicle == "remus100-prestero" else None
-    result = simulate(scenario, model=model)
+    result = run(scenario, model=model)
     traj = result.trajectory
     np.testing.assert_allclose(traj["u_m_s"], 1.2, rtol=1e-10)
     for name in ("v_m_s", "w_m_s", "p_deg_s", "q_deg_s", "r_deg_s", "phi_deg", "theta_deg", "psi_deg", "y_m"):
@@ -84,7 +85,7 @@ def test_kinetic_energy_is_conserved_without_forces(nu0: tuple[float, ...], step
 
 def test_opposite_rudders_give_mirror_trajectories() -> None:
     runs = [
-        simulate(parse_scenario(neutral_fig5({"type": "turning", "rudder_deg": s * 15.0}, duration_s=60.0)))
+        run(parse_scenario(neutral_fig5({"type": "turning", "rudder_deg": s * 15.0}, duration_s=60.0)))
         for s in (1.0, -1.0)
     ]
     a, b = (r.trajectory for r in runs)
@@ -105,7 +106,9 @@ def test_opposite_rudders_give_mirror_trajectories() -> None:
 
 
 def test_a_steady_turn_satisfies_u_equals_r_times_radius() -> None:
-    result = simulate(parse_scenario(neutral_fig5({"type": "turning", "rudder_deg": 15.0}, duration_s=120.0)))
+    result = api.simulate(
+        parse_scenario(neutral_fig5({"type": "turning", "rudder_deg": 15.0}, duration_s=120.0))
+    )
     m = result.metrics
     radius = m["steady_turning_diameter_m"] / 2.0  # least-squares circle through the steady path
     yaw_rate = math.radians(m["steady_yaw_rate_deg_s"])
@@ -159,15 +162,15 @@ def test_halving_dt_converges_at_fourth_order() -> None:
     y0 = np.array([1.0, 0.1, -0.05, 0.2, 0.1, -0.1, 0.0, 0.0, 5.0, 0.1, 0.05, 0.0])
     n = model.trim_rps(1.0)
 
-    def run(dt: float, every: int) -> np.ndarray:
+    def rows_at(dt: float, every: int) -> np.ndarray:
         return integrate_run(model, plan, y0, round(8.0 / dt), dt, every, n).rows
 
-    exact = run(0.0003125, 25_600)[-1, 1:13]
-    errors = [np.max(np.abs(run(dt, round(8.0 / dt))[-1, 1:13] - exact)) for dt in (0.02, 0.01, 0.005)]
+    exact = rows_at(0.0003125, 25_600)[-1, 1:13]
+    errors = [np.max(np.abs(rows_at(dt, round(8.0 / dt))[-1, 1:13] - exact)) for dt in (0.02, 0.01, 0.005)]
     ratios = [errors[0] / errors[1], errors[1] / errors[2]]
     for ratio in ratios:
         assert 15.0 < ratio < 18.5, ratios  # 2⁴ = 16
-    rows = run(0.01, 1)
+    rows = rows_at(0.01, 1)
     eff = np.abs(rows[:, [COL["rudder_eff"], COL["stern_eff"]]])
     assert eff.max() < model.rudder_lift.stall_angle_rad  # the premise: no stall in the run
 
@@ -188,11 +191,11 @@ def test_a_diverging_run_names_the_time_and_the_state() -> None:
 def test_progress_is_reported_and_cancel_stops_the_run() -> None:
     scenario = parse_scenario(neutral_fig5({"type": "turning"}, duration_s=20.0))
     seen: list[float] = []
-    simulate(scenario, progress=seen.append)
+    run(scenario, progress=seen.append)
     assert 90 <= len(seen) <= 110 and seen == sorted(seen) and seen[-1] == 1.0
     calls = iter(range(100))
     with pytest.raises(SimulationCancelled, match="cancelled at t = "):
-        simulate(scenario, should_cancel=lambda: next(calls) >= 3)
+        run(scenario, should_cancel=lambda: next(calls) >= 3)
 
 
 def test_a_depth_profile_current_drifts_the_vehicle_at_its_depth() -> None:
@@ -252,8 +255,8 @@ def test_adaptive_dormand_prince_meets_its_tolerance() -> None:
 
 def test_a_scenario_runs_adaptively_like_rk4() -> None:
     doc = neutral_fig5({"type": "turning"}, duration_s=40.0)
-    rk4 = simulate(parse_scenario(doc)).trajectory
-    dopri = simulate(parse_scenario({**doc, "integrator": "dopri5", "rtol": 1e-10})).trajectory
+    rk4 = run(parse_scenario(doc)).trajectory
+    dopri = run(parse_scenario({**doc, "integrator": "dopri5", "rtol": 1e-10})).trajectory
     # RK4's own error at dt = 0.01 s (deg, m): 2e-5 deg/s in roll rate, the integrated cross flow
     # |v + x r| having a kink where the local cross flow changes sign along the hull
     np.testing.assert_allclose(dopri.data, rk4.data, atol=5e-5)

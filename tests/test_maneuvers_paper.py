@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from auvsim_core import library
+from auvsim_core.api import SimulationResult, simulate
 from auvsim_core.maneuvers.scenario import merge_patch, parse_scenario
-from auvsim_core.simulation.runner import SimulationResult, simulate
 
 
 def run(name: str, **patch: object) -> SimulationResult:

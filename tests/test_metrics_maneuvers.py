@@ -8,12 +8,11 @@ import math
 import numpy as np
 import pytest
 
-from auvsim_core.export.trajectory import Trajectory
 from auvsim_core.metrics.common import MetricSet, fit_circle
 from auvsim_core.metrics.depth import depth_metrics
 from auvsim_core.metrics.helical import helical_metrics
 from auvsim_core.metrics.turning import turning_metrics
-from auvsim_core.simulation.runner import COLUMNS
+from auvsim_core.simulation.trajectory import COLUMNS, Trajectory
 
 
 def synthetic(t: np.ndarray, **columns: np.ndarray) -> Trajectory:

@@ -93,5 +93,5 @@ def test_a_download_stops_when_the_client_hangs_up(trajectory: api.Trajectory, f
 
 def test_the_rows_come_back_whole_for_a_client_that_stays(trajectory: api.Trajectory) -> None:
     body = b"".join(WRITERS["csv"](CountingRows(trajectory))).decode()
-    assert body == trajectory.to_csv()
+    assert body == api.trajectory_text(trajectory, "csv")
     assert np.isclose(float(body.splitlines()[-1].split(",")[0]), trajectory["t_s"][-1])

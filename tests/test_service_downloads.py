@@ -14,7 +14,7 @@ import pytest
 from sqlalchemy import insert
 
 from auvsim_core import api
-from auvsim_core.export.trajectory import Trajectory
+from auvsim_core.api import Trajectory
 from service import migrations
 from service.db import Database
 from service.downloads import WRITERS
@@ -66,10 +66,8 @@ def test_blocks_are_lossless(trajectory: Trajectory) -> None:
 def test_each_format_is_the_cores_bytes_from_blocks_and_from_npz(
     trajectory: Trajectory, tmp_path: Path, fmt: str
 ) -> None:
-    expected = {"txt": trajectory.to_txt, "csv": trajectory.to_csv, "json": trajectory.to_json}[
-        fmt
-    ]().encode()
-    whole = InMemoryRows(api.load_trajectory(trajectory.to_npz_bytes()))
+    expected = api.trajectory_text(trajectory, fmt).encode()
+    whole = InMemoryRows(api.load_trajectory(api.trajectory_npz(trajectory)))
     assert b"".join(WRITERS[fmt](whole)) == expected
     with stored(trajectory, tmp_path) as rows:
         assert b"".join(WRITERS[fmt](rows)) == expected

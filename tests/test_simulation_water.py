@@ -11,8 +11,8 @@ import pytest
 
 from auvsim_cli.main import main
 from auvsim_core import library
+from auvsim_core.api import SimulationResult, simulate
 from auvsim_core.maneuvers.scenario import merge_patch, parse_scenario
-from auvsim_core.simulation.runner import SimulationResult, simulate
 
 PATH_METRICS = ("advance_m", "transfer_m", "tactical_diameter_m", "steady_turning_diameter_m",
                 "speed_loss_fraction", "steady_drift_angle_deg", "steady_yaw_rate_deg_s")  # fmt: skip

@@ -4,12 +4,12 @@ An undefined metric is null, with the reason."""
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
-from auvsim_core.export.trajectory import Trajectory
 from auvsim_core.maneuvers.depth_change import DepthChange
 from auvsim_core.maneuvers.helical import Helical
-from auvsim_core.maneuvers.scenario import Scenario
 from auvsim_core.maneuvers.turning import Turning
 from auvsim_core.maneuvers.zigzag import Zigzag
 from auvsim_core.metrics.common import Metrics, MetricSet
@@ -18,12 +18,36 @@ from auvsim_core.metrics.helical import helical_metrics
 from auvsim_core.metrics.turning import turning_metrics
 from auvsim_core.metrics.zigzag import zigzag_metrics
 
+if TYPE_CHECKING:
+    from auvsim_core.simulation.runner import Run
+
 __all__ = ["MetricSet", "Metrics", "compute_metrics"]
 
 
-def compute_metrics(scenario: Scenario, traj: Trajectory, length_m: float) -> Metrics:
-    """The metrics of ``traj`` for ``scenario``'s maneuver (plus the general ones of every run)."""
-    m = scenario.maneuver
+def compute_metrics(run: Run) -> Metrics:
+    """The metrics of a run for its scenario's maneuver, plus the general ones of every run.
+
+    Speeds and paths are those through the water (the current's drift removed), with the path
+    metrics repeated over the ground under ``…_over_ground…`` names; a run that ended early adds
+    its ``stop_reason`` and ``stop_time_s``.
+
+    Parameters
+    ----------
+    run : Run
+        A finished run (``simulation.runner.run``): its scenario, trajectory and model.
+
+    Returns
+    -------
+    Metrics
+        ``maneuver``, every metric (snake case with its unit; None when undefined) and
+        ``undefined`` (the reason of each None).
+
+    References
+    ----------
+    ITTC (2002). Recommended Procedures and Guidelines 7.5-04-02-01, Full Scale Manoeuvring
+    Trials.
+    """
+    traj, length_m, m = run.trajectory, run.length_m, run.scenario.maneuver
     out = MetricSet(m.kind)
     z, speed = traj["z_m"], traj["speed_water_m_s"]
     out.put("trim_rpm", float(traj["propeller_rpm"][0]))
@@ -45,4 +69,8 @@ def compute_metrics(scenario: Scenario, traj: Trajectory, length_m: float) -> Me
     else:  # straight run, user schedule
         out.put("mean_speed_m_s", float(np.mean(speed)))
         out.put("heading_drift_deg", float(traj["psi_deg"][-1] - traj["psi_deg"][0]))
-    return out.to_dict()
+    metrics = out.to_dict()
+    if run.stop_reason is not None:
+        metrics["stop_reason"] = run.stop_reason
+        metrics["stop_time_s"] = run.stop_time_s
+    return metrics

@@ -11,8 +11,8 @@ import itertools
 
 import numpy as np
 
-from auvsim_core.export.trajectory import Trajectory
 from auvsim_core.metrics.common import FloatArray, MetricSet, crossing_time, settle_index
+from auvsim_core.simulation.trajectory import Trajectory
 
 BAND = 0.05
 
@@ -20,7 +20,20 @@ BAND = 0.05
 def depth_metrics(
     traj: Trajectory, schedule: tuple[tuple[float, float], ...], length_m: float, out: MetricSet
 ) -> None:
-    """Add the depth-step metrics of ``traj`` for the reference ``schedule`` ((t_s, depth_m), …)."""
+    """Add the depth-step metrics of ``traj``: the first change of the schedule and its return.
+
+    Parameters
+    ----------
+    traj : Trajectory
+        The run (columns of ``simulation.trajectory.COLUMNS``).
+    schedule : tuple of (float, float)
+        The depth reference, (time [s], depth [m]) pairs; a change is a pair whose depth differs
+        from the one before.
+    length_m : float
+        The vehicle's length [m], for the depth-change rate in lengths per 10 s.
+    out : MetricSet
+        Where the metrics are put.
+    """
     t, z = traj["t_s"], traj["z_m"]
     out.put("max_pitch_deg", float(np.max(np.abs(traj["theta_deg"]))))
     out.put("max_depth_m", float(np.max(z)))

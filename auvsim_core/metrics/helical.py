@@ -9,13 +9,25 @@ from __future__ import annotations
 
 import numpy as np
 
-from auvsim_core.export.trajectory import Trajectory
 from auvsim_core.metrics.common import MetricSet, fit_circle, steady_window
 from auvsim_core.metrics.turning import turning_metrics
+from auvsim_core.simulation.trajectory import Trajectory
 
 
 def helical_metrics(traj: Trajectory, start_s: float, length_m: float, out: MetricSet) -> None:
-    """Add the helix metrics (and the turning ones: tactical diameter, …) of ``traj``."""
+    """Add the helix metrics of ``traj``, and the turning ones (tactical diameter, …).
+
+    Parameters
+    ----------
+    traj : Trajectory
+        The run (columns of ``simulation.trajectory.COLUMNS``).
+    start_s : float
+        Time of the fin step that starts the helix [s].
+    length_m : float
+        The vehicle's length [m], for the diameters in lengths.
+    out : MetricSet
+        Where the metrics are put.
+    """
     turning_metrics(traj, start_s, length_m, out)
     t, z = traj["t_s"], traj["z_m"]
     i0 = int(np.searchsorted(t, start_s))

@@ -16,8 +16,8 @@ import math
 
 import numpy as np
 
-from auvsim_core.export.trajectory import Trajectory
 from auvsim_core.metrics.common import MetricSet, crossing_time, fit_circle, steady_window, value_at
+from auvsim_core.simulation.trajectory import Trajectory
 
 FRAMES = {"": ("x_water_m", "y_water_m", "speed_water_m_s"), "_over_ground": ("x_m", "y_m", "speed_m_s")}
 """Frame → (x, y, speed) columns: through the water (no suffix) and over the ground."""
@@ -36,7 +36,19 @@ PATH_KEYS = {
 
 
 def turning_metrics(traj: Trajectory, start_s: float, length_m: float, out: MetricSet) -> None:
-    """Add the turning metrics of ``traj`` (executed at ``start_s`` [s], hull length ``length_m`` [m])."""
+    """Add the turning metrics of ``traj``, through the water and over the ground.
+
+    Parameters
+    ----------
+    traj : Trajectory
+        The run (columns of ``simulation.trajectory.COLUMNS``).
+    start_s : float
+        Time of the rudder step, the execute point [s].
+    length_m : float
+        The vehicle's length [m], for the diameters in lengths.
+    out : MetricSet
+        Where the metrics are put.
+    """
     for suffix in FRAMES:
         _turning(traj, start_s, length_m, out, suffix)
 

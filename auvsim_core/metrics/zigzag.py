@@ -9,12 +9,26 @@ from __future__ import annotations
 
 import numpy as np
 
-from auvsim_core.export.trajectory import Trajectory
 from auvsim_core.metrics.common import MetricSet
+from auvsim_core.simulation.trajectory import Trajectory
 
 
 def zigzag_metrics(traj: Trajectory, plane: str, switch_deg: float, start_s: float, out: MetricSet) -> None:
-    """Add the zigzag metrics of ``traj``."""
+    """Add the zigzag metrics of ``traj``: overshoot angles, period, time to the first reversal.
+
+    Parameters
+    ----------
+    traj : Trajectory
+        The run (columns of ``simulation.trajectory.COLUMNS``).
+    plane : str
+        ``horizontal`` (rudder, heading) or ``vertical`` (stern planes, pitch nose down).
+    switch_deg : float
+        The angle at which the fins are reversed [deg].
+    start_s : float
+        Time of the first fin step [s].
+    out : MetricSet
+        Where the metrics are put.
+    """
     t = traj["t_s"]
     if plane == "horizontal":
         angle, command = traj["psi_deg"], traj["rudder_cmd_deg"]

@@ -1,4 +1,4 @@
-"""``simulate(scenario)``: design → derivatives → vehicle model → trimmed start → run → metrics.
+"""``run(scenario)``: design → derivatives → vehicle model → trimmed start → run → :class:`Run`.
 
 The vehicle starts level at ``initial_depth_m`` and ``initial_heading_deg``, moving at
 ``speed_m_s`` through the water (plus the current), the propeller at its self-propulsion rate,
@@ -7,8 +7,9 @@ rises above the surface ends there, as a success with its ``stop_reason``.
 
 Besides the path over the ground the trajectory carries the path through the water (x, y less the
 current's drift ∫ v_c(z(t)) dt, by the trapezoid rule over the kept rows, exact for a uniform
-current) and the speed through the water: the maneuver metrics are measured on those, since the
-model is Galilean and a current only carries the maneuver along (ITTC 2002, 7.5-04-02-01).
+current) and the speed through the water: the maneuver metrics (a later stage, ``metrics/``) are
+measured on those, since the model is Galilean and a current only carries the maneuver along
+(ITTC 2002, 7.5-04-02-01).
 """
 
 from __future__ import annotations
@@ -28,9 +29,8 @@ from auvsim_core.dynamics.integrate import integrate_run
 from auvsim_core.dynamics.kernel import RAW_COLUMNS
 from auvsim_core.dynamics.kinematics import rotation_matrix
 from auvsim_core.dynamics.model import VehicleModel
-from auvsim_core.export.trajectory import Trajectory
 from auvsim_core.maneuvers.scenario import Scenario
-from auvsim_core.metrics import Metrics, compute_metrics
+from auvsim_core.simulation.trajectory import COLUMNS, Trajectory
 
 FloatArray = NDArray[np.float64]
 
@@ -41,105 +41,75 @@ CONVENTIONS = (
     "attack alpha = atan2(w_r, u_r), velocities relative to the water"
 )
 
-# (name, unit, description) of every output column (the paper's .txt output table)
-COLUMNS: tuple[tuple[str, str, str], ...] = (
-    ("t_s", "s", "time"),
-    ("x_m", "m", "north position of the CB"),
-    ("y_m", "m", "east position of the CB"),
-    ("z_m", "m", "depth of the CB (down positive)"),
-    ("phi_deg", "deg", "roll angle"),
-    ("theta_deg", "deg", "pitch angle (nose up positive)"),
-    ("psi_deg", "deg", "heading, continuous (not wrapped)"),
-    ("u_m_s", "m/s", "surge velocity (body, over ground)"),
-    ("v_m_s", "m/s", "sway velocity (body, over ground)"),
-    ("w_m_s", "m/s", "heave velocity (body, over ground)"),
-    ("p_deg_s", "deg/s", "roll rate"),
-    ("q_deg_s", "deg/s", "pitch rate"),
-    ("r_deg_s", "deg/s", "yaw rate"),
-    ("speed_m_s", "m/s", "speed over ground U = |(u, v, w)|"),
-    ("speed_water_m_s", "m/s", "speed through the water |(u_r, v_r, w_r)|"),
-    ("x_water_m", "m", "north position relative to the water (x less the current's drift)"),
-    ("y_water_m", "m", "east position relative to the water (y less the current's drift)"),
-    ("drift_deg", "deg", "drift (sideslip) angle beta = atan2(v_r, u_r)"),
-    ("attack_deg", "deg", "angle of attack alpha = atan2(w_r, u_r)"),
-    ("rudder_cmd_deg", "deg", "commanded rudder angle"),
-    ("rudder_deg", "deg", "rudder angle after saturation and rate limit"),
-    ("rudder_eff_deg", "deg", "effective rudder angle of attack (paper Eq. 28-29)"),
-    ("stern_cmd_deg", "deg", "commanded stern-plane angle"),
-    ("stern_deg", "deg", "stern-plane angle after saturation and rate limit"),
-    ("stern_eff_deg", "deg", "effective stern-plane angle of attack (paper Eq. 28-29)"),
-    ("propeller_rpm", "rpm", "propeller rate"),
-    ("thrust_n", "N", "net propeller thrust"),
-)
-COLUMN_NAMES = tuple(c[0] for c in COLUMNS)
-PLOTTED = tuple(name for name in COLUMN_NAMES if name != "propeller_rpm")  # the rpm is held constant
-
 
 @dataclass(frozen=True, eq=False)
-class SimulationResult:
-    """A finished run: the trajectory, its metrics and what was simulated.
+class Run:
+    """A finished run: the scenario, its trajectory, the model that ran it, and how it ended.
 
     Parameters
     ----------
-    scenario : Scenario — the input
-    trajectory : Trajectory — one row per kept step (columns of :data:`COLUMNS`)
-    metrics : Metrics — maneuver metrics (snake case with units; null with a reason when undefined)
-    model : dict — the vehicle model's numbers (``VehicleModel.summary()``) and the trim
-    elapsed_s : float — wall time of the run [s]
-    stop_reason : str | None — why the run ended before ``duration_s`` (None: it did not)
-    stop_time_s : float — simulated time at the end [s]
+    scenario : Scenario
+        The input.
+    trajectory : Trajectory
+        One row per kept step (columns of ``simulation.trajectory.COLUMNS``).
+    model : dict
+        The vehicle model's numbers (``VehicleModel.summary()``) and the trim (``trim_rps``,
+        ``trim_rpm``).
+    elapsed_s : float
+        Wall time of the run [s].
+    stop_reason : str or None
+        Why the run ended before ``duration_s`` (None: it did not).
+    stop_time_s : float
+        Simulated time at the end [s].
     """
 
     scenario: Scenario
     trajectory: Trajectory
-    metrics: Metrics
     model: dict[str, Any] = field(default_factory=dict)
     elapsed_s: float = 0.0
     stop_reason: str | None = None
     stop_time_s: float = 0.0
 
-    def plot_data(self, max_points: int = 2000) -> dict[str, Any]:
-        """Every plotted series, downsampled to at most ``max_points`` rows (JSON-able)."""
-        return plot_data(self.trajectory, max_points)
-
-    def to_dict(self) -> dict[str, Any]:
-        """Metrics, model, scenario and timing (not the rows: see ``trajectory``)."""
-        return {
-            "scenario": self.scenario.to_dict(),
-            "metrics": self.metrics,
-            "model": self.model,
-            "n_rows": len(self.trajectory),
-            "elapsed_s": self.elapsed_s,
-            "stop_reason": self.stop_reason,
-            "stop_time_s": self.stop_time_s,
-        }
-
-
-def plot_data(traj: Trajectory, max_points: int = 2000) -> dict[str, Any]:
-    """The series the paper's figures draw, downsampled to at most ``max_points`` rows (JSON-able).
-
-    Works on a stored trajectory too (``Trajectory.from_npz_bytes``), without rerunning.
-    """
-    idx = traj.downsample_indices(max_points)
-    units = dict(zip(traj.columns, traj.units, strict=True))
-    maneuver = traj.meta.get("maneuver", {})
-    return {
-        "n_points": int(idx.size),
-        "maneuver": maneuver.get("type") if isinstance(maneuver, dict) else None,
-        "units": {name: units[name] for name in PLOTTED},
-        "series": {name: traj[name][idx].tolist() for name in PLOTTED},
-    }
+    @property
+    def length_m(self) -> float:
+        """The vehicle's length [m], the reference length of the metrics."""
+        return float(self.model["length_m"])
 
 
 def vehicle_model(design: Design, cross_flow: str | None = None) -> VehicleModel:
-    """The design's vehicle model from its derivatives (``cross_flow``: integrated | split | None)."""
+    """The design's vehicle model from its strip-theory derivatives.
+
+    Parameters
+    ----------
+    design : Design
+        A validated design (``parse_design``).
+    cross_flow : str or None
+        ``integrated`` (along the hull), ``split`` (the paper's separate terms) or None (the
+        design's ``hydro.cross_flow``).
+
+    Returns
+    -------
+    VehicleModel
+        The model the simulator integrates.
+    """
     from auvsim_core.hydro.derivatives import estimate_derivatives
 
     return VehicleModel.from_derivatives(estimate_derivatives(design), design, cross_flow)
 
 
 def initial_state(scenario: Scenario) -> FloatArray:
-    """Level at the initial depth and heading, ``speed_m_s`` through the water plus the current."""
+    """Level at the initial depth and heading, ``speed_m_s`` through the water plus the current.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The run's start: ``initial_depth_m``, ``initial_heading_deg``, ``speed_m_s``, ``current``.
+
+    Returns
+    -------
+    (12,) float array
+        u, v, w [m/s], p, q, r [rad/s], x, y, z [m], φ, θ, ψ [rad].
+    """
     psi = math.radians(scenario.initial_heading_deg)
     vn, ve = scenario.current.ned_velocity(scenario.initial_depth_m)
     nu_c = rotation_matrix(0.0, 0.0, psi).T @ np.array([vn, ve, 0.0])
@@ -149,16 +119,36 @@ def initial_state(scenario: Scenario) -> FloatArray:
     return y
 
 
-def simulate(
+def run(
     scenario: Scenario,
     progress: Callable[[float], None] | None = None,
     should_cancel: Callable[[], bool] | None = None,
     model: VehicleModel | None = None,
-) -> SimulationResult:
-    """Run ``scenario``; ``progress(fraction)`` about every 1 %, ``should_cancel()`` True stops it.
+) -> Run:
+    """Run ``scenario`` from its trimmed start to its end (or to the surface).
 
-    ``model`` replaces the design's strip-theory model (e.g. a hand-built one for tests).
-    Raises SimulationError on divergence, SimulationCancelled on cancel.
+    Parameters
+    ----------
+    scenario : Scenario
+        A validated scenario (``parse_scenario``).
+    progress : callable or None
+        Told the fraction done [-], ``progress(fraction)``, about every 1 % of the run.
+    should_cancel : callable or None
+        Asked as often; returning True stops the run with SimulationCancelled.
+    model : VehicleModel or None
+        Replaces the design's strip-theory model (e.g. a hand-built one for tests).
+
+    Returns
+    -------
+    Run
+        The trajectory, the model's summary and trim, the wall time and how the run ended.
+
+    Raises
+    ------
+    SimulationError
+        The state diverged (the message names the time and the state).
+    SimulationCancelled
+        ``should_cancel()`` returned True.
     """
     began = time.perf_counter()
     model = vehicle_model(scenario.design, scenario.cross_flow) if model is None else model
@@ -180,24 +170,28 @@ def simulate(
     )
     meta = _meta(scenario, model) | {"stop_reason": outcome.stop_reason, "stop_time_s": outcome.stop_time_s}
     traj = trajectory_from_raw(outcome.rows, n_rps, meta, scenario.current)
-    metrics = compute_metrics(scenario, traj, model.length_m)
-    if outcome.stop_reason is not None:
-        metrics["stop_reason"] = outcome.stop_reason
-        metrics["stop_time_s"] = outcome.stop_time_s
     summary = {**model.summary(), "trim_rps": n_rps, "trim_rpm": 60.0 * n_rps}
-    return SimulationResult(
-        scenario,
-        traj,
-        metrics,
-        summary,
-        time.perf_counter() - began,
-        outcome.stop_reason,
-        outcome.stop_time_s,
-    )
+    elapsed_s = time.perf_counter() - began
+    return Run(scenario, traj, summary, elapsed_s, outcome.stop_reason, outcome.stop_time_s)
 
 
 def current_drift(t: FloatArray, z: FloatArray, current: Current) -> tuple[FloatArray, FloatArray]:
-    """(north, east) drift ∫₀ᵗ v_c(z(τ)) dτ [m] of the water along the path (trapezoid over the rows)."""
+    """The drift ∫₀ᵗ v_c(z(τ)) dτ of the water along the path (trapezoid rule over the rows).
+
+    Parameters
+    ----------
+    t : (n,) float array
+        Times of the rows [s].
+    z : (n,) float array
+        Depths of the rows [m] (down positive).
+    current : Current
+        The current, uniform or a depth profile (held past the ends of the profile).
+
+    Returns
+    -------
+    tuple of two (n,) float arrays
+        North and east drift [m] at each row, 0 at the first; exact for a uniform current.
+    """
     table = current.table()
     if table.shape[0] == 1:
         return table[0, 1] * (t - t[0]), table[0, 2] * (t - t[0])
@@ -212,7 +206,24 @@ def current_drift(t: FloatArray, z: FloatArray, current: Current) -> tuple[Float
 def trajectory_from_raw(
     raw: FloatArray, n_rps: float, meta: dict[str, Any], current: Current | None = None
 ) -> Trajectory:
-    """Kernel rows (SI, radians) → output columns (degrees at the interface, README, Conventions)."""
+    """Kernel rows (SI, radians) → the output columns (degrees at the interface, README, Conventions).
+
+    Parameters
+    ----------
+    raw : (n, k) float array
+        Rows of ``kernel.RAW_COLUMNS`` [SI units, rad].
+    n_rps : float
+        The propeller rate, held [1/s].
+    meta : dict
+        JSON-able facts about the run, kept as the trajectory's ``meta``.
+    current : Current or None
+        The run's current, for the path through the water (None: still water).
+
+    Returns
+    -------
+    Trajectory
+        One row per raw row, the columns of ``simulation.trajectory.COLUMNS``.
+    """
     c = {name: raw[:, i] for i, name in enumerate(RAW_COLUMNS)}
     drift_n, drift_e = current_drift(c["t"], c["z"], Current() if current is None else current)
     deg = np.degrees

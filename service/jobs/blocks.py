@@ -23,6 +23,7 @@ import numpy as np
 from numpy.typing import NDArray
 from sqlmodel import col, select
 
+from auvsim_core import api
 from auvsim_core.api import Trajectory
 from service.db import Database
 from service.models import TrajectoryBlock
@@ -68,13 +69,13 @@ class Head:
         empty = np.empty((0, len(self.columns)))
         return Trajectory(self.columns, self.units, self.descriptions, empty, self.meta)
 
-    def header_lines(self) -> list[str]:
-        """The txt header of the core's trajectory (``Trajectory.header_lines``)."""
-        return self._empty().header_lines()
+    def txt_header(self) -> str:
+        """The core's txt header of the trajectory: its txt without rows (``#`` lines)."""
+        return api.trajectory_text(self._empty(), "txt")
 
     def document_start(self) -> dict[str, Any]:
-        """The core's JSON document of the trajectory (``Trajectory.to_dict``) but its ``data``."""
-        doc = self._empty().to_dict()
+        """The core's JSON document of the trajectory but its ``data``."""
+        doc = json.loads(api.trajectory_text(self._empty(), "json"))
         del doc["data"]
         doc["n_rows"] = self.n_rows
         return doc
