@@ -59,9 +59,6 @@ __all__ = [
     "warm_up",
 ]
 
-TRAJECTORY_FORMATS = ("txt", "csv", "json")
-"""The text formats of :func:`trajectory_text`."""
-
 
 @dataclass(frozen=True, eq=False)
 class SimulationResult:
@@ -228,7 +225,7 @@ def trajectory_text(trajectory: Trajectory, fmt: str) -> str:
     trajectory : Trajectory
         A run's trajectory (``SimulationResult.trajectory``).
     fmt : str
-        One of :data:`TRAJECTORY_FORMATS`: ``txt``, ``csv`` or ``json``.
+        ``txt``, ``csv`` or ``json``.
 
     Returns
     -------
