@@ -84,7 +84,9 @@ def _sections(fn: griffe.Function) -> dict[str, list[object]]:
     out: dict[str, list[object]] = {}
     for section in parsed:
         value = section.value if isinstance(section.value, list) else [section.value]
-        out.setdefault(section.kind.value, []).extend(value)
+        # griffe reads References (and Notes, See Also) as an admonition: its kind is the title's
+        kind = section.value.kind if isinstance(section, griffe.DocstringSectionAdmonition) else None
+        out.setdefault(kind or section.kind.value, []).extend(value)
     return out
 
 
