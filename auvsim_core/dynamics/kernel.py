@@ -26,34 +26,82 @@ from auvsim_core.dynamics.model import TERMS, VehicleModel
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 
-
-def _indices(names: tuple[str, ...], picked: str) -> tuple[int, ...]:
-    """Positions of the space-separated ``picked`` names in ``names`` (one list of names, no hand count)."""
-    return tuple(names.index(name) for name in picked.split())
-
-
-# coefficient vector C[] layout: model.TERMS order
-(XUU, YV, YVV, YRR, ZW, ZWW, ZQQ, KP, KPP, MQ, MWW, MQQ, NR, NVV, NRR,
- XVR, XWQ, XRR, XQQ, YUV, YUR, YWP, YPQ, ZUW, ZUQ, ZVP, ZRP, MUW, MUQ, MVP, MRP, NUV, NUR, NWP, NPQ,
- YUUDR, NUUDR, ZUUDS, MUUDS) = _indices(
-    TERMS,
-    "Xuu Yv Yvv Yrr Zw Zww Zqq Kp Kpp Mq Mww Mqq Nr Nvv Nrr Xvr Xwq Xrr Xqq Yuv Yur Ywp Ypq Zuw Zuq Zvp Zrp "
-    "Muw Muq Mvp Mrp Nuv Nur Nwp Npq Yuudr Nuudr Zuuds Muuds",
-)  # fmt: skip
+# coefficient vector C[] layout: model.TERMS order, each index looked up by its name (numba reads
+# module-level ints as compile-time constants)
+XUU = TERMS.index("Xuu")
+YV = TERMS.index("Yv")
+YVV = TERMS.index("Yvv")
+YRR = TERMS.index("Yrr")
+ZW = TERMS.index("Zw")
+ZWW = TERMS.index("Zww")
+ZQQ = TERMS.index("Zqq")
+KP = TERMS.index("Kp")
+KPP = TERMS.index("Kpp")
+MQ = TERMS.index("Mq")
+MWW = TERMS.index("Mww")
+MQQ = TERMS.index("Mqq")
+NR = TERMS.index("Nr")
+NVV = TERMS.index("Nvv")
+NRR = TERMS.index("Nrr")
+XVR = TERMS.index("Xvr")
+XWQ = TERMS.index("Xwq")
+XRR = TERMS.index("Xrr")
+XQQ = TERMS.index("Xqq")
+YUV = TERMS.index("Yuv")
+YUR = TERMS.index("Yur")
+YWP = TERMS.index("Ywp")
+YPQ = TERMS.index("Ypq")
+ZUW = TERMS.index("Zuw")
+ZUQ = TERMS.index("Zuq")
+ZVP = TERMS.index("Zvp")
+ZRP = TERMS.index("Zrp")
+MUW = TERMS.index("Muw")
+MUQ = TERMS.index("Muq")
+MVP = TERMS.index("Mvp")
+MRP = TERMS.index("Mrp")
+NUV = TERMS.index("Nuv")
+NUR = TERMS.index("Nur")
+NWP = TERMS.index("Nwp")
+NPQ = TERMS.index("Npq")
+YUUDR = TERMS.index("Yuudr")
+NUUDR = TERMS.index("Nuudr")
+ZUUDS = TERMS.index("Zuuds")
+MUUDS = TERMS.index("Muuds")
 # parameter vector P[] layout: the scalars of a model, its propeller, current and solver
 PARAMS = (
     "weight", "buoyancy", "xg", "zg", "x_rudder", "x_stern", "prop_diameter", "k0", "k1", "k2", "wake",
     "thrust_deduction", "rho", "n_rps", "propulsion_on", "current_on", "v_max", "w_max", "theta_max",
     "max_deflection", "max_step", "mass", "ixx", "iyy", "izz", "method", "rtol", "atol", "surface",
 )  # fmt: skip
-(P_W, P_B, P_XG, P_ZG, P_XR, P_XS, P_DP, P_K0, P_K1, P_K2, P_WAKE, P_TDED, P_RHO, P_NRPS, P_PROP,
- P_CURRENT, P_VMAX, P_WMAX, P_THMAX, P_MAXDEF, P_MAXSTEP, P_MASS, P_IXX, P_IYY, P_IZZ,
- P_METHOD, P_RTOL, P_ATOL, P_SURFACE) = _indices(
-    PARAMS,
-    "weight buoyancy xg zg x_rudder x_stern prop_diameter k0 k1 k2 wake thrust_deduction rho n_rps "
-    "propulsion_on current_on v_max w_max theta_max max_deflection max_step mass ixx iyy izz method rtol "
-    "atol surface",
-)  # fmt: skip
+P_W = PARAMS.index("weight")
+P_B = PARAMS.index("buoyancy")
+P_XG = PARAMS.index("xg")
+P_ZG = PARAMS.index("zg")
+P_XR = PARAMS.index("x_rudder")
+P_XS = PARAMS.index("x_stern")
+P_DP = PARAMS.index("prop_diameter")
+P_K0 = PARAMS.index("k0")
+P_K1 = PARAMS.index("k1")
+P_K2 = PARAMS.index("k2")
+P_WAKE = PARAMS.index("wake")
+P_TDED = PARAMS.index("thrust_deduction")
+P_RHO = PARAMS.index("rho")
+P_NRPS = PARAMS.index("n_rps")
+P_PROP = PARAMS.index("propulsion_on")
+P_CURRENT = PARAMS.index("current_on")
+P_VMAX = PARAMS.index("v_max")
+P_WMAX = PARAMS.index("w_max")
+P_THMAX = PARAMS.index("theta_max")
+P_MAXDEF = PARAMS.index("max_deflection")
+P_MAXSTEP = PARAMS.index("max_step")
+P_MASS = PARAMS.index("mass")
+P_IXX = PARAMS.index("ixx")
+P_IYY = PARAMS.index("iyy")
+P_IZZ = PARAMS.index("izz")
+P_METHOD = PARAMS.index("method")
+P_RTOL = PARAMS.index("rtol")
+P_ATOL = PARAMS.index("atol")
+P_SURFACE = PARAMS.index("surface")
 N_PARAMS = len(PARAMS)
 RK4, DOPRI5 = 0, 1  # P[P_METHOD]
 # aux[] written by the RHS: effective fin angles, thrust, relative velocities
