@@ -25,9 +25,12 @@ class Current:
 
     Parameters
     ----------
-    depth_m : tuple[float, ...] — depths of the profile points, increasing [m] (one point: constant)
-    speed_m_s : tuple[float, ...] — current speed at each depth [m/s]
-    direction_deg : tuple[float, ...] — direction the current flows towards, from north [deg]
+    depth_m : tuple[float, ...]
+        Depths of the profile points, increasing [m] (one point: a constant current).
+    speed_m_s : tuple[float, ...]
+        Current speed at each depth [m/s].
+    direction_deg : tuple[float, ...]
+        Direction the current flows towards, clockwise from north, at each depth [deg].
     """
 
     depth_m: tuple[float, ...] = (0.0,)
@@ -43,7 +46,13 @@ class Current:
         return max(self.speed_m_s)
 
     def table(self) -> FloatArray:
-        """Rows (depth [m], north [m/s], east [m/s]) for the kernel, C-contiguous (k, 3)."""
+        """The profile as the kernel reads it (``current_ned``).
+
+        Returns
+        -------
+        (k, 3) float array
+            Rows (depth [m], north [m/s], east [m/s]), C-contiguous.
+        """
         beta = np.radians(self.direction_deg)
         speed = np.asarray(self.speed_m_s)
         return np.ascontiguousarray(
@@ -51,11 +60,35 @@ class Current:
         )
 
     def ned_velocity(self, depth_m: float) -> tuple[float, float]:
-        """(north, east) current velocity [m/s] at ``depth_m`` [m]."""
+        """The current's NED velocity at a depth.
+
+        Parameters
+        ----------
+        depth_m : float
+            Depth z, positive down [m].
+
+        Returns
+        -------
+        north, east : float
+            The current's north and east components [m/s].
+
+        Examples
+        --------
+        >>> north, east = Current(speed_m_s=(0.5,), direction_deg=(90.0,)).ned_velocity(3.0)
+        >>> round(north, 12), east  # a current setting east
+        (0.0, 0.5)
+        """
         vn, ve, _, _ = current_ned(self.table(), depth_m)
         return vn, ve
 
     def to_dict(self) -> dict[str, Any]:
+        """The current as the scenario document writes it (``maneuvers.scenario.parse_current``).
+
+        Returns
+        -------
+        dict
+            ``{"speed_m_s", "direction_deg"}`` for a constant current, else ``{"profile": [...]}``.
+        """
         if len(self.depth_m) == 1:
             return {"speed_m_s": self.speed_m_s[0], "direction_deg": self.direction_deg[0]}
         return {
@@ -68,7 +101,22 @@ class Current:
 
 @njit(cache=True)
 def current_ned(table: FloatArray, z: float) -> tuple[float, float, float, float]:
-    """NED current (v_n, v_e) [m/s] and its depth gradient (dv_n/dz, dv_e/dz) [1/s] at depth ``z`` [m]."""
+    """NED current and its depth gradient at depth ``z``, linear between the profile's points.
+
+    Parameters
+    ----------
+    table : (k, 3) float array
+        Rows (depth [m], north [m/s], east [m/s]) with increasing depths (``Current.table``).
+    z : float
+        Depth, positive down [m]; outside the table the end values hold.
+
+    Returns
+    -------
+    v_n, v_e : float
+        North and east current [m/s].
+    dvn_dz, dve_dz : float
+        Their gradients in depth [1/s] (0 outside the table and for one point).
+    """
     k = table.shape[0]
     if k == 1 or z <= table[0, 0]:
         return table[0, 1], table[0, 2], 0.0, 0.0

@@ -41,9 +41,12 @@ class RunOutcome:
 
     Parameters
     ----------
-    rows : array — raw rows (``kernel.RAW_COLUMNS``), only those reached
-    stop_reason : str | None — why the run ended early
-    stop_time_s : float — time at which it ended [s]
+    rows : (n, N_RAW) float array
+        Raw rows (``kernel.RAW_COLUMNS``, SI and radians), only those reached.
+    stop_reason : str | None
+        Why the run ended early (None: it did not).
+    stop_time_s : float
+        Simulated time at which it ended [s].
     """
 
     rows: FloatArray
@@ -52,7 +55,26 @@ class RunOutcome:
 
 
 def start_memory(plan: ControlPlan, y0: FloatArray, max_deflection_rad: float) -> FloatArray:
-    """Controller memory with the fins already at their (saturated) commands of t = 0."""
+    """Controller memory with the fins already at their (saturated) commands of t = 0.
+
+    A run starts with the fins where the plan puts them at t = 0, not swinging there at the
+    rate limit.
+
+    Parameters
+    ----------
+    plan : ControlPlan
+        The fin laws.
+    y0 : (12,) float array
+        Initial state u, v, w [m/s], p, q, r [rad/s], x, y, z [m], φ, θ, ψ [rad].
+    max_deflection_rad : float
+        Fin saturation [rad].
+
+    Returns
+    -------
+    (N_MEM,) float array
+        Controller and actuator memory (``control.controllers.M_*``): fin angles [rad], zigzags
+        not started [-].
+    """
     arrays = plan.arrays()
     probe = initial_memory()
     dr, ds = commands.py_func(0.0, y0, arrays, probe)
@@ -85,14 +107,45 @@ def integrate_run(
 
     Parameters
     ----------
-    y0 : (12,) array — u, v, w [m/s], p, q, r [rad/s], x, y, z [m], φ, θ, ψ [rad]
-    n_steps : int — number of steps of ``dt_s`` [s]
-    output_every : int — keep every k-th step
-    n_rps : float — propeller rate, held [1/s]
-    current_table : (k, 3) array — depth [m], north, east current [m/s]; None: no current
-    speed_scale_m_s : float — the run's speed scale; 10× it (+5 m/s) counts as divergence
-    method : str — ``rk4`` (fixed step ``dt_s``) or ``dopri5`` (adaptive Dormand–Prince 5(4) within
-        each ``dt_s``, relative tolerance ``rtol``); the controllers act once per ``dt_s`` either way
+    model : VehicleModel
+        The vehicle.
+    plan : ControlPlan
+        The fin laws.
+    y0 : (12,) float array
+        Initial state u, v, w [m/s], p, q, r [rad/s], x, y, z [m], φ, θ, ψ [rad].
+    n_steps : int
+        Number of steps of ``dt_s``.
+    dt_s : float
+        Control step [s]: the controllers and actuators act once per step, and RK4 steps by it.
+    output_every : int
+        Keep every k-th step.
+    n_rps : float
+        Propeller rate, held [1/s].
+    current_table : (k, 3) float array or None
+        Depth [m], north and east current [m/s] (``Current.table``); None: no current.
+    progress : callable or None
+        Told the fraction done [-] about every 1 % of the run.
+    should_cancel : callable or None
+        Asked as often; True cancels the run.
+    speed_scale_m_s : float
+        The run's speed scale [m/s]; a speed above 10× it + 5 m/s counts as divergence.
+    method : str
+        ``rk4`` (classic RK4, fixed step ``dt_s``) or ``dopri5`` (adaptive Dormand–Prince 5(4)
+        within each ``dt_s``).
+    rtol : float
+        ``dopri5``'s relative tolerance [-] (its absolute tolerance is 0.01 rtol).
+
+    Returns
+    -------
+    RunOutcome
+        The rows reached and, when the vehicle surfaced, why and when the run ended.
+
+    Raises
+    ------
+    SimulationError
+        The state diverged (:func:`diverged_message` says when and how).
+    SimulationCancelled
+        ``should_cancel`` returned True.
     """
     table = np.zeros((1, 3)) if current_table is None else current_table
     arrays = kernel.pack(model, n_rps, table, dt_s, speed_scale_m_s)
@@ -124,7 +177,22 @@ def integrate_run(
 
 
 def diverged_message(status: int, t_s: float, y: FloatArray) -> str:
-    """'diverged at t = … s: why; state …' with the state in the units of the outputs."""
+    """'simulation diverged at t = … s: why; state: …' with the state in the units of the outputs.
+
+    Parameters
+    ----------
+    status : int
+        The kernel's divergence code (``kernel.NOT_FINITE``, ``TOO_FAST``, …).
+    t_s : float
+        Simulated time of the divergence [s].
+    y : (12,) float array
+        The diverged state u, v, w [m/s], p, q, r [rad/s], x, y, z [m], φ, θ, ψ [rad].
+
+    Returns
+    -------
+    str
+        The message, speeds in m/s, rates in deg/s, positions in m and angles in deg.
+    """
     names = ("u", "v", "w", "p", "q", "r", "x", "y", "z", "phi", "theta", "psi")
     units = ("m/s",) * 3 + ("deg/s",) * 3 + ("m",) * 3 + ("deg",) * 3
     values = [float(v) if i < 3 or 6 <= i < 9 else math.degrees(float(v)) for i, v in enumerate(y)]

@@ -135,12 +135,18 @@ class ModelArrays(NamedTuple):
 
     Parameters
     ----------
-    coefficients : array — residual force-model coefficients, ``model.TERMS`` order [SI]
-    params : array — the scalars of :data:`PARAMS`, in that order [SI]
-    added_mass, inverse_mass : (6, 6) arrays — M_A and (M_RB + M_A)⁻¹
-    rudder_lift, stern_lift : arrays — (k, α_s) of ``model.FinLift``
-    current : (k, 3) array — depth [m], north, east current [m/s]
-    stations : (n, 3) array — cross-flow stations x [m], k_y, k_z [kg/m] (``VehicleModel.stations``)
+    coefficients : (len(TERMS),) float array
+        Residual force-model coefficients, ``model.TERMS`` order [SI].
+    params : (N_PARAMS,) float array
+        The scalars of :data:`PARAMS`, in that order [SI].
+    added_mass, inverse_mass : (6, 6) float arrays
+        M_A [kg, kg m, kg m²] and (M_RB + M_A)⁻¹.
+    rudder_lift, stern_lift : (2,) float arrays
+        (k [1/rad²], α_s [rad]) of each pair's ``model.FinLift``.
+    current : (k, 3) float array
+        Depth [m], north and east current [m/s] (``Current.table``).
+    stations : (n, 3) float array
+        Cross-flow stations x [m], k_y, k_z [kg/m] (``VehicleModel.stations``).
     """
 
     coefficients: FloatArray
@@ -156,7 +162,27 @@ class ModelArrays(NamedTuple):
 def pack(
     model: VehicleModel, n_rps: float, current_table: FloatArray, dt_s: float, speed_scale_m_s: float
 ) -> ModelArrays:
-    """Flatten ``model`` for the kernel; switched-off groups become zero coefficients."""
+    """Flatten ``model`` for the kernel; switched-off groups become zero coefficients.
+
+    Parameters
+    ----------
+    model : VehicleModel
+        The vehicle.
+    n_rps : float
+        Propeller rate, held through the run [1/s].
+    current_table : (k, 3) float array
+        Depth [m], north and east current [m/s] (``Current.table``); all zero: no current.
+    dt_s : float
+        Control step [s]; with the fin rate limit it sets the largest fin move per step.
+    speed_scale_m_s : float
+        The run's speed scale [m/s]; a speed above 10× it + 5 m/s counts as divergence.
+
+    Returns
+    -------
+    ModelArrays
+        The flat arrays, integrating with classic RK4 (``params[P_METHOD] = RK4``) to
+        rtol 1e-8, atol 1e-10 until the caller sets another method or tolerance.
+    """
     c = np.array([model.coefficient(name) for name in TERMS], dtype=np.float64)
     p = np.zeros(N_PARAMS)
     restoring = "restoring" in model.enabled
@@ -226,7 +252,36 @@ def _coriolis(
 # ModelArrays tuple to a call per stage cost 12 % of the 250 s turn, measured)
 @njit(cache=True, error_model="numpy", inline="always")
 def rhs(y: FloatArray, dr: float, ds: float, m: ModelArrays, out: FloatArray, aux: FloatArray) -> None:
-    """ẏ for fin angles (dr, ds) [rad] of model ``m``; also fills ``aux`` (effective angles, thrust, ν_r)."""
+    """ẏ for fin angles (dr, ds) of model ``m``, in place in ``out``; also fills ``aux``.
+
+    The equations of ``dynamics/model.py`` written out in scalars; ``dynamics/rhs.py`` is the
+    same right-hand side with the matrices (the tests hold the two to 1e-9).
+
+    Parameters
+    ----------
+    y : (12,) float array
+        State u, v, w [m/s], p, q, r [rad/s], x, y, z [m] (NED), φ, θ, ψ [rad].
+    dr : float
+        Rudder angle, after saturation and rate limit [rad].
+    ds : float
+        Stern-plane angle, after saturation and rate limit [rad].
+    m : ModelArrays
+        The packed model (:func:`pack`).
+    out : (12,) float array
+        Receives ẏ, in the units of ``y`` per second [1/s].
+    aux : (6,) float array
+        Receives the effective rudder and stern-plane angles [rad], the thrust [N] and the
+        relative velocities u_r, v_r, w_r [m/s] (``A_*`` layout).
+
+    References
+    ----------
+    Hasanvand, A., Seif, M. S. (2026). SUT-AUVSIM. Modares Mechanical Engineering 26(12),
+    Eq. 13–15 (propeller, equation of motion) and Eq. 28–29 (effective fin angles).
+
+    Fossen, T. I. (2011). Handbook of Marine Craft Hydrodynamics and Motion Control. Wiley,
+    Eq. 2.18 and 2.29 (kinematics), Theorem 3.2 and Eq. 3.44 (C_RB), Eq. 4.6 (restoring forces),
+    Eq. 6.43 (C_A).
+    """
     C, P, MA, Minv = m.coefficients, m.params, m.added_mass, m.inverse_mass
     lift_r, lift_s, cur, XF = m.rudder_lift, m.stern_lift, m.current, m.stations
     u, v, w, p, q, r = y[0], y[1], y[2], y[3], y[4], y[5]
@@ -347,7 +402,21 @@ def rhs(y: FloatArray, dr: float, ds: float, m: ModelArrays, out: FloatArray, au
 
 @njit(cache=True)
 def check_state(y: FloatArray, P: FloatArray) -> int:
-    """OK, or why the state is a diverged one."""
+    """OK, or why the state is a diverged one.
+
+    Parameters
+    ----------
+    y : (12,) float array
+        State u, v, w [m/s], p, q, r [rad/s], x, y, z [m], φ, θ, ψ [rad].
+    P : (N_PARAMS,) float array
+        The model's scalars (``ModelArrays.params``): the limits ``v_max`` [m/s], ``w_max``
+        [rad/s], ``theta_max`` [rad] and the surface depth [m].
+
+    Returns
+    -------
+    int
+        ``OK``, or ``NOT_FINITE``, ``TOO_FAST``, ``SPINNING``, ``PITCH_LIMIT`` or ``SURFACED``.
+    """
     for i in range(12):
         if not math.isfinite(y[i]):
             return NOT_FINITE
@@ -475,13 +544,53 @@ def run_steps(
     rows: FloatArray,
     substep: FloatArray,
 ) -> tuple[int, int]:
-    """Steps i0 … i1−1 of ``dt`` [s], in place on ``y``, ``mem`` (and ``substep``).
+    """Steps i0 … i1−1 of ``dt``, in place on ``y``, ``mem`` and ``substep``.
 
     Classic RK4 at ``dt`` (:func:`_rk4_step`), or (``params[P_METHOD] == DOPRI5``) adaptive
     Dormand–Prince within each ``dt`` (:func:`_dopri_interval`); either way the controllers and
     actuators act once per ``dt``. Row k of ``rows`` holds the state at step k·out_every; the last
-    row (step n_steps) is written when i1 == n_steps. Returns (status, steps done): status OK, a
-    divergence code, or SURFACED.
+    row (step n_steps) is written when i1 == n_steps.
+
+    Parameters
+    ----------
+    y : (12,) float array
+        State u, v, w [m/s], p, q, r [rad/s], x, y, z [m], φ, θ, ψ [rad], advanced in place.
+    mem : (N_MEM,) float array
+        Controller and actuator memory (``control.controllers.M_*``): fin angles and zigzag
+        references [rad], zigzag signs and flags [-]; advanced in place.
+    i0 : int
+        First step to take.
+    i1 : int
+        One past the last step to take.
+    n_steps : int
+        Steps of the whole run.
+    dt : float
+        Control step [s].
+    out_every : int
+        Keep every k-th step in ``rows``.
+    m : ModelArrays
+        The packed model (:func:`pack`).
+    plan : PlanArrays
+        The packed control plan (``ControlPlan.arrays``).
+    rows : (n_steps // out_every + 1, N_RAW) float array
+        Receives the raw rows (:data:`RAW_COLUMNS`) [s, m/s, rad/s, m, rad, N].
+    substep : (1,) float array
+        Dormand–Prince's step size [s], carried from one call to the next (unused by RK4).
+
+    Returns
+    -------
+    status : int
+        ``OK``, a divergence code (:func:`check_state`, ``STEP_TOO_SMALL``) or ``SURFACED``.
+    done : int
+        The step reached: i1 when ``status`` is ``OK``.
+
+    References
+    ----------
+    Dormand, J. R., Prince, P. J. (1980). A family of embedded Runge–Kutta formulae. J. Comput.
+    Appl. Math. 6(1), 19–26.
+
+    Hairer, E., Nørsett, S. P., Wanner, G. (1993). Solving Ordinary Differential Equations I,
+    2nd ed. Springer, §II.1 (RK4) and §II.4 (step size control).
     """
     P = m.params
     k1, k2, k3, k4, yt = np.empty(12), np.empty(12), np.empty(12), np.empty(12), np.empty(12)
@@ -517,7 +626,22 @@ def run_steps(
 
 @njit(cache=True)
 def time_rhs(y: FloatArray, n: int, m: ModelArrays) -> float:
-    """``n`` RHS evaluations in a compiled loop (for the benchmark); returns a checksum."""
+    """``n`` evaluations of :func:`rhs` in a compiled loop, for the benchmark.
+
+    Parameters
+    ----------
+    y : (12,) float array
+        State u, v, w [m/s], p, q, r [rad/s], x, y, z [m], φ, θ, ψ [rad].
+    n : int
+        Number of evaluations.
+    m : ModelArrays
+        The packed model (:func:`pack`).
+
+    Returns
+    -------
+    float
+        A checksum (the sum of the ṙ found) [rad/s²], so that the loop is not optimised away.
+    """
     out, aux = np.empty(12), np.empty(6)
     s = 0.0
     for i in range(n):

@@ -16,7 +16,27 @@ def rotation_matrix(phi: float, theta: float, psi: float) -> FloatArray:
 
     Parameters
     ----------
-    phi, theta, psi : float — roll, pitch, yaw [rad]
+    phi : float
+        Roll angle φ [rad].
+    theta : float
+        Pitch angle θ [rad].
+    psi : float
+        Yaw angle ψ [rad].
+
+    Returns
+    -------
+    (3, 3) float array
+        The rotation matrix [-], orthonormal: its transpose maps NED to body axes.
+
+    References
+    ----------
+    Fossen, T. I. (2011). Handbook of Marine Craft Hydrodynamics and Motion Control. Wiley, Eq. 2.18.
+
+    Examples
+    --------
+    >>> import math
+    >>> (rotation_matrix(0.0, 0.0, math.pi / 2) @ [1.0, 0.0, 0.0]).round(12)  # heading east
+    array([0., 1., 0.])
     """
     cf, sf = np.cos(phi), np.sin(phi)
     ct, st = np.cos(theta), np.sin(theta)
@@ -35,7 +55,19 @@ def euler_rate_matrix(phi: float, theta: float) -> FloatArray:
 
     Parameters
     ----------
-    phi, theta : float — roll, pitch [rad]
+    phi : float
+        Roll angle φ [rad].
+    theta : float
+        Pitch angle θ [rad], |θ| < 90°.
+
+    Returns
+    -------
+    (3, 3) float array
+        The Euler-angle rate matrix [-].
+
+    References
+    ----------
+    Fossen, T. I. (2011). Handbook of Marine Craft Hydrodynamics and Motion Control. Wiley, Eq. 2.29.
     """
     cf, sf = np.cos(phi), np.sin(phi)
     ct, tt = np.cos(theta), np.tan(theta)
@@ -43,5 +75,20 @@ def euler_rate_matrix(phi: float, theta: float) -> FloatArray:
 
 
 def skew(a: FloatArray) -> FloatArray:
-    """S(a) [-] with S(a) b = a × b (Fossen 2011, Eq. 2.10)."""
+    """S(a) with S(a) b = a × b (Fossen 2011, Eq. 2.10).
+
+    Parameters
+    ----------
+    a : (3,) float array
+        The vector, in any unit [-].
+
+    Returns
+    -------
+    (3, 3) float array
+        The skew-symmetric matrix S(a), in the unit of ``a``.
+
+    References
+    ----------
+    Fossen, T. I. (2011). Handbook of Marine Craft Hydrodynamics and Motion Control. Wiley, Eq. 2.10.
+    """
     return np.array([[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]])

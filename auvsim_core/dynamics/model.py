@@ -86,8 +86,12 @@ CROSS_FLOW_TERMS = {
 class FinLift:
     """Normalised fin lift c(α) = C_L(α)/C_Lα [-]: ``hydro.lift.clipped_cubic`` with its constants.
 
-    Parameters: ``cubic_per_rad2`` k = cubic_per_rad3 / lift_slope_per_rad [1/rad²] (seed Eq. 27's
-    cubic term), ``stall_angle_rad`` α_s [rad], past which the lift is held.
+    Parameters
+    ----------
+    cubic_per_rad2 : float
+        k = cubic_per_rad3 / lift_slope_per_rad [1/rad²] (seed Eq. 27's cubic term).
+    stall_angle_rad : float
+        α_s, past which the lift is held [rad].
     """
 
     cubic_per_rad2: float = 0.0
@@ -98,7 +102,18 @@ class FinLift:
 
     @classmethod
     def of(cls, fin: FinModel) -> FinLift:
-        """The lift of a ``hydro.lift.FinModel``."""
+        """The normalised lift of a fin pair.
+
+        Parameters
+        ----------
+        fin : FinModel
+            The pair's lift model (``hydro.lift``).
+
+        Returns
+        -------
+        FinLift
+            Its cubic term over its lift slope, and its stall angle.
+        """
         return cls(fin.cubic_per_rad3 / fin.lift_slope_per_rad, fin.stall_angle_rad)
 
 
@@ -108,26 +123,45 @@ class VehicleModel:
 
     Parameters
     ----------
-    name : str — design name
-    length_m : float — hull length L [m]
-    mass_kg : float — mass m [kg]
-    weight_n, buoyancy_n : float — W = m g and B = ρ g ∇ [N]
-    xg_m, zg_m : float — centre of gravity from the CB (x forward, z down) [m]
-    inertia_kg_m2 : (Ixx, Iyy, Izz) about the CB [kg m²]
-    added_mass : (6, 6) array — M_A, symmetric [kg, kg m, kg m²]
-    coefficients : dict — residual force-model coefficients, SNAME names (see the module doc) [SI]
-    x_rudder_m, x_stern_m : float — lift points of the rudders and stern planes from the CB [m] (< 0 aft)
-    rudder_lift, stern_lift : FinLift — normalised lift c(α) of each pair [-]
-    max_deflection_rad : float — fin saturation [rad]
-    max_rate_rad_s : float — fin rate limit [rad/s]
-    propulsion : Propeller — the propeller (paper Eq. 13–14, ``propulsion/propeller.py``)
-    enabled : frozenset — the force groups switched on (subset of :data:`GROUPS`)
-    user_given : frozenset — derivative names the design gave (``derivatives_override``)
-    ignored_terms : dict — residuals of derivative names outside the force model (e.g. an override
-        of Kvw beyond what C_A gives): the simulator does not use them, and says so
-    cross_flow_stations : (n, 3) array — x [m], k_y, k_z [kg/m] of the integrated cross flow
-    cross_flow : dict — ``horizontal`` and ``vertical``: ``integrated`` or ``split``
-    cross_flow_notes : dict — why a plane is split when integrated was asked (an override)
+    name : str
+        Design name.
+    length_m : float
+        Hull length L [m].
+    mass_kg : float
+        Mass m [kg].
+    weight_n, buoyancy_n : float
+        W = m g and B = ρ g ∇ [N].
+    xg_m, zg_m : float
+        Centre of gravity from the CB (x forward, z down) [m].
+    inertia_kg_m2 : tuple[float, float, float]
+        (Ixx, Iyy, Izz) about the CB [kg m²].
+    added_mass : (6, 6) float array
+        M_A, symmetric [kg, kg m, kg m²].
+    coefficients : dict[str, float]
+        Residual force-model coefficients, SNAME names (see the module doc) [SI].
+    x_rudder_m, x_stern_m : float
+        Lift points of the rudders and stern planes from the CB, < 0 aft [m].
+    rudder_lift, stern_lift : FinLift
+        Normalised lift c(α) of each pair [-].
+    max_deflection_rad : float
+        Fin saturation [rad].
+    max_rate_rad_s : float
+        Fin rate limit [rad/s].
+    propulsion : Propeller
+        The propeller (paper Eq. 13–14, ``propulsion/propeller.py``).
+    enabled : frozenset[str]
+        The force groups switched on (a subset of :data:`GROUPS`).
+    user_given : frozenset[str]
+        Derivative names the design gave (``derivatives_override``).
+    ignored_terms : dict[str, float]
+        Residuals of derivative names outside the force model (e.g. an override of Kvw beyond
+        what C_A gives) [SI]: the simulator does not use them, and says so.
+    cross_flow_stations : (n, 3) float array
+        x [m], k_y, k_z [kg/m] of the integrated cross flow.
+    cross_flow : dict[str, str]
+        ``horizontal`` and ``vertical``: ``integrated`` or ``split``.
+    cross_flow_notes : dict[str, str]
+        Why a plane is split when integrated was asked (an override).
     """
 
     name: str
@@ -171,9 +205,21 @@ class VehicleModel:
     ) -> VehicleModel:
         """The model of ``derivatives`` (hydro → dynamics contract); fin limits, propeller from the design.
 
-        ``cross_flow`` (``integrated`` | ``split``; None: the design's ``hydro.cross_flow``) applies to
-        each plane unless the design overrides one of that plane's cross-flow derivatives, which
-        then keeps the split form so that the override is used (and the model says so).
+        Parameters
+        ----------
+        derivatives : Derivatives
+            The design's derivative set (``hydro.derivatives.estimate_derivatives``).
+        design : Design
+            The design: name, length, fin limits, propeller and fluid.
+        cross_flow : str or None
+            ``integrated`` or ``split`` (None: the design's ``hydro.cross_flow``), for each plane
+            unless the design overrides one of that plane's cross-flow derivatives, which then
+            keeps the split form so that the override is used (and the model says so).
+
+        Returns
+        -------
+        VehicleModel
+            The model, its coefficients the residuals of the derivatives (module doc).
         """
         values = dict(derivatives.values)
         coupling = dict(derivatives.coupling)
@@ -214,15 +260,42 @@ class VehicleModel:
 
     # ---------------------------------------------------------------- views
     def mass_matrix(self) -> FloatArray:
-        """M = M_RB + M_A [kg, kg m, kg m²]."""
+        """M = M_RB + M_A.
+
+        Returns
+        -------
+        (6, 6) float array
+            The total inertia matrix [kg, kg m, kg m²], symmetric positive definite.
+        """
         return self.rigid_body_mass() + self.added_mass
 
     def rigid_body_mass(self) -> FloatArray:
-        """M_RB (Fossen 2011, Eq. 3.44)."""
+        """M_RB about the CB, r_g = (x_g, 0, z_g) (Fossen 2011, Eq. 3.44).
+
+        Returns
+        -------
+        (6, 6) float array
+            The rigid-body inertia matrix [kg, kg m, kg m²].
+
+        References
+        ----------
+        Fossen, T. I. (2011). Handbook of Marine Craft Hydrodynamics and Motion Control. Wiley, Eq. 3.44.
+        """
         return rigid_body_matrix(self.mass_kg, self.xg_m, self.zg_m, self.inertia_kg_m2)
 
     def coefficient(self, name: str) -> float:
-        """A residual coefficient, 0 when its group is off or the station sums replace it."""
+        """A residual coefficient, 0 when its group is off or the station sums replace it.
+
+        Parameters
+        ----------
+        name : str
+            A force-model term of :data:`TERMS` (``Xuu``, ``Yuudr``, …).
+
+        Returns
+        -------
+        float
+            The coefficient in force in the simulation [SI].
+        """
         group = "damping" if name in DAMPING_TERMS else "lift" if name in LIFT_TERMS else "fins"
         for plane, names in CROSS_FLOW_TERMS.items():
             if name in names and self.cross_flow[plane] == "integrated":
@@ -230,7 +303,13 @@ class VehicleModel:
         return float(self.coefficients.get(name, 0.0)) if group in self.enabled else 0.0
 
     def stations(self) -> FloatArray:
-        """The cross-flow stations in force: (x, k_y, k_z), a split plane's column zero, (n, 3)."""
+        """The cross-flow stations in force: a split plane's column zero, empty with damping off.
+
+        Returns
+        -------
+        (n, 3) float array
+            Rows x [m], k_y, k_z [kg/m], C-contiguous, the all-zero rows dropped.
+        """
         rows = np.array(self.cross_flow_stations, dtype=float).reshape(-1, 3)
         if "damping" not in self.enabled:
             return np.zeros((0, 3))
@@ -240,20 +319,60 @@ class VehicleModel:
         return np.ascontiguousarray(rows[np.any(rows[:, 1:] != 0.0, axis=1)])
 
     def without(self, *groups: str) -> VehicleModel:
-        """A copy with force groups off: ``damping``, ``lift``, ``fins``, ``restoring``, ``propulsion``."""
+        """A copy with force groups off.
+
+        Parameters
+        ----------
+        *groups : str
+            Groups of :data:`GROUPS`: ``damping``, ``lift``, ``fins``, ``restoring``, ``propulsion``.
+
+        Returns
+        -------
+        VehicleModel
+            The same model with those groups switched off.
+
+        Raises
+        ------
+        ValueError
+            A name that is not a force group.
+        """
         unknown = set(groups) - set(GROUPS)
         if unknown:
             raise ValueError(f"unknown force groups {sorted(unknown)}; known: {GROUPS}")
         return replace(self, enabled=self.enabled - set(groups))
 
     def trim_rps(self, speed_m_s: float) -> float:
-        """Self-propulsion propeller rate [1/s] at ``speed_m_s`` [m/s] (0 with propulsion off)."""
+        """Self-propulsion propeller rate at a straight-run speed.
+
+        Parameters
+        ----------
+        speed_m_s : float
+            Surge speed through the water [m/s].
+
+        Returns
+        -------
+        float
+            The rate whose net thrust balances the axial drag −Xuu u|u| [1/s]; 0 with
+            propulsion off.
+
+        Raises
+        ------
+        DesignError
+            The propeller's K_T(J) never reaches the drag.
+        """
         if "propulsion" not in self.enabled:
             return 0.0
         return self.propulsion.trim_rps(speed_m_s, self.coefficient("Xuu"))
 
     def summary(self) -> dict[str, Any]:
-        """The model's numbers as JSON (for results and reports)."""
+        """The model's numbers as JSON (for results and reports).
+
+        Returns
+        -------
+        dict
+            Mass properties, added-mass matrix, coefficients, fin limits (in degrees), force groups
+            and cross-flow form; the station count, not the stations.
+        """
         return {
             "name": self.name,
             "length_m": self.length_m,
@@ -281,7 +400,22 @@ class VehicleModel:
 def residual_coefficients(
     values: Mapping[str, float], coupling: Mapping[str, float], incidence: Mapping[str, float]
 ) -> dict[str, float]:
-    """values − coupling − fin_incidence for every force-model term (contract of docs/architecture.md)."""
+    """values − coupling − fin_incidence for every force-model term (contract of docs/architecture.md).
+
+    Parameters
+    ----------
+    values : mapping of str to float
+        The derivative totals, SNAME names [SI].
+    coupling : mapping of str to float
+        Their parts that C_A(ν_r)ν_r reproduces (``Derivatives.coupling``) [SI].
+    incidence : mapping of str to float
+        Their parts that the effective fin angles reproduce (``Derivatives.fin_incidence``) [SI].
+
+    Returns
+    -------
+    dict[str, float]
+        The residual of every name of :data:`TERMS`, 0 where the derivatives give none [SI].
+    """
     return {
         name: float(values.get(name, 0.0)) - float(coupling.get(name, 0.0)) - float(incidence.get(name, 0.0))
         for name in TERMS
@@ -291,7 +425,22 @@ def residual_coefficients(
 def unmodelled_residuals(
     values: Mapping[str, float], coupling: Mapping[str, float], incidence: Mapping[str, float]
 ) -> dict[str, float]:
-    """Residuals of names outside the force model (added masses aside) that are not zero."""
+    """Residuals of names outside the force model (added masses aside) that are not zero.
+
+    Parameters
+    ----------
+    values : mapping of str to float
+        The derivative totals, SNAME names [SI].
+    coupling : mapping of str to float
+        Their parts that C_A(ν_r)ν_r reproduces [SI].
+    incidence : mapping of str to float
+        Their parts that the effective fin angles reproduce [SI].
+
+    Returns
+    -------
+    dict[str, float]
+        The residuals beyond 1e-9 of their derivative, by name [SI]: what the simulator leaves out.
+    """
     out = {}
     for name, value in values.items():
         if name in TERMS or name.endswith("dot"):

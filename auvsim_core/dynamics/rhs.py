@@ -21,7 +21,25 @@ IntArray = NDArray[np.int64]
 
 
 def coriolis_matrix(mass: FloatArray, nu: FloatArray) -> FloatArray:
-    """C(ν) [kg/s, …] of a symmetric inertia matrix, skew-symmetric (Fossen 2011, Theorem 3.2, Eq. 6.43)."""
+    """C(ν) of a symmetric inertia matrix, skew-symmetric (Fossen 2011, Theorem 3.2, Eq. 6.43).
+
+    Parameters
+    ----------
+    mass : (6, 6) float array
+        A symmetric inertia matrix, M_RB or M_A [kg, kg m, kg m²].
+    nu : (6,) float array
+        Velocities u, v, w [m/s] and rates p, q, r [rad/s] (relative to the water for C_A).
+
+    Returns
+    -------
+    (6, 6) float array
+        C(ν) [kg/s, kg m/s, kg m²/s], with C(ν)ν the Coriolis and centripetal forces [N, N m].
+
+    References
+    ----------
+    Fossen, T. I. (2011). Handbook of Marine Craft Hydrodynamics and Motion Control. Wiley,
+    Theorem 3.2 and Eq. 6.43.
+    """
     a = mass[:3, :] @ nu
     b = mass[3:, :] @ nu
     c = np.zeros((6, 6))
@@ -32,7 +50,26 @@ def coriolis_matrix(mass: FloatArray, nu: FloatArray) -> FloatArray:
 
 
 def restoring_vector(model: VehicleModel, phi: float, theta: float) -> FloatArray:
-    """g(η) [N, N m], origin at the CB, r_g = (x_g, 0, z_g) (Fossen 2011, Eq. 4.6)."""
+    """g(η), origin at the CB, r_g = (x_g, 0, z_g) (Fossen 2011, Eq. 4.6).
+
+    Parameters
+    ----------
+    model : VehicleModel
+        The vehicle (W, B, x_g, z_g).
+    phi : float
+        Roll angle φ [rad].
+    theta : float
+        Pitch angle θ [rad].
+
+    Returns
+    -------
+    (6,) float array
+        The restoring forces and moments [N, N m]; zero with ``restoring`` off.
+
+    References
+    ----------
+    Fossen, T. I. (2011). Handbook of Marine Craft Hydrodynamics and Motion Control. Wiley, Eq. 4.6.
+    """
     if "restoring" not in model.enabled:
         return np.zeros(6)
     w, b, xg, zg = model.weight_n, model.buoyancy_n, model.xg_m, model.zg_m
@@ -50,7 +87,20 @@ def restoring_vector(model: VehicleModel, phi: float, theta: float) -> FloatArra
 
 
 def hydrodynamic_forces(model: VehicleModel, nu_r: FloatArray) -> FloatArray:
-    """τ_h = −D(ν_r)ν_r + lift and residual cross terms [N, N m] (force model of ``model.py``)."""
+    """τ_h = −D(ν_r)ν_r + lift and residual cross terms (the force model of ``model.py``).
+
+    Parameters
+    ----------
+    model : VehicleModel
+        The vehicle (its residual coefficients).
+    nu_r : (6,) float array
+        Velocities relative to the water u_r, v_r, w_r [m/s] and rates p, q, r [rad/s].
+
+    Returns
+    -------
+    (6,) float array
+        X, Y, Z [N] and K, M, N [N m], without the fins, the propeller and the station sums.
+    """
     u, v, w, p, q, r = nu_r
     c = model.coefficient
     return np.array(
@@ -70,7 +120,20 @@ def hydrodynamic_forces(model: VehicleModel, nu_r: FloatArray) -> FloatArray:
 
 
 def cross_flow_forces(model: VehicleModel, nu_r: FloatArray) -> FloatArray:
-    """Cross-flow drag integrated along the hull at the local (v + x r, w − x q) [N, N m] (model.py)."""
+    """Cross-flow drag integrated along the hull at the local (v + x r, w − x q) (``model.py``).
+
+    Parameters
+    ----------
+    model : VehicleModel
+        The vehicle (its stations in force, ``VehicleModel.stations``).
+    nu_r : (6,) float array
+        Velocities relative to the water u_r, v_r, w_r [m/s] and rates p, q, r [rad/s].
+
+    Returns
+    -------
+    (6,) float array
+        (0, Y, Z) [N] and (0, M, N) [N m] of the station sums.
+    """
     st = model.stations()
     x, ky, kz = st[:, 0], st[:, 1], st[:, 2]
     _, v, w, _, q, r = nu_r
@@ -80,7 +143,28 @@ def cross_flow_forces(model: VehicleModel, nu_r: FloatArray) -> FloatArray:
 
 
 def effective_angles(model: VehicleModel, nu_r: FloatArray, dr: float, ds: float) -> tuple[float, float]:
-    """Effective rudder and stern-plane angles [rad] (paper Eq. 28–29, contract signs)."""
+    """Effective rudder and stern-plane angles (paper Eq. 28–29, contract signs).
+
+    Parameters
+    ----------
+    model : VehicleModel
+        The vehicle (the fins' lift points).
+    nu_r : (6,) float array
+        Velocities relative to the water u_r, v_r, w_r [m/s] and rates p, q, r [rad/s].
+    dr : float
+        Rudder angle [rad].
+    ds : float
+        Stern-plane angle [rad].
+
+    Returns
+    -------
+    rudder_eff, stern_eff : float
+        δr + atan2(v_r + x_r r, u_r) and δs + atan2(w_r − x_s q, u_r) [rad].
+
+    References
+    ----------
+    Hasanvand, A., Seif, M. S. (2026). SUT-AUVSIM. Modares Mechanical Engineering 26(12), Eq. 28–29.
+    """
     u, v, w, _, q, r = nu_r
     return (
         dr + float(np.arctan2(v + model.x_rudder_m * r, u)),
@@ -89,7 +173,24 @@ def effective_angles(model: VehicleModel, nu_r: FloatArray, dr: float, ds: float
 
 
 def fin_forces(model: VehicleModel, nu_r: FloatArray, dr: float, ds: float) -> FloatArray:
-    """τ_fins [N, N m]: Y = Yuudr u² c(δr_eff), N = Nuudr u² c(δr_eff), Z, M likewise with δs_eff."""
+    """τ_fins: Y = Yuudr u² c(δr_eff), N = Nuudr u² c(δr_eff), Z and M likewise with δs_eff.
+
+    Parameters
+    ----------
+    model : VehicleModel
+        The vehicle (fin coefficients and lift curves).
+    nu_r : (6,) float array
+        Velocities relative to the water u_r, v_r, w_r [m/s] and rates p, q, r [rad/s].
+    dr : float
+        Rudder angle [rad].
+    ds : float
+        Stern-plane angle [rad].
+
+    Returns
+    -------
+    (6,) float array
+        (0, Y, Z) [N] and (0, M, N) [N m] of the fins.
+    """
     er, es = effective_angles(model, nu_r, dr, ds)
     uu = nu_r[0] ** 2
     cr = uu * float(model.rudder_lift(er))
@@ -99,14 +200,63 @@ def fin_forces(model: VehicleModel, nu_r: FloatArray, dr: float, ds: float) -> F
 
 
 def propeller_thrust(model: VehicleModel, n_rps: float, u_r: float) -> float:
-    """Net thrust [N] at the advance ratio of the surge speed through the water (paper Eq. 13–14)."""
+    """Net thrust at the advance ratio of the surge speed through the water (paper Eq. 13–14).
+
+    Parameters
+    ----------
+    model : VehicleModel
+        The vehicle (its propeller).
+    n_rps : float
+        Propeller rate [1/s].
+    u_r : float
+        Surge speed through the water [m/s].
+
+    Returns
+    -------
+    float
+        The thrust [N]; 0 with ``propulsion`` off.
+
+    References
+    ----------
+    Hasanvand, A., Seif, M. S. (2026). SUT-AUVSIM. Modares Mechanical Engineering 26(12), Eq. 13–14.
+    """
     return model.propulsion.thrust_n(n_rps, u_r) if "propulsion" in model.enabled else 0.0
 
 
 def reference_rhs(
     model: VehicleModel, y: FloatArray, dr: float, ds: float, n_rps: float, current_table: FloatArray
 ) -> tuple[FloatArray, dict[str, float]]:
-    """ẏ of the 12-state (ν, η) and the auxiliary outputs, for fin angles (dr, ds) [rad]."""
+    """ẏ of the 12-state (ν, η) and the auxiliary outputs, for fin angles (dr, ds).
+
+    Parameters
+    ----------
+    model : VehicleModel
+        The vehicle.
+    y : (12,) float array
+        State u, v, w [m/s], p, q, r [rad/s], x, y, z [m] (NED), φ, θ, ψ [rad].
+    dr : float
+        Rudder angle, after saturation and rate limit [rad].
+    ds : float
+        Stern-plane angle, after saturation and rate limit [rad].
+    n_rps : float
+        Propeller rate [1/s].
+    current_table : (k, 3) float array
+        Depth [m], north and east current [m/s] (``Current.table``).
+
+    Returns
+    -------
+    ydot : (12,) float array
+        ẏ, in the units of ``y`` per second.
+    aux : dict[str, float]
+        ``rudder_eff``, ``stern_eff`` [rad], ``thrust`` [N], ``ur``, ``vr``, ``wr`` [m/s].
+
+    References
+    ----------
+    Hasanvand, A., Seif, M. S. (2026). SUT-AUVSIM. Modares Mechanical Engineering 26(12), Eq. 15.
+
+    Fossen, T. I. (2011). Handbook of Marine Craft Hydrodynamics and Motion Control. Wiley,
+    Eq. 2.18 and 2.29 (kinematics), Eq. 10.1 (the equation of motion in a current).
+    """
     nu, eta = np.asarray(y[:6], dtype=float), np.asarray(y[6:], dtype=float)
     phi, theta, psi = eta[3:]
     rot = rotation_matrix(phi, theta, psi)
@@ -150,9 +300,36 @@ def reference_run(
     n_rps: float,
     current_table: FloatArray,
 ) -> FloatArray:
-    """The same fixed-step RK4 run as ``kernel.run_steps``, in Python with :func:`reference_rhs`.
+    """``kernel.run_steps``' classic RK4 run (its ``rk4`` method), in Python with :func:`reference_rhs`.
 
-    Returns the raw rows (``kernel.RAW_COLUMNS``); no divergence check.
+    No divergence check, no Dormand–Prince: the reference the compiled RK4 path is tested against.
+
+    Parameters
+    ----------
+    model : VehicleModel
+        The vehicle.
+    plan : PlanArrays
+        The packed control plan (``ControlPlan.arrays``).
+    y0 : (12,) float array
+        Initial state u, v, w [m/s], p, q, r [rad/s], x, y, z [m], φ, θ, ψ [rad].
+    mem0 : (N_MEM,) float array
+        Initial controller and actuator memory (``integrate.start_memory``): fin angles [rad],
+        zigzag signs and flags [-].
+    n_steps : int
+        Number of steps of ``dt``.
+    dt : float
+        Step [s].
+    out_every : int
+        Keep every k-th step.
+    n_rps : float
+        Propeller rate, held [1/s].
+    current_table : (k, 3) float array
+        Depth [m], north and east current [m/s] (``Current.table``).
+
+    Returns
+    -------
+    (n_steps // out_every + 1, N_RAW) float array
+        The raw rows (``kernel.RAW_COLUMNS``, SI and radians).
     """
     y, mem = np.array(y0, dtype=float), np.array(mem0, dtype=float)
     rows = np.zeros((n_steps // out_every + 1, 23))
