@@ -46,9 +46,12 @@ class PlanArrays(NamedTuple):
 
     Parameters
     ----------
-    modes : int array — (rudder mode, stern mode, rudder interpolation, stern interpolation)
-    gains : array — the gains, ``G_*`` layout (SI, radians)
-    rudder_times, rudder_values, stern_times, stern_values : arrays — the channels' schedules
+    modes : (4,) int array
+        (rudder mode, stern mode, rudder interpolation, stern interpolation).
+    gains : (N_GAINS,) float array
+        The gains, ``G_*`` layout (SI, radians).
+    rudder_times, rudder_values, stern_times, stern_values : float arrays
+        The channels' schedules: times [s], values [rad] or [m] (:class:`Channel`).
     """
 
     modes: IntArray
@@ -65,10 +68,14 @@ class Channel:
 
     Parameters
     ----------
-    mode : int — SCHEDULE (angles [rad]), HEADING_PD or DEPTH_PD (references [rad] / [m]), ZIGZAG
-    times_s : array — schedule times [s], non-decreasing
-    values : array — scheduled fin angle [rad], heading [rad] or depth [m]
-    interpolation : int — LINEAR or HOLD (the value of the last point passed)
+    mode : int
+        ``SCHEDULE`` (fin angles), ``HEADING_PD`` or ``DEPTH_PD`` (references), ``ZIGZAG``.
+    times_s : float array
+        Schedule times, non-decreasing [s].
+    values : float array
+        Scheduled fin angle [rad], heading [rad] or depth [m].
+    interpolation : int
+        ``LINEAR``, or ``HOLD`` (the value of the last point passed).
     """
 
     mode: int
@@ -79,22 +86,55 @@ class Channel:
 
 @dataclass(frozen=True, eq=False)
 class ControlPlan:
-    """The rudder and stern-plane laws of a maneuver, with the gains (SI, radians)."""
+    """The rudder and stern-plane laws of a maneuver, with the gains (SI, radians).
+
+    The gains have no defaults here: they are ``maneuvers.base.Gains``' (in degrees), converted
+    by ``Gains.apply``.
+
+    Parameters
+    ----------
+    rudder : Channel
+        The rudder's law.
+    stern : Channel
+        The stern planes' law.
+    heading_kp : float
+        Rudder per heading error [rad/rad].
+    heading_kd_s : float
+        Rudder per yaw rate [s].
+    depth_kp_rad_m : float
+        Pitch reference per depth error [rad/m].
+    depth_kd_rad_s_m : float
+        Pitch reference per heave rate ż [rad/(m/s)].
+    pitch_kp : float
+        Stern plane per pitch error [rad/rad].
+    pitch_kd_s : float
+        Stern plane per pitch rate [s].
+    max_pitch_rad : float
+        Limit of the pitch reference [rad].
+    zigzag_rudder, zigzag_stern : tuple[float, float, float]
+        A zigzag channel's amplitude [rad], switch [rad] and start [s]; zeros when unused.
+    """
 
     rudder: Channel
     stern: Channel
-    heading_kp: float = 1.0
-    heading_kd_s: float = 2.0
-    depth_kp_rad_m: float = math.radians(15.0)
-    depth_kd_rad_s_m: float = 0.0
-    pitch_kp: float = 2.0
-    pitch_kd_s: float = 2.0
-    max_pitch_rad: float = math.radians(20.0)
-    zigzag_rudder: tuple[float, float, float] = (0.0, 0.0, 0.0)  # amplitude [rad], switch [rad], start [s]
+    heading_kp: float
+    heading_kd_s: float
+    depth_kp_rad_m: float
+    depth_kd_rad_s_m: float
+    pitch_kp: float
+    pitch_kd_s: float
+    max_pitch_rad: float
+    zigzag_rudder: tuple[float, float, float] = (0.0, 0.0, 0.0)
     zigzag_stern: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
     def arrays(self) -> PlanArrays:
-        """The plan as the kernel's arrays."""
+        """The plan as the kernel's arrays.
+
+        Returns
+        -------
+        PlanArrays
+            The modes, the gains in ``G_*`` order and the channels' schedules, C-contiguous.
+        """
         modes = np.array(
             [self.rudder.mode, self.stern.mode, self.rudder.interpolation, self.stern.interpolation],
             dtype=np.int64,
@@ -125,7 +165,20 @@ class ControlPlan:
 
 
 def initial_memory(rudder_rad: float = 0.0, stern_rad: float = 0.0) -> FloatArray:
-    """Controller/actuator memory at t = 0: fins at the given angles, zigzags not started."""
+    """Controller and actuator memory at t = 0: fins at the given angles, zigzags not started.
+
+    Parameters
+    ----------
+    rudder_rad : float
+        Rudder angle [rad].
+    stern_rad : float
+        Stern-plane angle [rad].
+
+    Returns
+    -------
+    (N_MEM,) float array
+        The memory, ``M_*`` layout: fin angles and zigzag references [rad], signs and flags [-].
+    """
     mem = np.zeros(N_MEM)
     mem[M_ZIG_R_SIGN] = 1.0
     mem[M_ZIG_S_SIGN] = 1.0
@@ -136,7 +189,26 @@ def initial_memory(rudder_rad: float = 0.0, stern_rad: float = 0.0) -> FloatArra
 
 @njit(cache=True)
 def schedule_value(times: FloatArray, values: FloatArray, t: float, interpolation: int) -> float:
-    """The scheduled value at ``t``: linear between points, or held from the last point passed."""
+    """The scheduled value at ``t``: linear between points, or held from the last point passed.
+
+    Before the first point the first value holds, after the last the last.
+
+    Parameters
+    ----------
+    times : float array
+        Schedule times, non-decreasing [s].
+    values : float array
+        The values at those times, in their own unit (fin angle [rad], heading [rad], depth [m]).
+    t : float
+        Time [s].
+    interpolation : int
+        ``LINEAR`` or ``HOLD``.
+
+    Returns
+    -------
+    float
+        The value at ``t``, in the unit of ``values``.
+    """
     n = times.shape[0]
     i = np.searchsorted(times, t, side="right") - 1  # last point with times[i] <= t
     if i < 0:
@@ -156,7 +228,32 @@ def _clip(x: float, lo: float, hi: float) -> float:
 
 @njit(cache=True)
 def commands(t: float, y: FloatArray, plan: PlanArrays, mem: FloatArray) -> tuple[float, float]:
-    """Commanded (rudder, stern plane) angles [rad] at time ``t`` [s] for state ``y`` (u…r, x…ψ)."""
+    """Commanded rudder and stern-plane angles at time ``t`` for state ``y`` (module doc's laws).
+
+    Parameters
+    ----------
+    t : float
+        Time [s].
+    y : (12,) float array
+        State u, v, w [m/s], p, q, r [rad/s], x, y, z [m], φ, θ, ψ [rad].
+    plan : PlanArrays
+        The packed plan (:meth:`ControlPlan.arrays`).
+    mem : (N_MEM,) float array
+        Controller memory, ``M_*`` layout [rad, -]; a zigzag's state is updated in place.
+
+    Returns
+    -------
+    rudder, stern : float
+        The commanded angles, before saturation and rate limit [rad].
+
+    References
+    ----------
+    Hasanvand, A., Seif, M. S. (2026). SUT-AUVSIM. Modares Mechanical Engineering 26(12), §6.2
+    (the depth autopilot).
+
+    Fossen, T. I. (2011). Handbook of Marine Craft Hydrodynamics and Motion Control. Wiley, Eq. 2.18
+    (the heave rate ż).
+    """
     modes, gains = plan.modes, plan.gains
     r_times, r_values, s_times, s_values = (
         plan.rudder_times,
@@ -215,7 +312,21 @@ def commands(t: float, y: FloatArray, plan: PlanArrays, mem: FloatArray) -> tupl
 
 @njit(cache=True)
 def actuate(mem: FloatArray, dr_cmd: float, ds_cmd: float, max_rad: float, max_step_rad: float) -> None:
-    """Move the fins towards the saturated commands by at most ``max_step_rad`` (rate × dt)."""
+    """Move the fins towards the saturated commands by at most ``max_step_rad`` (rate × dt), in place.
+
+    Parameters
+    ----------
+    mem : (N_MEM,) float array
+        Controller and actuator memory, ``M_*`` layout [rad, -]; its fin angles move.
+    dr_cmd : float
+        Commanded rudder angle [rad].
+    ds_cmd : float
+        Commanded stern-plane angle [rad].
+    max_rad : float
+        Fin saturation [rad].
+    max_step_rad : float
+        The largest fin move in this step [rad] (``math.inf``: none).
+    """
     dr = _clip(dr_cmd, -max_rad, max_rad)
     ds = _clip(ds_cmd, -max_rad, max_rad)
     mem[M_RUDDER] += _clip(dr - mem[M_RUDDER], -max_step_rad, max_step_rad)

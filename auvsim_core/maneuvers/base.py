@@ -1,6 +1,8 @@
 """What every maneuver is: a validated parameter set that yields a :class:`ControlPlan`.
 
-Angles are degrees in documents and radians in plans (README, Conventions).
+Angles are degrees in documents and radians in plans (README, Conventions). Each maneuver's
+defaults are its dataclass's field defaults; its ``from_document`` reads them from the class
+(``cls.rudder_deg``), so that a default is written once.
 """
 
 from __future__ import annotations
@@ -24,17 +26,68 @@ class Maneuver(Protocol):
     kind: ClassVar[str]
 
     @property
-    def start_s(self) -> float: ...
+    def start_s(self) -> float:
+        """The execute time the metrics measure from [s]."""
+        ...
 
-    def plan(self, gains: Gains, initial_depth_m: float, initial_heading_rad: float) -> ControlPlan: ...
+    def plan(self, gains: Gains, initial_depth_m: float, initial_heading_rad: float) -> ControlPlan:
+        """The fin laws of this maneuver from a start condition.
 
-    def to_dict(self) -> dict[str, Any]: ...
+        Parameters
+        ----------
+        gains : Gains
+            Autopilot gains, for the closed-loop channels.
+        initial_depth_m : float
+            Depth at t = 0 [m], held where the maneuver holds depth.
+        initial_heading_rad : float
+            Heading at t = 0 [rad], held where the maneuver holds heading.
+
+        Returns
+        -------
+        ControlPlan
+            The rudder and stern-plane laws, in radians.
+        """
+        ...
+
+    def to_dict(self) -> dict[str, Any]:
+        """The maneuver as the scenario document writes it, defaults filled in.
+
+        Returns
+        -------
+        dict
+            ``type`` and the maneuver's parameters (angles [deg], times [s]).
+        """
+        ...
 
 
 def fin_angle(
     doc: Mapping[str, Any], key: str, path: str, design: Design, default: float | None = None
 ) -> float:
-    """A fin angle [deg] within the design's ± max_deflection_deg."""
+    """A fin angle within the design's ± max_deflection_deg; the default is checked too.
+
+    Parameters
+    ----------
+    doc : mapping
+        The document holding the angle.
+    key : str
+        Its key.
+    path : str
+        The document's dotted path, for messages.
+    design : Design
+        The vehicle (``fins.max_deflection_deg``).
+    default : float or None
+        The angle when ``key`` is absent [deg]; None: the angle is required.
+
+    Returns
+    -------
+    float
+        The angle [deg].
+
+    Raises
+    ------
+    DesignError
+        Not a number, or beyond ± max_deflection_deg.
+    """
     limit = design.fins.max_deflection_deg
     kwargs: dict[str, Any] = {} if default is None else {"default": default}
     value = number(doc, key, path, **kwargs)
@@ -48,9 +101,28 @@ def fin_angle(
 def timed_points(
     raw: Any, field: str, keys: str, max_points: int
 ) -> list[tuple[float, Mapping[str, Any], str]]:
-    """(t_s [s], point, its path) of a list of 1..``max_points`` objects whose ``t_s`` never decreases.
+    """The points of a timed list: 1 to ``max_points`` objects whose ``t_s`` never decreases.
 
-    ``keys`` names the object's keys for the message, e.g. ``"t_s", "depth_m"``.
+    Parameters
+    ----------
+    raw : Any
+        The list as the document gives it.
+    field : str
+        Its dotted path, for messages.
+    keys : str
+        The objects' keys, for messages, e.g. ``'"t_s", "depth_m"'``.
+    max_points : int
+        The most points allowed.
+
+    Returns
+    -------
+    list of (float, mapping, str)
+        (t_s [s], the point, its path) of each point, in order.
+
+    Raises
+    ------
+    DesignError
+        Not such a list, a point not an object, a time out of [0, 1e6] s or decreasing.
     """
     if not isinstance(raw, list) or not 1 <= len(raw) <= max_points:
         raise DesignError(field, raw, f"a list of 1 to {max_points} {{{keys}}} points")
@@ -66,7 +138,23 @@ def timed_points(
     return out
 
 
-def start_time(doc: Mapping[str, Any], path: str, default: float = 5.0) -> float:
+def start_time(doc: Mapping[str, Any], path: str, default: float) -> float:
+    """The maneuver's execute time ``start_s``.
+
+    Parameters
+    ----------
+    doc : mapping
+        The maneuver document.
+    path : str
+        Its dotted path, for messages.
+    default : float
+        The time when ``start_s`` is absent [s] (the maneuver's field default).
+
+    Returns
+    -------
+    float
+        The time, in [0, 1e6] [s].
+    """
     return float(number(doc, "start_s", path, default=default, ge=0.0, le=1e6))
 
 
@@ -76,13 +164,20 @@ class Gains:
 
     Parameters
     ----------
-    heading_kp : float — rudder per heading error [deg/deg]
-    heading_kd_s : float — rudder per yaw rate [deg/(deg/s)] = [s]
-    depth_kp_deg_m : float — pitch reference per depth error [deg/m]
-    depth_kd_deg_s_m : float — pitch reference per heave rate ż [deg/(m/s)]
-    pitch_kp : float — stern plane per pitch error [deg/deg]
-    pitch_kd_s : float — stern plane per pitch rate [s]
-    max_pitch_deg : float — limit of the pitch reference [deg]
+    heading_kp : float
+        Rudder per heading error [deg/deg].
+    heading_kd_s : float
+        Rudder per yaw rate [deg/(deg/s)] = [s].
+    depth_kp_deg_m : float
+        Pitch reference per depth error [deg/m].
+    depth_kd_deg_s_m : float
+        Pitch reference per heave rate ż [deg/(m/s)].
+    pitch_kp : float
+        Stern plane per pitch error [deg/deg].
+    pitch_kd_s : float
+        Stern plane per pitch rate [s].
+    max_pitch_deg : float
+        Limit of the pitch reference [deg].
     """
 
     heading_kp: float = 1.0
@@ -94,10 +189,32 @@ class Gains:
     max_pitch_deg: float = 20.0
 
     def to_dict(self) -> dict[str, float]:
+        """The gains as the scenario's ``maneuver.gains`` writes them.
+
+        Returns
+        -------
+        dict[str, float]
+            Every gain by its field name, in its document unit.
+        """
         return asdict(self)
 
     def apply(self, rudder: Channel, stern: Channel, **zigzag: Any) -> ControlPlan:
-        """The plan with these gains, in radians."""
+        """The plan of two fin laws with these gains, in radians.
+
+        Parameters
+        ----------
+        rudder : Channel
+            The rudder's law.
+        stern : Channel
+            The stern planes' law.
+        **zigzag : tuple[float, float, float]
+            ``zigzag_rudder`` or ``zigzag_stern``: (amplitude [rad], switch [rad], start [s]).
+
+        Returns
+        -------
+        ControlPlan
+            The laws with the gains converted to radians.
+        """
         return ControlPlan(
             rudder=rudder,
             stern=stern,
@@ -113,7 +230,25 @@ class Gains:
 
 
 def parse_gains(doc: Mapping[str, Any], maneuver_path: str = "maneuver") -> Gains:
-    """The maneuver's optional ``gains`` object; every gain has a default."""
+    """The maneuver's optional ``gains`` object; every gain has its :class:`Gains` default.
+
+    Parameters
+    ----------
+    doc : mapping
+        The maneuver document.
+    maneuver_path : str
+        Its dotted path, for messages.
+
+    Returns
+    -------
+    Gains
+        The gains.
+
+    Raises
+    ------
+    DesignError
+        ``gains`` not an object, or a gain not a number in its range.
+    """
     g = section(doc, "gains", maneuver_path, required=False)
     path = join(maneuver_path, "gains")
     d = Gains()
@@ -129,24 +264,95 @@ def parse_gains(doc: Mapping[str, Any], maneuver_path: str = "maneuver") -> Gain
 
 
 def constant(value: float) -> Channel:
-    """An open-loop channel holding ``value`` [rad]."""
+    """An open-loop channel holding one fin angle.
+
+    Parameters
+    ----------
+    value : float
+        The fin angle [rad].
+
+    Returns
+    -------
+    Channel
+        A one-point held schedule.
+    """
     return Channel(SCHEDULE, np.zeros(1), np.array([value]), HOLD)
 
 
 def step(start_s: float, value: float) -> Channel:
-    """0 until ``start_s``, then ``value`` [rad] (the actuator's rate limit makes the ramp)."""
+    """A fin at 0 until ``start_s``, then at ``value`` (the actuator's rate limit makes the ramp).
+
+    Parameters
+    ----------
+    start_s : float
+        Time of the step [s].
+    value : float
+        The fin angle after it [rad].
+
+    Returns
+    -------
+    Channel
+        A two-point held schedule.
+    """
     return Channel(SCHEDULE, np.array([0.0, start_s]), np.array([0.0, value]), HOLD)
 
 
 def hold_heading(heading_rad: float) -> Channel:
+    """The heading autopilot on the rudder, holding one heading.
+
+    Parameters
+    ----------
+    heading_rad : float
+        The heading to hold [rad].
+
+    Returns
+    -------
+    Channel
+        A ``HEADING_PD`` channel.
+    """
     return Channel(HEADING_PD, np.zeros(1), np.array([heading_rad]), HOLD)
 
 
 def hold_depth(depth_m: float) -> Channel:
+    """The depth autopilot on the stern planes, holding one depth.
+
+    Parameters
+    ----------
+    depth_m : float
+        The depth to hold, positive down [m].
+
+    Returns
+    -------
+    Channel
+        A ``DEPTH_PD`` channel.
+    """
     return Channel(DEPTH_PD, np.zeros(1), np.array([depth_m]), HOLD)
 
 
 def flag(doc: Mapping[str, Any], key: str, path: str, default: bool) -> bool:
+    """A boolean ``doc[key]``.
+
+    Parameters
+    ----------
+    doc : mapping
+        The document holding the flag.
+    key : str
+        Its key.
+    path : str
+        The document's dotted path, for messages.
+    default : bool
+        The flag when ``key`` is absent (the maneuver's field default).
+
+    Returns
+    -------
+    bool
+        The flag.
+
+    Raises
+    ------
+    DesignError
+        Not true or false.
+    """
     value = doc.get(key, default)
     if not isinstance(value, bool):
         raise DesignError(join(path, key), value, "true or false")

@@ -22,7 +22,15 @@ PAPER_SCHEDULE = ((0.0, 1.0), (5.0, 3.0), (80.0, 1.0))
 
 @dataclass(frozen=True)
 class DepthChange:
-    """schedule: ((t_s [s], depth_m [m]), …), each depth held from its time on."""
+    """A depth schedule followed by the depth autopilot on the stern planes.
+
+    Parameters
+    ----------
+    schedule : tuple[tuple[float, float], ...]
+        ((t_s [s], depth_m [m]), …): each depth held from its time on.
+    hold_heading : bool
+        The heading autopilot holds the initial heading on the rudder (else the rudder is at 0).
+    """
 
     kind: ClassVar[str] = "depth_change"
     schedule: tuple[tuple[float, float], ...] = field(default=PAPER_SCHEDULE)
@@ -39,16 +47,53 @@ class DepthChange:
 
     @classmethod
     def from_document(cls, doc: Mapping[str, Any], path: str, design: Design) -> DepthChange:
+        """The maneuver of a scenario's ``maneuver`` object, each absent key at its field default.
+
+        Parameters
+        ----------
+        doc : mapping
+            The ``maneuver`` object.
+        path : str
+            Its dotted path, for messages.
+        design : Design
+            The vehicle (its fins' ``max_deflection_deg`` bounds the angles).
+
+        Returns
+        -------
+        DepthChange
+            The validated maneuver.
+
+        Raises
+        ------
+        DesignError
+            A value out of its range, naming the field.
+        """
         raw = doc.get("schedule")
-        if raw is None:
-            return cls(hold_heading=flag(doc, "hold_heading", path, True))
-        points = [
-            (t, float(number(point, "depth_m", p, ge=0.0, le=1e4)))
-            for t, point, p in timed_points(raw, join(path, "schedule"), '"t_s", "depth_m"', 10_000)
-        ]
-        return cls(schedule=tuple(points), hold_heading=flag(doc, "hold_heading", path, True))
+        schedule = cls.schedule
+        if raw is not None:
+            schedule = tuple(
+                (t, float(number(point, "depth_m", p, ge=0.0, le=1e4)))
+                for t, point, p in timed_points(raw, join(path, "schedule"), '"t_s", "depth_m"', 10_000)
+            )
+        return cls(schedule=schedule, hold_heading=flag(doc, "hold_heading", path, cls.hold_heading))
 
     def plan(self, gains: Gains, initial_depth_m: float, initial_heading_rad: float) -> ControlPlan:
+        """The fin laws from a start condition.
+
+        Parameters
+        ----------
+        gains : Gains
+            Autopilot gains, for the closed-loop channels.
+        initial_depth_m : float
+            Depth at t = 0 [m], unused (the schedule sets the depths).
+        initial_heading_rad : float
+            Heading at t = 0 [rad], held when ``hold_heading``.
+
+        Returns
+        -------
+        ControlPlan
+            The depth schedule on the stern planes and the rudder's law, in radians.
+        """
         stern = Channel(
             DEPTH_PD, np.array([t for t, _ in self.schedule]), np.array([d for _, d in self.schedule]), HOLD
         )
@@ -56,5 +101,12 @@ class DepthChange:
         return gains.apply(rudder, stern)
 
     def to_dict(self) -> dict[str, Any]:
+        """The maneuver as the scenario document writes it, defaults filled in.
+
+        Returns
+        -------
+        dict
+            ``type`` and ``schedule`` [{``t_s``, ``depth_m``}], ``hold_heading``.
+        """
         return {"type": self.kind, "schedule": [{"t_s": t, "depth_m": d} for t, d in self.schedule],
                 "hold_heading": self.hold_heading}  # fmt: skip

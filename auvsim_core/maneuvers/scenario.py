@@ -23,6 +23,7 @@ from auvsim_core import library
 from auvsim_core.control.controllers import ControlPlan
 from auvsim_core.design import CROSS_FLOW_MODELS, Design, parse_design
 from auvsim_core.dynamics.current import Current
+from auvsim_core.dynamics.integrate import METHODS
 from auvsim_core.errors import DesignError
 from auvsim_core.maneuvers.base import Gains, Maneuver, parse_gains
 from auvsim_core.maneuvers.depth_change import DepthChange
@@ -40,24 +41,42 @@ MAX_STEPS = 100_000_000
 
 @dataclass(frozen=True)
 class Scenario:
-    """A validated scenario.
+    """A validated scenario; the field defaults are the document's (:func:`parse_scenario`).
 
     Parameters
     ----------
-    name : str — scenario name
-    design : Design — the vehicle
-    maneuver : Maneuver — what the fins do
-    gains : Gains — autopilot gains (used by the closed-loop channels)
-    speed_m_s : float — initial speed through the water, trimmed by the propeller [m/s]
-    initial_depth_m : float — initial depth z [m] (positive down)
-    initial_heading_deg : float — initial heading ψ [deg]
-    current : Current — the ocean current
-    duration_s : float — simulated time [s]
-    dt_s : float — RK4 step [s]
-    output_every : int — keep every k-th step in the trajectory
-    integrator : str — ``rk4`` or ``dopri5``
-    rtol : float — dopri5's relative tolerance [-]
-    cross_flow : str — ``integrated`` (local cross flow along the hull) or ``split`` (Yvv v|v| + …)
+    name : str
+        Scenario name.
+    design : Design
+        The vehicle.
+    maneuver : Maneuver
+        What the fins do.
+    gains : Gains
+        Autopilot gains (used by the closed-loop channels).
+    speed_m_s : float
+        Initial speed through the water, trimmed by the propeller [m/s] (a document's default:
+        the design's).
+    cross_flow : str
+        ``integrated`` (local cross flow along the hull) or ``split`` (Yvv v|v| + …) (a
+        document's default: the design's ``hydro.cross_flow``).
+    initial_depth_m : float
+        Initial depth z, positive down [m] (a depth change's default: its first depth).
+    initial_heading_deg : float
+        Initial heading ψ [deg].
+    current : Current
+        The ocean current.
+    duration_s : float
+        Simulated time [s].
+    dt_s : float
+        Control step [s]: RK4's step, or the interval dopri5 takes adaptive substeps within.
+    output_every : int
+        Keep every k-th step in the trajectory.
+    integrator : str
+        ``rk4`` or ``dopri5`` (``dynamics.integrate.METHODS``).
+    rtol : float
+        dopri5's relative tolerance [-].
+    document : dict
+        The document as given.
     """
 
     name: str
@@ -65,20 +84,20 @@ class Scenario:
     maneuver: Maneuver
     gains: Gains
     speed_m_s: float
-    initial_depth_m: float
-    initial_heading_deg: float
-    current: Current
-    duration_s: float
-    dt_s: float
-    output_every: int
+    cross_flow: str
+    initial_depth_m: float = 1.0
+    initial_heading_deg: float = 0.0
+    current: Current = field(default_factory=Current)
+    duration_s: float = 250.0
+    dt_s: float = 0.01
+    output_every: int = 1
     integrator: str = "rk4"
     rtol: float = 1e-8
-    cross_flow: str = "integrated"
     document: dict[str, Any] = field(default_factory=dict, compare=False)
 
     @property
     def n_steps(self) -> int:
-        """Number of RK4 steps (duration / dt, rounded)."""
+        """Number of control steps (duration / dt, rounded)."""
         return max(1, round(self.duration_s / self.dt_s))
 
     @property
@@ -87,11 +106,23 @@ class Scenario:
         return self.n_steps // self.output_every + 1
 
     def plan(self) -> ControlPlan:
-        """The maneuver's control plan at this scenario's start condition."""
+        """The maneuver's control plan at this scenario's start condition.
+
+        Returns
+        -------
+        ControlPlan
+            The fin laws, from the initial depth and heading.
+        """
         return self.maneuver.plan(self.gains, self.initial_depth_m, math.radians(self.initial_heading_deg))
 
     def to_dict(self) -> dict[str, Any]:
-        """The normalised scenario (design by its document)."""
+        """The normalised scenario, defaults filled in (the design by its document).
+
+        Returns
+        -------
+        dict
+            A scenario document that :func:`parse_scenario` reads back to this scenario.
+        """
         return {
             "name": self.name,
             "design": self.design.document,
@@ -110,7 +141,25 @@ class Scenario:
 
 
 def merge_patch(target: Any, patch: Any) -> Any:
-    """JSON Merge Patch (RFC 7396): objects merge key by key, null deletes, anything else replaces."""
+    """JSON Merge Patch (RFC 7396): objects merge key by key, null deletes, anything else replaces.
+
+    Parameters
+    ----------
+    target : Any
+        The document patched (not changed: the result is a copy).
+    patch : Any
+        The patch.
+
+    Returns
+    -------
+    Any
+        The patched document.
+
+    Examples
+    --------
+    >>> merge_patch({"a": 1, "b": {"c": 2, "d": 3}}, {"b": {"c": None, "e": 4}})
+    {'a': 1, 'b': {'d': 3, 'e': 4}}
+    """
     if not isinstance(patch, Mapping):
         return patch
     out = dict(target) if isinstance(target, Mapping) else {}
@@ -144,7 +193,23 @@ def _design(doc: Mapping[str, Any]) -> Design:
 
 
 def parse_scenario(doc: Any) -> Scenario:
-    """Validate a scenario document; raises :class:`DesignError` naming the first bad field."""
+    """Validate a scenario document (module doc), every absent key at its default.
+
+    Parameters
+    ----------
+    doc : Any
+        The scenario document, JSON-like.
+
+    Returns
+    -------
+    Scenario
+        The validated scenario.
+
+    Raises
+    ------
+    DesignError
+        Naming the first bad field, its value and what is allowed.
+    """
     if not isinstance(doc, Mapping):
         raise DesignError("scenario", type(doc).__name__, "a JSON object")
     design = _design(doc)
@@ -152,10 +217,10 @@ def parse_scenario(doc: Any) -> Scenario:
     kind = choice(mdoc, "type", list(MANEUVERS), "maneuver")
     maneuver = MANEUVERS[kind].from_document(mdoc, "maneuver", design)
     gains = parse_gains(mdoc, "maneuver")
-    default_depth = maneuver.schedule[0][1] if isinstance(maneuver, DepthChange) else 1.0
-    dt = number(doc, "dt_s", default=0.01, gt=0.0, le=1.0)
-    duration = number(doc, "duration_s", default=250.0, gt=0.0, le=1e6)
-    every = integer(doc, "output_every", default=1, ge=1, le=1_000_000)
+    default_depth = maneuver.schedule[0][1] if isinstance(maneuver, DepthChange) else Scenario.initial_depth_m
+    dt = number(doc, "dt_s", default=Scenario.dt_s, gt=0.0, le=1.0)
+    duration = number(doc, "duration_s", default=Scenario.duration_s, gt=0.0, le=1e6)
+    every = integer(doc, "output_every", default=Scenario.output_every, ge=1, le=1_000_000)
     if not duration / dt <= MAX_STEPS + 0.5:  # bounded before rounding: a subnormal dt_s gives inf
         raise DesignError("dt_s", dt, f"large enough that duration_s / dt_s <= {MAX_STEPS:.0e} steps")
     steps = max(1, round(duration / dt))
@@ -170,13 +235,15 @@ def parse_scenario(doc: Any) -> Scenario:
         gains=gains,
         speed_m_s=number(doc, "speed_m_s", default=design.speed_m_s, gt=0.0, le=20.0),
         initial_depth_m=number(doc, "initial_depth_m", default=default_depth, ge=0.0, le=1e4),
-        initial_heading_deg=number(doc, "initial_heading_deg", default=0.0, ge=-360.0, le=360.0),
+        initial_heading_deg=number(
+            doc, "initial_heading_deg", default=Scenario.initial_heading_deg, ge=-360.0, le=360.0
+        ),
         current=parse_current(section(doc, "current", required=False)),
         duration_s=duration,
         dt_s=dt,
         output_every=every,
-        integrator=choice(doc, "integrator", ("rk4", "dopri5"), default="rk4"),
-        rtol=number(doc, "rtol", default=1e-8, ge=1e-13, le=1e-2),
+        integrator=choice(doc, "integrator", tuple(METHODS), default=Scenario.integrator),
+        rtol=number(doc, "rtol", default=Scenario.rtol, ge=1e-13, le=1e-2),
         cross_flow=choice(doc, "cross_flow", CROSS_FLOW_MODELS, default=design.hydro.cross_flow),
         document=dict(doc),
     )
@@ -186,12 +253,34 @@ def parse_current(doc: Mapping[str, Any], path: str = "current") -> Current:
     """A constant current ``{"speed_m_s", "direction_deg"}`` or a depth profile.
 
     ``{"profile": [{"depth_m", "speed_m_s", "direction_deg"}, …]}`` replaces the constant current.
+    An absent speed or direction is :class:`Current`'s default (no current, towards north).
+
+    Parameters
+    ----------
+    doc : mapping
+        The ``current`` object (empty: no current).
+    path : str
+        Its dotted path, for messages.
+
+    Returns
+    -------
+    Current
+        The current.
+
+    Raises
+    ------
+    DesignError
+        A speed out of [0, 10] m/s, a direction out of ±360°, or a profile whose depths do not
+        increase.
     """
+    still = Current()
     profile = doc.get("profile")
     if profile is None:
         return Current(
-            speed_m_s=(number(doc, "speed_m_s", path, default=0.0, ge=0.0, le=10.0),),
-            direction_deg=(number(doc, "direction_deg", path, default=0.0, ge=-360.0, le=360.0),),
+            speed_m_s=(number(doc, "speed_m_s", path, default=still.speed_m_s[0], ge=0.0, le=10.0),),
+            direction_deg=(
+                number(doc, "direction_deg", path, default=still.direction_deg[0], ge=-360.0, le=360.0),
+            ),
         )
     field = join(path, "profile")
     if "speed_m_s" in doc or "direction_deg" in doc:
@@ -205,7 +294,9 @@ def parse_current(doc: Mapping[str, Any], path: str = "current") -> Current:
             raise DesignError(p, point, "an object {depth_m, speed_m_s, direction_deg}")
         depths.append(number(point, "depth_m", p, ge=-1e4, le=1e5))
         speeds.append(number(point, "speed_m_s", p, ge=0.0, le=10.0))
-        directions.append(number(point, "direction_deg", p, default=0.0, ge=-360.0, le=360.0))
+        directions.append(
+            number(point, "direction_deg", p, default=still.direction_deg[0], ge=-360.0, le=360.0)
+        )
         if i and depths[i] <= depths[i - 1]:
             raise DesignError(join(p, "depth_m"), depths[i], f"> {depths[i - 1]:g} (depths must increase)")
     return Current(tuple(depths), tuple(speeds), tuple(directions))

@@ -18,7 +18,15 @@ INTERPOLATIONS = {"linear": LINEAR, "hold": HOLD}
 
 @dataclass(frozen=True)
 class Schedule:
-    """points: ((t_s [s], rudder_deg [deg], stern_plane_deg [deg]), …); interpolation linear|hold."""
+    """A time series of rudder and stern-plane angles, open loop.
+
+    Parameters
+    ----------
+    points : tuple[tuple[float, float, float], ...]
+        ((t_s [s], rudder_deg [deg], stern_plane_deg [deg]), …), times non-decreasing.
+    interpolation : str
+        ``linear`` between the points, or ``hold`` each point's angles until the next.
+    """
 
     kind: ClassVar[str] = "schedule"
     points: tuple[tuple[float, float, float], ...]
@@ -35,6 +43,27 @@ class Schedule:
 
     @classmethod
     def from_document(cls, doc: Mapping[str, Any], path: str, design: Design) -> Schedule:
+        """The maneuver of a scenario's ``maneuver`` object, each absent key at its field default.
+
+        Parameters
+        ----------
+        doc : mapping
+            The ``maneuver`` object.
+        path : str
+            Its dotted path, for messages.
+        design : Design
+            The vehicle (its fins' ``max_deflection_deg`` bounds the angles).
+
+        Returns
+        -------
+        Schedule
+            The validated maneuver.
+
+        Raises
+        ------
+        DesignError
+            A value out of its range, naming the field.
+        """
         keys = '"t_s", "rudder_deg", "stern_plane_deg"'
         points = [
             (
@@ -44,10 +73,26 @@ class Schedule:
             )
             for t, point, p in timed_points(doc.get("points"), join(path, "points"), keys, 100_000)
         ]
-        interpolation = choice(doc, "interpolation", list(INTERPOLATIONS), path, default="linear")
+        interpolation = choice(doc, "interpolation", list(INTERPOLATIONS), path, default=cls.interpolation)
         return cls(points=tuple(points), interpolation=interpolation)
 
     def plan(self, gains: Gains, initial_depth_m: float, initial_heading_rad: float) -> ControlPlan:
+        """The fin laws from a start condition.
+
+        Parameters
+        ----------
+        gains : Gains
+            Autopilot gains, for the closed-loop channels.
+        initial_depth_m : float
+            Depth at t = 0 [m], unused.
+        initial_heading_rad : float
+            Heading at t = 0 [rad], unused.
+
+        Returns
+        -------
+        ControlPlan
+            The two schedules, in radians.
+        """
         times = np.array([p[0] for p in self.points])
         mode = INTERPOLATIONS[self.interpolation]
         rudder = Channel(SCHEDULE, times, np.radians([p[1] for p in self.points]), mode)
@@ -55,6 +100,13 @@ class Schedule:
         return gains.apply(rudder, stern)
 
     def to_dict(self) -> dict[str, Any]:
+        """The maneuver as the scenario document writes it, defaults filled in.
+
+        Returns
+        -------
+        dict
+            ``type`` and ``interpolation``, ``points`` [{``t_s``, ``rudder_deg``, ``stern_plane_deg``}].
+        """
         return {
             "type": self.kind,
             "interpolation": self.interpolation,

@@ -14,7 +14,19 @@ from auvsim_core.maneuvers.base import Gains, constant, fin_angle, flag, hold_de
 
 @dataclass(frozen=True)
 class Straight:
-    """rudder_deg, stern_plane_deg [deg] held from t = 0; hold_depth / hold_heading: autopilot on."""
+    """Fins held at fixed angles from t = 0, or the autopilot holding the initial depth and heading.
+
+    Parameters
+    ----------
+    rudder_deg : float
+        Rudder angle [deg] (unless ``hold_heading``).
+    stern_plane_deg : float
+        Stern-plane angle [deg] (unless ``hold_depth``).
+    hold_depth : bool
+        The depth autopilot holds the initial depth on the stern planes.
+    hold_heading : bool
+        The heading autopilot holds the initial heading on the rudder.
+    """
 
     kind: ClassVar[str] = "straight"
     rudder_deg: float = 0.0
@@ -24,18 +36,56 @@ class Straight:
 
     @property
     def start_s(self) -> float:
+        """t = 0 [s]: a straight run has no execute time."""
         return 0.0
 
     @classmethod
     def from_document(cls, doc: Mapping[str, Any], path: str, design: Design) -> Straight:
+        """The maneuver of a scenario's ``maneuver`` object, each absent key at its field default.
+
+        Parameters
+        ----------
+        doc : mapping
+            The ``maneuver`` object.
+        path : str
+            Its dotted path, for messages.
+        design : Design
+            The vehicle (its fins' ``max_deflection_deg`` bounds the angles).
+
+        Returns
+        -------
+        Straight
+            The validated maneuver.
+
+        Raises
+        ------
+        DesignError
+            A value out of its range, naming the field.
+        """
         return cls(
-            rudder_deg=fin_angle(doc, "rudder_deg", path, design, default=0.0),
-            stern_plane_deg=fin_angle(doc, "stern_plane_deg", path, design, default=0.0),
-            hold_depth=flag(doc, "hold_depth", path, False),
-            hold_heading=flag(doc, "hold_heading", path, False),
+            rudder_deg=fin_angle(doc, "rudder_deg", path, design, default=cls.rudder_deg),
+            stern_plane_deg=fin_angle(doc, "stern_plane_deg", path, design, default=cls.stern_plane_deg),
+            hold_depth=flag(doc, "hold_depth", path, cls.hold_depth),
+            hold_heading=flag(doc, "hold_heading", path, cls.hold_heading),
         )
 
     def plan(self, gains: Gains, initial_depth_m: float, initial_heading_rad: float) -> ControlPlan:
+        """The fin laws from a start condition.
+
+        Parameters
+        ----------
+        gains : Gains
+            Autopilot gains, for the closed-loop channels.
+        initial_depth_m : float
+            Depth at t = 0 [m], held when ``hold_depth``.
+        initial_heading_rad : float
+            Heading at t = 0 [rad], held when ``hold_heading``.
+
+        Returns
+        -------
+        ControlPlan
+            The two fins' laws, in radians.
+        """
         rudder = (
             hold_heading(initial_heading_rad)
             if self.hold_heading
@@ -47,5 +97,12 @@ class Straight:
         return gains.apply(rudder, stern)
 
     def to_dict(self) -> dict[str, Any]:
+        """The maneuver as the scenario document writes it, defaults filled in.
+
+        Returns
+        -------
+        dict
+            ``type`` and ``rudder_deg``, ``stern_plane_deg``, ``hold_depth``, ``hold_heading``.
+        """
         return {"type": self.kind, "rudder_deg": self.rudder_deg, "stern_plane_deg": self.stern_plane_deg,
                 "hold_depth": self.hold_depth, "hold_heading": self.hold_heading}  # fmt: skip
