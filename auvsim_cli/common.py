@@ -2,12 +2,18 @@
 
 from __future__ import annotations
 
+import argparse
 import json
 import sys
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
+from auvsim_core import api
 from auvsim_core.api import AuvsimError, library
+
+if TYPE_CHECKING:
+    from auvsim_core.design import Design
 
 
 class CliError(Exception):
@@ -28,6 +34,26 @@ def read_document(arg: str, kind: str) -> dict[str, Any]:
     if arg in library.names(kind):
         return library.load(kind, arg)
     raise CliError(f"{arg}: no such file, nor a shipped {kind[:-1]} ({', '.join(library.names(kind))})")
+
+
+def add_design_arguments(parser: argparse.ArgumentParser, formats: Sequence[str]) -> None:
+    """The arguments of a command on one design: DESIGN, ``--format``, ``--method``, ``-o/--out``.
+
+    ``--format`` is one of ``formats``, the first by default; :func:`load_design_argument` reads
+    the design they name.
+    """
+    parser.add_argument("design", help="design JSON file, or the name of a shipped design")
+    parser.add_argument("--format", choices=list(formats), default=formats[0])
+    parser.add_argument("--method", choices=["seed", "prestero"], help="override the design's method")
+    parser.add_argument("-o", "--out", help="output file (default: stdout)")
+
+
+def load_design_argument(args: argparse.Namespace) -> Design:
+    """The design of :func:`add_design_arguments`' DESIGN, with ``--method`` when given."""
+    doc = read_document(args.design, "designs")
+    if args.method:
+        doc = {**doc, "method": args.method}
+    return api.load_design(doc)
 
 
 def _refuse_constant(name: str) -> float:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from auvsim_cli.common import read_document, write_output
+from auvsim_cli.common import add_design_arguments, load_design_argument, write_output
 from auvsim_core import api
 
 
@@ -13,17 +13,11 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         "derivatives",
         help="strip-theory hydrodynamic derivatives, added-mass matrix, mass properties, propeller trim",
     )
-    parser.add_argument("design", help="design JSON file, or the name of a shipped design")
-    parser.add_argument("--format", choices=["json", "txt", "csv"], default="json")
-    parser.add_argument("--method", choices=["seed", "prestero"], help="override the design's method")
-    parser.add_argument("-o", "--out", help="output file (default: stdout)")
+    add_design_arguments(parser, ("json", "txt", "csv"))
     parser.set_defaults(func=_run)
 
 
 def _run(args: argparse.Namespace) -> int:
-    doc = read_document(args.design, "designs")
-    if args.method:
-        doc = {**doc, "method": args.method}
-    derivatives = api.derivatives(api.load_design(doc))
+    derivatives = api.derivatives(load_design_argument(args))
     write_output(api.derivatives_table(derivatives, args.format), args.out)
     return 0
