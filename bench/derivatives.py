@@ -1,14 +1,17 @@
 """Time to compute geometry + derivatives of one design: median of many runs per shipped demo design.
 
-python bench/derivatives.py [--repeat N] [--json]
+python bench/derivatives.py [--repeat N] [--json] [--save]
+
+``--save`` writes bench/results/derivatives.json, a figure of docs/performance.md (bench/report.py).
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import statistics
 import time
+
+import record
 
 from auvsim_core import library
 from auvsim_core.design import parse_design
@@ -42,12 +45,16 @@ def bench(repeat: int) -> dict[str, dict[str, float]]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=200)
-    parser.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    record.add_arguments(parser)
     args = parser.parse_args()
     results = bench(args.repeat)
     overall = statistics.median(r["median_ms"] for r in results.values())
-    if args.json:
-        print(json.dumps({"designs": results, "median_of_medians_ms": overall}, indent=2))
+    figures = {
+        "repeat": args.repeat,
+        "median_of_medians_ms": round(overall, 4),
+        "designs": {k: {m: round(v, 4) for m, v in r.items() if m != "runs"} for k, r in results.items()},
+    }
+    if record.emit(args, figures):
         return
     print(f"# geometry + derivatives, {args.repeat} runs each (wall time, ms)")
     print(f"# {'design/method':<26} {'median':>8} {'min':>8} {'max':>8}")

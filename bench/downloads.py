@@ -12,8 +12,6 @@ from __future__ import annotations
 
 import argparse
 import asyncio
-import os
-import signal
 import statistics
 import sys
 import tempfile
@@ -21,7 +19,7 @@ import time
 from pathlib import Path
 
 import httpx
-from load import paper_turning, start, wait_final
+from load import paper_turning, serve, wait_final
 
 
 def rss_mb(pid: int) -> float:
@@ -76,20 +74,15 @@ def main() -> int:
     parser.add_argument("--format", choices=["txt", "csv", "json"], default="json")
     args = parser.parse_args()
     scenario = paper_turning() | {"duration_s": args.steps * 0.01, "dt_s": 0.01, "output_every": 1}
-    with tempfile.TemporaryDirectory(prefix="auvsim-dl-") as folder:
-        process, url = start(Path(folder), workers=1)
-        try:
-            with httpx.Client(base_url=url, timeout=600) as client:
-                job = client.post("/jobs", json={"scenario": scenario}).json()
-                final = wait_final(client, job["id"])
-                assert final["status"] == "succeeded", final
-                time.sleep(1.0)  # let the server settle after storing the result
-            idle = rss_mb(process.pid)
-            path = f"/jobs/{job['id']}/trajectory?format={args.format}"
-            figures = asyncio.run(measure(url, process.pid, path, args.downloads))
-        finally:
-            os.killpg(process.pid, signal.SIGTERM)
-            process.wait(timeout=60)
+    with tempfile.TemporaryDirectory(prefix="auvsim-dl-") as folder, serve(Path(folder), workers=1) as server:
+        with server.client(timeout=600) as client:
+            job = client.post("/jobs", json={"scenario": scenario}).json()
+            final = wait_final(client, job["id"])
+            assert final["status"] == "succeeded", final
+            time.sleep(1.0)  # let the server settle after storing the result
+        idle = rss_mb(server.process.pid)
+        path = f"/jobs/{job['id']}/trajectory?format={args.format}"
+        figures = asyncio.run(measure(server.url, server.process.pid, path, args.downloads))
     downloads = figures["downloads"]
     assert isinstance(downloads, list)
     health = figures["health"]

@@ -1,6 +1,6 @@
 """Load figures of the web service, against a fresh ``auvsim serve`` on 127.0.0.1 (bounded).
 
-python bench/load.py [--clients 50] [--requests 5000] [--jobs 100] [--workers 2] [--json]
+python bench/load.py [--clients 50] [--requests 5000] [--jobs 100] [--workers 2] [--json] [--save]
 
 1. ``GET /jobs/{id}``: ``--requests`` requests from ``--clients`` concurrent httpx clients;
    requests per second, p50 and p99 latency.
@@ -9,30 +9,33 @@ python bench/load.py [--clients 50] [--requests 5000] [--jobs 100] [--workers 2]
 3. ``--jobs`` turning jobs submitted at once: wall time until the queue is drained.
 
 The server runs in a temporary data folder and is stopped at the end; nothing leaves loopback.
+It is started by the API tests' harness (tests/api_support.py), as every service bench does through
+:func:`serve`. ``--save`` writes bench/results/load.json, figures of docs/performance.md.
 """
 
 from __future__ import annotations
 
 import argparse
 import asyncio
-import json
 import os
-import platform
-import signal
-import socket
 import statistics
-import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
 import httpx
+import record
 
 from auvsim_core import library
 
-FINAL = ("succeeded", "failed", "cancelled")
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))  # the one harness
+import api_support
+from api_support import Server, running
+
 TIMEOUT_S = 600.0
 
 
@@ -49,47 +52,18 @@ def paper_turning() -> dict[str, Any]:
     }
 
 
-def free_port() -> int:
-    with socket.socket() as sock:
-        sock.bind(("127.0.0.1", 0))
-        return int(sock.getsockname()[1])
-
-
-def start(data_dir: Path, workers: int, demo: bool = False) -> tuple[subprocess.Popen[bytes], str]:
-    port = free_port()
-    env = {k: v for k, v in os.environ.items() if not k.startswith("AUVSIM_")}
-    env |= {
-        "AUVSIM_DATA_DIR": str(data_dir),
-        "AUVSIM_WORKERS": str(workers),
-        "AUVSIM_MAX_JOBS_PER_TEAM": "1000",
-    }
-    process = subprocess.Popen(
-        [sys.executable, "-m", "auvsim_cli", "serve", "--port", str(port), *(["--demo"] if demo else [])],
-        env=env,
-        stdout=subprocess.DEVNULL,
-        stderr=(data_dir / "server.log").open("wb"),
-        start_new_session=True,
-    )
-    url = f"http://127.0.0.1:{port}"
-    deadline = time.monotonic() + 60
-    while time.monotonic() < deadline:
-        try:
-            if httpx.get(f"{url}/health", timeout=1).status_code == 200:
-                return process, url
-        except httpx.HTTPError:
-            time.sleep(0.1)
-    process.kill()
-    raise SystemExit("the server did not start within 60 s")
+@contextmanager
+def serve(data_dir: Path, workers: int, demo: bool = False) -> Iterator[Server]:
+    """A fresh ``auvsim serve`` on ``data_dir`` with ``workers`` processes, ready (``/health``
+    answers), stopped at the end; a team may queue 1,000 jobs (the drain submits them at once)."""
+    with running(
+        data_dir, *(["--demo"] if demo else []), AUVSIM_WORKERS=str(workers), AUVSIM_MAX_JOBS_PER_TEAM="1000"
+    ) as server:
+        yield server
 
 
 def wait_final(client: httpx.Client, job_id: str, every_s: float = 0.02) -> dict[str, Any]:
-    deadline = time.monotonic() + TIMEOUT_S
-    while time.monotonic() < deadline:
-        job: dict[str, Any] = client.get(f"/jobs/{job_id}").json()
-        if job["status"] in FINAL:
-            return job
-        time.sleep(every_s)
-    raise SystemExit(f"job {job_id} did not end within {TIMEOUT_S} s")
+    return api_support.wait_final(client, job_id, TIMEOUT_S, every_s)
 
 
 def cpu_s(pid: int) -> float:
@@ -217,18 +191,6 @@ def drain(client: httpx.Client, scenario: dict[str, Any], jobs: int) -> dict[str
     }
 
 
-def machine() -> str:
-    cpu = platform.processor() or platform.machine()
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return f"{cpu}, {os.cpu_count()} logical CPUs, Python {platform.python_version()}, {platform.system()}"
-
-
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--clients", type=int, default=50)
@@ -236,42 +198,35 @@ def main() -> int:
     parser.add_argument("--jobs", type=int, default=100)
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--repeat", type=int, default=5, help="turning jobs timed one after the other")
-    parser.add_argument("--json", action="store_true")
+    record.add_arguments(parser)
     args = parser.parse_args()
     if not (1 <= args.clients <= 200 and 1 <= args.requests <= 50_000 and 1 <= args.jobs <= 500):
         raise SystemExit("bounded: clients 1-200, requests 1-50000, jobs 1-500")
     scenario = paper_turning()
-    with tempfile.TemporaryDirectory(prefix="auvsim-load-") as tmp:
-        process, url = start(Path(tmp), args.workers)
-        try:
-            with httpx.Client(base_url=url, timeout=60) as client:
-                turning = turning_latency(client, scenario, args.repeat)
-                short = scenario | {"duration_s": 10.0}
-                probe = client.post("/jobs", json={"scenario": short}).json()["id"]
-                wait_final(client, probe)
-                reads = asyncio.run(hammer(url, f"/jobs/{probe}", args.clients, args.requests, process.pid))
-                lean = asyncio.run(
-                    hammer_lean(url, f"/jobs/{probe}", args.clients, args.requests, process.pid)
-                )
-                drained = drain(client, scenario, args.jobs)
-        finally:
-            os.killpg(process.pid, signal.SIGTERM)
-            try:
-                process.wait(timeout=60)
-            except subprocess.TimeoutExpired:
-                os.killpg(process.pid, signal.SIGKILL)
+    with tempfile.TemporaryDirectory(prefix="auvsim-load-") as tmp, serve(Path(tmp), args.workers) as server:
+        url, pid = server.url, server.process.pid
+        with server.client(timeout=60) as client:
+            turning = turning_latency(client, scenario, args.repeat)
+            short = scenario | {"duration_s": 10.0}
+            probe = client.post("/jobs", json={"scenario": short}).json()["id"]
+            wait_final(client, probe)
+            reads = asyncio.run(hammer(url, f"/jobs/{probe}", args.clients, args.requests, pid))
+            lean = asyncio.run(hammer_lean(url, f"/jobs/{probe}", args.clients, args.requests, pid))
+            drained = drain(client, scenario, args.jobs)
     figures = {
-        "machine": machine(),
         "workers": args.workers,
         "get_job": reads,
         "get_job_lean_client": lean,
         "turning_250s": turning,
         "drain": drained,
     }
-    if args.json:
-        print(json.dumps(figures, indent=2))
+    if record.emit(args, figures):
         return 0
-    print(f"machine: {figures['machine']}; service: {args.workers} worker processes, SQLite")
+    machine = record.machine()
+    print(
+        f"machine: {machine['cpu']}, {machine['logical_cpus']} logical CPUs, Python {machine['python']}; "
+        f"service: {args.workers} worker processes, SQLite"
+    )
     for label, load in (("httpx.AsyncClient", reads), ("minimal asyncio client", lean)):
         print(
             f"GET /jobs/{{id}} ({label}): {load['requests']} requests, {load['clients']} concurrent "

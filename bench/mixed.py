@@ -15,7 +15,6 @@ import argparse
 import asyncio
 import os
 import random
-import signal
 import sys
 import tempfile
 import time
@@ -24,7 +23,7 @@ from pathlib import Path
 
 import httpx
 from downloads import rss_mb
-from load import percentile, start, wait_final
+from load import percentile, serve, wait_final
 
 SHORT = {"design": "fig5-myring", "maneuver": {"type": "turning", "rudder_deg": 15.0}, "duration_s": 20.0}
 
@@ -101,13 +100,9 @@ def main() -> int:
     if not (1 <= args.clients <= 200 and 1 <= args.seconds <= 600):
         raise SystemExit("bounded: clients 1-200, seconds 1-600")
     with tempfile.TemporaryDirectory(prefix="auvsim-mixed-") as folder:
-        process, url = start(Path(folder), args.workers, demo=True)
-        try:
-            asyncio.run(run(url, process.pid, args.clients, args.seconds, args.seed))
-        finally:
-            os.killpg(process.pid, signal.SIGTERM)
-            process.wait(timeout=60)
-        log = (Path(folder) / "server.log").read_text().splitlines()
+        with serve(Path(folder), args.workers, demo=True) as server:
+            asyncio.run(run(server.url, server.process.pid, args.clients, args.seconds, args.seed))
+        log = server.log().splitlines()
         problems = [line for line in log if "Error" in line or "error" in line]
         print(f"server log: {len(log)} lines, {len(problems)} naming an error", *problems[:10], sep="\n  ")
         if os.environ.get("AUVSIM_BENCH_LOG"):

@@ -10,15 +10,13 @@ Prints Schemathesis' summary and the server's log lines that hold a traceback (n
 from __future__ import annotations
 
 import argparse
-import os
-import signal
 import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 
-from load import start
+from load import serve
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -31,9 +29,8 @@ def main() -> int:
     parser.add_argument("--max-time", type=float, default=1800.0, help="bound of the whole run [s]")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory(prefix="auvsim-st-") as folder:
-        process, url = start(Path(folder), workers=2)
         began = time.monotonic()
-        try:
+        with serve(Path(folder), workers=2) as server:
             command = [
                 *(
                     sys.executable,
@@ -42,18 +39,15 @@ def main() -> int:
                     "--config-file",
                     str(ROOT / "tests" / "schemathesis.toml"),
                 ),
-                *("run", str(ROOT / "openapi" / "openapi.json"), "--url", url, "--checks", "all"),
+                *("run", str(ROOT / "openapi" / "openapi.json"), "--url", server.url, "--checks", "all"),
                 *("--exclude-checks", "positive_data_acceptance", "--generation-database", "none"),
                 *("--max-examples", str(args.max_examples), "--workers", str(args.workers), "--no-color"),
                 *(("--seed", str(args.seed)) if args.seed is not None else ()),
             ]
             done = subprocess.run(command, capture_output=True, text=True, timeout=args.max_time, cwd=folder)
-        finally:
-            os.killpg(process.pid, signal.SIGTERM)
-            process.wait(timeout=60)
         summary = done.stdout.split("= SUMMARY =")[-1]
         print(summary.strip())
-        log = (Path(folder) / "server.log").read_text()
+        log = server.log()
         print(f"wall {time.monotonic() - began:.0f} s; server tracebacks: {log.count('Traceback')}")
         return done.returncode
 

@@ -1,4 +1,6 @@
-"""Simulator speed on one core: ``python bench/simulate.py [--json]``.
+"""Simulator speed on one core: ``python bench/simulate.py [--repeats N] [--json] [--save]``.
+
+``--save`` writes bench/results/simulate.json, figures of docs/performance.md (bench/report.py).
 
 - turning_250s_ms: the compiled RK4 run of the demo ``turning`` scenario (250 s, dt = 0.01 s,
   every row kept), warm, the fastest of the repeats [ms] (median and CPU time beside it);
@@ -15,10 +17,8 @@
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import os
-import platform
 import resource
 import statistics
 import subprocess
@@ -28,6 +28,7 @@ import time
 from typing import Any
 
 import numpy as np
+import record
 
 from auvsim_core import library
 from auvsim_core.dynamics import kernel
@@ -137,34 +138,22 @@ def measure(repeats: int = 20) -> dict[str, Any]:
         "reference_max_abs_difference": agree,
         "cold_start_cpu_s": round(cold_cpu, 3),
         "cold_start_no_cache_s": round(cold_no_cache, 3),
-        "machine": f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores, {_cpu_model()}",
-        "python": platform.python_version(),
+        "repeats": repeats,
     }
-
-
-def _cpu_model() -> str:
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return "unknown CPU"
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
-    parser.add_argument("--json", action="store_true", help="print the figures as one JSON object")
     parser.add_argument("--repeats", type=int, default=20)
+    record.add_arguments(parser)
     args = parser.parse_args()
     figures = measure(args.repeats)
-    if args.json:
-        print(json.dumps(figures))
+    if record.emit(args, figures):
         return
-    print(f"machine: {figures['machine']}, Python {figures['python']}")
+    machine = record.machine()
+    print(f"machine: {machine['cpu']}, {machine['logical_cpus']} logical CPUs, Python {machine['python']}")
     print(
         f"250 s turning, dt 0.01, RK4, every row kept (warm):  {figures['turning_250s_ms']:.2f} ms "
         f"(median {figures['turning_250s_median_ms']:.2f}, CPU {figures['turning_250s_cpu_ms']:.2f}; "

@@ -12,8 +12,6 @@ from __future__ import annotations
 
 import argparse
 import asyncio
-import os
-import signal
 import statistics
 import sys
 import tempfile
@@ -22,7 +20,7 @@ from pathlib import Path
 from urllib.parse import urlparse
 
 import httpx
-from load import cpu_s, percentile, start
+from load import cpu_s, percentile, serve
 
 
 async def open_stream(host: str, port: int, path: str) -> asyncio.StreamWriter:
@@ -73,17 +71,17 @@ def main() -> int:
     parser.add_argument("--requests", type=int, default=200)
     args = parser.parse_args()
     scenario = {"design": "fig5-myring", "maneuver": {"type": "straight"}, "duration_s": 5.0}
-    with tempfile.TemporaryDirectory(prefix="auvsim-sse-") as folder:
-        process, url = start(Path(folder), workers=0)
-        try:
-            with httpx.Client(base_url=url, timeout=60) as client:
-                job_ids = [
-                    client.post("/jobs", json={"scenario": scenario}).json()["id"] for _ in range(args.jobs)
-                ]
-            asyncio.run(measure(url, process.pid, job_ids, args.streams, args.seconds, args.requests))
-        finally:
-            os.killpg(process.pid, signal.SIGTERM)
-            process.wait(timeout=60)
+    with (
+        tempfile.TemporaryDirectory(prefix="auvsim-sse-") as folder,
+        serve(Path(folder), workers=0) as server,
+    ):
+        with server.client(timeout=60) as client:
+            job_ids = [
+                client.post("/jobs", json={"scenario": scenario}).json()["id"] for _ in range(args.jobs)
+            ]
+        asyncio.run(
+            measure(server.url, server.process.pid, job_ids, args.streams, args.seconds, args.requests)
+        )
     return 0
 
 

@@ -1,4 +1,6 @@
-"""A real ``auvsim serve`` process on a free port, with its own data folder, for the API tests."""
+"""A real ``auvsim serve`` process on a free port, with its own data folder: the one harness of the
+API tests and of the service benchmarks (``bench/load.py`` and the scripts built on it put this
+folder on ``sys.path``). It needs httpx and the standard library only, never pytest."""
 
 from __future__ import annotations
 
@@ -140,14 +142,20 @@ def wait_for(check: Callable[[], Any], timeout_s: float, what: str, every_s: flo
         time.sleep(every_s)
 
 
-def wait_final(client: httpx.Client, job_id: str, timeout_s: float = 120.0) -> dict[str, Any]:
-    """The job once it has ended (succeeded, failed or cancelled)."""
+FINAL = ("succeeded", "failed", "cancelled")
+
+
+def wait_final(
+    client: httpx.Client, job_id: str, timeout_s: float = 120.0, every_s: float = 0.2, path: str = "/jobs"
+) -> dict[str, Any]:
+    """The job ``path/job_id`` once it has ended (succeeded, failed or cancelled), polled every
+    ``every_s``."""
 
     def final() -> dict[str, Any] | None:
-        job: dict[str, Any] = client.get(f"/jobs/{job_id}").json()
-        return job if job["status"] in ("succeeded", "failed", "cancelled") else None
+        job: dict[str, Any] = client.get(f"{path}/{job_id}").json()
+        return job if job["status"] in FINAL else None
 
-    result: dict[str, Any] = wait_for(final, timeout_s, f"job {job_id} to end", every_s=0.2)
+    result: dict[str, Any] = wait_for(final, timeout_s, f"job {job_id} to end", every_s=every_s)
     return result
 
 

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import api_support
 import httpx
 import pytest
 from api_support import Server, assert_problem, cli, running, start_server, wait_for
@@ -23,7 +24,6 @@ pytestmark = pytest.mark.server  # starts real `auvsim serve` processes
 REFERENCE = json.loads((Path(__file__).parent / "data" / "bem_reference.json").read_text())
 # capytaine at the default 80 x 64 mesh, bench/bem_reference.py (docs/bem.md)
 BEM_YVDOT_KG = REFERENCE["hulls"]["fig5-myring"]["bem_default_mesh"]["Yvdot"]
-FINAL = ("succeeded", "failed", "cancelled")
 WAIT_S = 180.0
 
 
@@ -66,12 +66,7 @@ def submit(client: httpx.Client, design_id: str) -> dict[str, Any]:
 
 
 def wait_final(client: httpx.Client, job_id: str, timeout_s: float = WAIT_S) -> dict[str, Any]:
-    def final() -> dict[str, Any] | None:
-        job: dict[str, Any] = client.get(f"/derivative-jobs/{job_id}").json()
-        return job if job["status"] in FINAL else None
-
-    result: dict[str, Any] = wait_for(final, timeout_s, f"derivative job {job_id} to end", every_s=0.2)
-    return result
+    return api_support.wait_final(client, job_id, timeout_s, path="/derivative-jobs")
 
 
 def assert_pending(response: httpx.Response, design_id: str) -> None:
