@@ -26,7 +26,7 @@ from starlette.types import ASGIApp, Message, Receive, Scope, Send
 from auvsim_core.api import DesignError
 
 PROBLEM_MEDIA_TYPE = "application/problem+json"
-TYPE_PREFIX = "urn:auvsim:problem:"
+TYPE_PREFIX = "urn:auvsim:problem:"  # the one place it is written: every problem ``type`` is this + a slug
 METHODS = ("DELETE", "GET", "HEAD", "PATCH", "POST", "PUT")
 log = logging.getLogger("auvsim.service")
 
@@ -35,7 +35,7 @@ class ProblemDocument(BaseModel):
     """An RFC 9457 problem document; ``field`` and ``errors`` name what was wrong in the input."""
 
     model_config = ConfigDict(extra="allow")
-    type: str = Field(examples=["urn:auvsim:problem:invalid-field"])
+    type: str = Field(examples=[TYPE_PREFIX + "invalid-field"])
     title: str = Field(examples=["Invalid field"])
     status: int = Field(examples=[422])
     detail: str | None = Field(default=None, examples=["hull.length_m = -1.0: must be > 0"])
@@ -50,7 +50,7 @@ class Problem(StarletteHTTPException):
     Parameters
     ----------
     status : int — HTTP status
-    slug : str — last part of the problem ``type`` (``urn:auvsim:problem:<slug>``)
+    slug : str — last part of the problem ``type`` (:data:`TYPE_PREFIX` + slug)
     title : str — short, the same for every problem of this type
     detail : str — this occurrence, in words
     extra : members added to the document (``field``, ``limit``, …)
@@ -72,16 +72,13 @@ class Problem(StarletteHTTPException):
         self.extra = extra
 
     def document(self, instance: str | None = None) -> dict[str, Any]:
-        doc: dict[str, Any] = {
-            "type": TYPE_PREFIX + self.slug,
-            "title": self.title,
-            "status": self.status_code,
-            "detail": self.detail,
-        }
-        if instance is not None:
-            doc["instance"] = instance
-        doc.update(self.extra)
-        return doc
+        extra = {**({"instance": instance} if instance is not None else {}), **self.extra}
+        return problem_document(self.status_code, self.slug, self.title, self.detail, **extra)
+
+
+def problem_document(status: int, slug: str, title: str, detail: str, **extra: Any) -> dict[str, Any]:
+    """A problem document as a dict: what a response sends, and what a failed job stores in ``error``."""
+    return {"type": TYPE_PREFIX + slug, "title": title, "status": status, "detail": detail, **extra}
 
 
 def not_found(kind: str, ident: str) -> Problem:

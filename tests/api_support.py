@@ -18,6 +18,8 @@ from typing import Any
 
 import httpx
 
+from service.problems import TYPE_PREFIX
+
 START_TIMEOUT_S = 60.0
 STOP_TIMEOUT_S = 30.0
 
@@ -165,7 +167,7 @@ def assert_problem(response: httpx.Response, status: int, field: str | None = No
     assert response.headers["content-type"].startswith("application/problem+json"), response.headers
     body: dict[str, Any] = response.json()
     assert body["status"] == status
-    assert body["type"].startswith("urn:auvsim:problem:")
+    assert body["type"].startswith(TYPE_PREFIX)
     assert body["title"] and body["detail"]
     if field is not None:
         assert body.get("field") == field, body

@@ -19,6 +19,8 @@ import pytest
 from api_support import Server, assert_problem, cli, running, start_server, wait_for
 from conftest import design_doc
 
+from service.problems import TYPE_PREFIX
+
 pytestmark = pytest.mark.server  # starts real `auvsim serve` processes
 
 REFERENCE = json.loads((Path(__file__).parent / "data" / "bem_reference.json").read_text())
@@ -71,7 +73,7 @@ def wait_final(client: httpx.Client, job_id: str, timeout_s: float = WAIT_S) -> 
 
 def assert_pending(response: httpx.Response, design_id: str) -> None:
     problem = assert_problem(response, 409)
-    assert problem["type"] == "urn:auvsim:problem:derivatives-pending"
+    assert problem["type"] == TYPE_PREFIX + "derivatives-pending"
     assert f"POST /designs/{design_id}/derivative-jobs" in problem["detail"]
 
 
@@ -123,7 +125,7 @@ def test_a_bem_designs_table_comes_from_a_job_and_is_then_stored(teams: Teams) -
         assert stored_csv.text == table_csv.text
         # the stability of a BEM design is not computed by the service (docs/bem.md)
         problem = assert_problem(alpha.get(f"/designs/{design_id}/stability"), 409)
-        assert problem["type"] == "urn:auvsim:problem:bem-stability-not-served"
+        assert problem["type"] == TYPE_PREFIX + "bem-stability-not-served"
         assert_problem(alpha.post(f"/derivative-jobs/{job['id']}/cancel"), 409)
 
 
@@ -137,7 +139,7 @@ def test_a_design_that_fails_validation_fails_its_job(teams: Teams) -> None:
         done = wait_final(alpha, submit(alpha, design["id"])["id"])
     assert done["status"] == "failed", done
     error = done["error"]
-    assert error["type"] == "urn:auvsim:problem:invalid-field"
+    assert error["type"] == TYPE_PREFIX + "invalid-field"
     assert error["field"] == "design.hull.length_m", error
     assert error["instance"] == f"/derivative-jobs/{done['id']}"
 
@@ -156,7 +158,7 @@ def test_a_failing_bem_solver_fails_the_job_with_a_problem(tmp_path: Path) -> No
         design = client.post("/designs", json=bem_design()).json()
         done = wait_final(client, submit(client, design["id"])["id"])
         assert done["status"] == "failed", done
-        assert done["error"]["type"] == "urn:auvsim:problem:derivatives-failed"
+        assert done["error"]["type"] == TYPE_PREFIX + "derivatives-failed"
         assert "test shim" in done["error"]["detail"]
         assert_problem(client.get(f"/derivative-jobs/{done['id']}/result"), 409)
         assert_pending(client.get(f"/designs/{design['id']}/derivatives"), design["id"])
@@ -187,7 +189,7 @@ def test_a_job_whose_design_was_deleted_fails_at_the_next_start(tmp_path: Path) 
     with running(tmp_path, AUVSIM_WORKERS="0") as server, server.client() as client:
         done = client.get(f"/derivative-jobs/{job['id']}").json()
     assert done["status"] == "failed", done
-    assert done["error"]["type"] == "urn:auvsim:problem:design-deleted"
+    assert done["error"]["type"] == TYPE_PREFIX + "design-deleted"
     assert design_id in done["error"]["detail"]
 
 

@@ -14,6 +14,8 @@ import pytest
 from api_support import assert_problem, running
 from conftest import design_doc
 
+from service.problems import TYPE_PREFIX
+
 pytestmark = pytest.mark.server  # starts real `auvsim serve` processes
 
 SIZE = "3m"  # the schema, a few designs, then no room
@@ -47,7 +49,7 @@ def test_a_full_disk_is_a_clear_error_and_the_database_stays_intact(small_disk: 
                 break
             stored.append(response.json()["id"])
         body = assert_problem(response, 507)
-        assert body["type"] == "urn:auvsim:problem:storage-full"
+        assert body["type"] == TYPE_PREFIX + "storage-full"
         assert "disk" in body["detail"]
         assert stored, "the disk was full before the first design"
         assert client.get("/health").status_code == 200

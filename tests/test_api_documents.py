@@ -17,6 +17,7 @@ from api_support import Server, assert_problem, cli, running, start_server
 from conftest import design_doc
 
 from service.documents import MAX_DEPTH
+from service.problems import TYPE_PREFIX
 
 pytestmark = pytest.mark.server  # starts real `auvsim serve` processes
 
@@ -58,7 +59,7 @@ def test_a_document_nested_deeper_than_the_bound_is_refused_and_not_stored(clien
     before = count_designs(client)
     doc = design_doc() | {"extra": nested(MAX_DEPTH)}  # the body is one level more: MAX_DEPTH + 1
     body = assert_problem(client.post("/designs", json=doc), 422, "extra" + ".a" * (MAX_DEPTH - 1))
-    assert body["type"] == "urn:auvsim:problem:too-deep"
+    assert body["type"] == TYPE_PREFIX + "too-deep"
     assert body["limit"] == MAX_DEPTH
     deep = design_doc() | {"extra": nested(300)}  # the reproduction
     assert_problem(client.post("/designs", json=deep), 422)["type"].endswith("too-deep")
@@ -83,7 +84,7 @@ def test_a_document_at_the_bound_is_stored_and_reads_back(client: httpx.Client) 
 
 def test_deep_arrays_far_beyond_the_parser_and_deep_scenarios_are_422(client: httpx.Client) -> None:
     body = assert_problem(raw_post(client, "/designs", "[" * 50_000 + "]" * 50_000), 422, "body")
-    assert body["type"] == "urn:auvsim:problem:too-deep"
+    assert body["type"] == TYPE_PREFIX + "too-deep"
     scenario = {"design": "fig5-myring", "maneuver": {"type": "straight"}, "extra": nested(MAX_DEPTH)}
     assert_problem(client.post("/jobs", json={"scenario": scenario}), 422, "scenario.extra" + ".a" * 30)
 
@@ -92,7 +93,7 @@ def test_non_utf8_body_is_a_422_not_a_400(client: httpx.Client) -> None:
     response = client.post(
         "/designs", content=b'{"name": "\xff"}', headers={"content-type": "application/json"}
     )
-    assert assert_problem(response, 422)["type"] == "urn:auvsim:problem:invalid-json"
+    assert assert_problem(response, 422)["type"] == TYPE_PREFIX + "invalid-json"
 
 
 def test_rows_stored_before_the_bound_stay_readable_and_are_logged_at_start(tmp_path: Path) -> None:
@@ -204,12 +205,12 @@ def test_the_largest_row_id_is_a_valid_cursor(client: httpx.Client) -> None:
 def test_a_lone_surrogate_is_a_422_naming_the_field(client: httpx.Client, text: str, field: str) -> None:
     before = count_designs(client)
     body = assert_problem(raw_post(client, "/designs", text), 422, field)
-    assert body["type"] == "urn:auvsim:problem:invalid-string"
+    assert body["type"] == TYPE_PREFIX + "invalid-string"
     assert count_designs(client) == before
 
 
 def test_a_lone_surrogate_in_a_key_or_a_job_is_a_422(client: httpx.Client) -> None:
     key = raw_post(client, "/designs", '{"name": "k", "hull": {"family": "myring"}, "\\ud800": 1}')
-    assert assert_problem(key, 422)["type"] == "urn:auvsim:problem:invalid-string"
+    assert assert_problem(key, 422)["type"] == TYPE_PREFIX + "invalid-string"
     job = raw_post(client, "/jobs", '{"scenario": {"design": "fig5-myring", "name": "\\udc00"}}')
     assert_problem(job, 422, "scenario.name")

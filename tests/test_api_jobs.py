@@ -20,6 +20,7 @@ from api_support import Server, assert_problem, running, wait_final, wait_for
 from conftest import design_doc
 
 from auvsim_core import library
+from service.problems import TYPE_PREFIX
 
 pytestmark = pytest.mark.server  # starts real `auvsim serve` processes
 
@@ -161,7 +162,7 @@ def test_a_diverged_simulation_is_a_failed_job_with_the_cores_message(
     final = wait_final(client, job["id"])
     assert final["status"] == "failed"
     error = final["error"]
-    assert error["type"] == "urn:auvsim:problem:simulation-failed"
+    assert error["type"] == TYPE_PREFIX + "simulation-failed"
     assert error["status"] == 422
     assert "diverged at t =" in error["detail"]
     assert error["instance"] == f"/jobs/{job['id']}"

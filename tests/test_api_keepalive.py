@@ -11,6 +11,8 @@ from pathlib import Path
 import pytest
 from api_support import running
 
+from service.problems import TYPE_PREFIX
+
 pytestmark = pytest.mark.server  # starts real `auvsim serve` processes
 
 
@@ -31,7 +33,7 @@ def test_the_connection_after_a_500_stays_open(tmp_path: Path) -> None:
                 body = json.loads(broken.read())
                 assert broken.status == 500
                 assert broken.getheader("content-type") == "application/problem+json"
-                assert body["type"] == "urn:auvsim:problem:internal-error"
+                assert body["type"] == TYPE_PREFIX + "internal-error"
                 assert broken.getheader("connection") != "close"
                 assert conn.sock is not None
                 local = conn.sock.getsockname()

@@ -10,6 +10,8 @@ import pytest
 from api_support import Server, assert_problem, running
 from conftest import design_doc
 
+from service.problems import TYPE_PREFIX
+
 pytestmark = pytest.mark.server  # starts real `auvsim serve` processes
 
 LIMIT = 8192
@@ -35,7 +37,7 @@ def test_nan_and_infinities_are_refused(client: httpx.Client, constant: str) -> 
     assert constant in text
     response = client.post("/designs", content=text, headers={"content-type": "application/json"})
     body = assert_problem(response, 422)
-    assert body["type"] == "urn:auvsim:problem:invalid-json"
+    assert body["type"] == TYPE_PREFIX + "invalid-json"
     assert constant in body["detail"]
     assert client.get("/designs").json()["items"] == []
 

@@ -17,6 +17,7 @@ from api_support import Server, assert_problem, cli, running, wait_for
 
 from service.jobs.feed import ChangeFeed
 from service.models import Job
+from service.problems import TYPE_PREFIX
 
 pytestmark = pytest.mark.server  # starts real `auvsim serve` processes
 
@@ -83,7 +84,7 @@ def test_streams_are_bounded_per_team_and_per_process(bounded: tuple[Server, str
         with server.client(alpha) as client:
             refused = client.get(f"/jobs/{alpha_job}/events")
         body = assert_problem(refused, 429)
-        assert body["type"] == "urn:auvsim:problem:too-many-streams" and body["limit"] == 2
+        assert body["type"] == TYPE_PREFIX + "too-many-streams" and body["limit"] == 2
         assert int(refused.headers["retry-after"]) > 0
         assert open_stream(stack, server, beta, beta_job).status_code == 200
         with server.client(beta) as client:

@@ -7,6 +7,7 @@ from pathlib import Path
 from fastapi.testclient import TestClient
 
 from service.app import create_app
+from service.problems import TYPE_PREFIX
 from service.settings import Settings
 
 
@@ -22,7 +23,7 @@ def test_an_unexpected_error_is_a_500_problem(tmp_path: Path) -> None:
     assert response.status_code == 500
     assert response.headers["content-type"] == "application/problem+json"
     body = response.json()
-    assert body["type"] == "urn:auvsim:problem:internal-error"
+    assert body["type"] == TYPE_PREFIX + "internal-error"
     assert body["instance"] == "/boom"
     assert "secret" not in response.text
 

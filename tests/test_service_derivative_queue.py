@@ -15,6 +15,7 @@ from service.auth import ensure_team
 from service.db import Database
 from service.jobs import derivative_queue as dq
 from service.models import DerivativeJob, Design, DesignDerivatives, JobStatus
+from service.problems import TYPE_PREFIX
 
 TABLES = {"json": "{}", "txt": "# table", "csv": "name,value"}
 
@@ -100,7 +101,7 @@ def test_interrupted_runs_fail_after_the_limit(db: Database) -> None:
         expected = JobStatus.queued if attempt < 2 else JobStatus.failed
         assert dq.requeue(db, claim, "the worker died", max_attempts=2) is expected
     error = json.loads(job(db, job_id).error or "{}")
-    assert error["type"] == "urn:auvsim:problem:job-interrupted"
+    assert error["type"] == TYPE_PREFIX + "job-interrupted"
 
 
 def test_a_queued_job_of_a_deleted_design_fails_and_a_queued_job_can_be_cancelled(db: Database) -> None:
@@ -111,7 +112,7 @@ def test_a_queued_job_of_a_deleted_design_fails_and_a_queued_job_can_be_cancelle
     assert dq.recover(db, max_attempts=3) == {"requeued": 0, "failed": 1}
     row = job(db, job_id)
     assert row.status == "failed"
-    assert json.loads(row.error or "{}")["type"] == "urn:auvsim:problem:design-deleted"
+    assert json.loads(row.error or "{}")["type"] == TYPE_PREFIX + "design-deleted"
     other = job(db, other_id)
     assert other.pk is not None
     assert dq.cancel_queued(db, other.pk) is True

@@ -13,6 +13,7 @@ from service.auth import ensure_team
 from service.db import Database
 from service.jobs import queue
 from service.models import Job, JobResult, JobStatus
+from service.problems import TYPE_PREFIX
 
 
 @pytest.fixture
@@ -73,7 +74,7 @@ def test_recovery_fails_a_job_after_max_attempts(db: Database) -> None:
     assert job.status == "failed"
     assert job.error is not None
     error = json.loads(job.error)
-    assert error["type"] == "urn:auvsim:problem:job-interrupted"
+    assert error["type"] == TYPE_PREFIX + "job-interrupted"
     assert "started 2 times" in error["detail"]
 
 

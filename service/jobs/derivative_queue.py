@@ -21,6 +21,7 @@ from sqlmodel import Session, col, func, select
 from service.db import Database
 from service.jobs.queue import cancel_if_queued, claim_oldest, interrupted_problem
 from service.models import DerivativeJob, Design, DesignDerivatives, JobStatus, utcnow
+from service.problems import problem_document
 
 ACTIVE = (JobStatus.queued.value, JobStatus.running.value)
 
@@ -159,12 +160,8 @@ def fail_orphans(db: Database) -> int:
 
 
 def design_deleted_problem(design_id: str, version: int) -> dict[str, Any]:
-    return {
-        "type": "urn:auvsim:problem:design-deleted",
-        "title": "Design deleted",
-        "status": 410,
-        "detail": f"design {design_id} (version {version}) was deleted before its derivatives were estimated",
-    }
+    detail = f"design {design_id} (version {version}) was deleted before its derivatives were estimated"
+    return problem_document(410, "design-deleted", "Design deleted", detail)
 
 
 def cancel_queued(db: Database, pk: int) -> bool:

@@ -19,6 +19,7 @@ from sqlmodel import Session, col, func, select
 
 from service.db import Database
 from service.models import Job, JobResult, JobStatus, TrajectoryBlock, utcnow
+from service.problems import problem_document
 
 
 @dataclass(frozen=True)
@@ -177,12 +178,8 @@ def recover(db: Database, max_attempts: int) -> dict[str, int]:
 
 
 def interrupted_problem(reason: str, attempts: int) -> dict[str, Any]:
-    return {
-        "type": "urn:auvsim:problem:job-interrupted",
-        "title": "Job interrupted",
-        "status": 500,
-        "detail": f"{reason}; the job was started {attempts} times and is not retried again",
-    }
+    detail = f"{reason}; the job was started {attempts} times and is not retried again"
+    return problem_document(500, "job-interrupted", "Job interrupted", detail)
 
 
 def cancel_if_queued(db: Database, table: Any, pk: int, **values: Any) -> bool:

@@ -20,7 +20,7 @@ from auvsim_core.api import DesignError, SimulationCancelled, SimulationError
 from service.jobs import blocks, lifeline
 from service.jobs.queue import Outcome
 from service.models import JobStatus
-from service.problems import design_problem
+from service.problems import design_problem, problem_document
 
 PLOT_POINTS = 2000
 REPORT_EVERY_S = 0.2
@@ -87,4 +87,4 @@ def run_job(
 
 
 def failure(slug: str, title: str, detail: str, status: int) -> dict[str, Any]:
-    return {"type": f"urn:auvsim:problem:{slug}", "title": title, "status": status, "detail": detail}
+    return problem_document(status, slug, title, detail)
