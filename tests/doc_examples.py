@@ -1,7 +1,8 @@
 """The ``auvsim`` console examples of the README and the docs: found, run, compared (or refreshed).
 
 A ```console block holds ``$ command`` lines, each followed by the output it prints (stdout and
-stderr). Examples that need a running server (``make run``, ``auvsim serve``, ``curl``) are not run.
+stderr). Examples that need a running server (``make run``, ``auvsim serve``) are not run here; the
+``curl`` ones are run against a real server by tests/test_doc_http_examples.py.
 Numbers compare within a relative 1e-4; a line with a wall time (``… steps in 0.215 s …``) compares
 its words only. ``python tests/doc_examples.py --update`` rewrites the outputs from a real run.
 """
@@ -31,9 +32,12 @@ class Example:
     line: int  # 1-based line of the ``$`` command
     command: str
     expected: list[str]
+    continued: int = 0  # lines of the command after the first (each line before them ends in ``\``)
 
 
-def examples() -> list[Example]:
+def console_examples() -> list[Example]:
+    r"""Every ``$`` command of the ```console blocks, in page order, with the lines printed under it.
+    A command line ending in ``\`` goes on on the next line; ``  # …`` after a command is a comment."""
     found = []
     for path in FILES:
         lines = path.read_text().split("\n")
@@ -46,13 +50,22 @@ def examples() -> list[Example]:
                 continue
             if not inside:
                 continue
-            if text.startswith("$ "):
+            if current is not None and current.command.endswith("\\") and not current.expected:
+                current.command = current.command[:-1].rstrip() + " " + text.split("  #")[0].strip()
+                current.continued += 1
+            elif text.startswith("$ "):
                 if current is not None:
                     found.append(current)
                 current = Example(path, i, text[2:].split("  #")[0].strip(), [])
             elif current is not None:
                 current.expected.append(text)
-    return [e for e in found if RUNNABLE.match(e.command)]
+    return found
+
+
+def examples() -> list[Example]:
+    """The console examples that run the ``auvsim`` CLI (tests/test_doc_http_examples.py runs the
+    ``curl`` ones against a server)."""
+    return [e for e in console_examples() if RUNNABLE.match(e.command)]
 
 
 def run(example: Example, workdir: Path) -> list[str]:
@@ -106,7 +119,8 @@ def update() -> None:
             lines = path.read_text().split("\n")
             outputs = [[line for line in run(e, Path(tmp)) if line.strip()] for e in found]  # in order
             for example, actual in reversed(list(zip(found, outputs, strict=True))):  # bottom up: lines stay
-                start, end = example.line, example.line + len(example.expected)
+                start = example.line + example.continued
+                end = start + len(example.expected)
                 keep_blank = [""] if example.expected and example.expected[-1] == "" else []
                 lines[start:end] = actual + keep_blank
             path.write_text("\n".join(lines))
