@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 from auvsim_core import library
-from auvsim_core.design import Design, parse_design
+from auvsim_core.design import MAX_SPEED_M_S, Design, parse_design
 from auvsim_core.errors import (
     AuvsimError,
     BemUnavailableError,
@@ -31,7 +31,11 @@ if TYPE_CHECKING:
     from auvsim_core.metrics import Metrics
     from auvsim_core.stability import Stability
 
+from auvsim_core.stability import MIN_SPEED_M_S as MIN_STABILITY_SPEED_M_S  # numpy only
+
 __all__ = [
+    "MAX_SPEED_M_S",
+    "MIN_STABILITY_SPEED_M_S",
     "AuvsimError",
     "BemUnavailableError",
     "DesignError",

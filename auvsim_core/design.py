@@ -24,6 +24,8 @@ FIN_LIFT_POINTS = ("quarter_chord", "fin_position")
 CROSS_FLOW_MODELS = ("integrated", "split")
 LINEAR_DAMPING_MODELS = ("none", "eq25")
 PRESETS = ("paper",)
+MAX_SPEED_M_S = 20.0
+"""Largest speed of a design, a scenario or a stability analysis [m/s]."""
 
 
 @dataclass(frozen=True)
@@ -178,7 +180,7 @@ def parse_design(doc: Any) -> Design:
     fins = _fins(section(doc, "fins"), hull)
     propeller = _propeller(section(doc, "propeller"), hull)
     method = choice(doc, "method", METHODS, default="seed")
-    speed = number(doc, "speed_m_s", default=1.0, gt=0.0, le=20.0)
+    speed = number(doc, "speed_m_s", default=1.0, gt=0.0, le=MAX_SPEED_M_S)
     override = _override(doc.get("derivatives_override") or {})
     hydro = _hydro(section(doc, "hydro", required=False), method)
     return Design(

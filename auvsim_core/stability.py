@@ -43,6 +43,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
+from auvsim_core.design import MAX_SPEED_M_S
 from auvsim_core.errors import DesignError
 
 if TYPE_CHECKING:
@@ -52,8 +53,6 @@ if TYPE_CHECKING:
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
 
-MAX_SPEED_M_S = 20.0
-"""Largest speed accepted [m/s] (the design document's own bound on ``speed_m_s``)."""
 
 MIN_SPEED_M_S = 0.01
 """Smallest speed accepted [m/s]: the roots scale with U, and a subnormal U overflows the indices."""

@@ -35,10 +35,10 @@ LINEAR, HOLD = 0, 1
 (G_HEADING_KP, G_HEADING_KD, G_DEPTH_KP, G_DEPTH_KD, G_PITCH_KP, G_PITCH_KD, G_MAX_PITCH,
  G_ZIG_R_AMP, G_ZIG_R_SWITCH, G_ZIG_R_START,
  G_ZIG_S_AMP, G_ZIG_S_SWITCH, G_ZIG_S_START) = range(13)  # fmt: skip
-N_GAINS = 13
+N_GAINS = G_ZIG_S_START + 1
 # mem[] layout: controller and actuator state carried from step to step
 M_ZIG_R_SIGN, M_ZIG_S_SIGN, M_ZIG_R_REF, M_ZIG_S_REF, M_RUDDER, M_STERN, M_ZIG_R_ON, M_ZIG_S_ON = range(8)
-N_MEM = 8
+N_MEM = M_ZIG_S_ON + 1
 
 
 class PlanArrays(NamedTuple):

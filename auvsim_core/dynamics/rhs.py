@@ -13,6 +13,7 @@ from numpy.typing import NDArray
 
 from auvsim_core.control.controllers import M_RUDDER, M_STERN, PlanArrays, actuate, commands
 from auvsim_core.dynamics.current import current_ned
+from auvsim_core.dynamics.kernel import N_RAW
 from auvsim_core.dynamics.kinematics import euler_rate_matrix, rotation_matrix, skew
 from auvsim_core.dynamics.model import VehicleModel
 
@@ -332,7 +333,7 @@ def reference_run(
         The raw rows (``kernel.RAW_COLUMNS``, SI and radians).
     """
     y, mem = np.array(y0, dtype=float), np.array(mem0, dtype=float)
-    rows = np.zeros((n_steps // out_every + 1, 23))
+    rows = np.zeros((n_steps // out_every + 1, N_RAW))
     max_step = model.max_rate_rad_s * dt
 
     def control(t: float) -> tuple[float, float]:

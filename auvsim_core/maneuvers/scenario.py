@@ -21,7 +21,7 @@ from typing import Any
 
 from auvsim_core import library
 from auvsim_core.control.controllers import ControlPlan
-from auvsim_core.design import CROSS_FLOW_MODELS, Design, parse_design
+from auvsim_core.design import CROSS_FLOW_MODELS, MAX_SPEED_M_S, Design, parse_design
 from auvsim_core.dynamics.current import Current
 from auvsim_core.dynamics.integrate import METHODS
 from auvsim_core.errors import DesignError
@@ -233,7 +233,7 @@ def parse_scenario(doc: Any) -> Scenario:
         design=design,
         maneuver=maneuver,
         gains=gains,
-        speed_m_s=number(doc, "speed_m_s", default=design.speed_m_s, gt=0.0, le=20.0),
+        speed_m_s=number(doc, "speed_m_s", default=design.speed_m_s, gt=0.0, le=MAX_SPEED_M_S),
         initial_depth_m=number(doc, "initial_depth_m", default=default_depth, ge=0.0, le=1e4),
         initial_heading_deg=number(
             doc, "initial_heading_deg", default=Scenario.initial_heading_deg, ge=-360.0, le=360.0

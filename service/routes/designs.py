@@ -286,7 +286,14 @@ def get_design_stability(
     design_id: str,
     services: ServicesDep,
     team: TeamDep,
-    speed_m_s: Annotated[float, Query(ge=0.01, le=20.0, description="speed of the straight run [m/s]")] = 1.0,
+    speed_m_s: Annotated[
+        float,
+        Query(
+            ge=api.MIN_STABILITY_SPEED_M_S,
+            le=api.MAX_SPEED_M_S,
+            description="speed of the straight run [m/s]",
+        ),
+    ] = 1.0,
 ) -> StabilityPublic:
     """Linearised sway–yaw and heave–pitch stability of the straight run: roots, indices, verdicts."""
     with services.db.read() as session:

@@ -29,7 +29,12 @@ router = APIRouter(
 )
 MEDIA = {"json": "application/json", "txt": "text/plain; charset=utf-8", "csv": "text/csv; charset=utf-8"}
 Points = Annotated[int, Query(ge=11, le=2001, description="profile points (x, r) for drawing")]
-Speed = Annotated[float, Query(ge=0.01, le=20.0, description="speed of the straight run [m/s]")]
+Speed = Annotated[
+    float,
+    Query(
+        ge=api.MIN_STABILITY_SPEED_M_S, le=api.MAX_SPEED_M_S, description="speed of the straight run [m/s]"
+    ),
+]
 
 
 def inline(body: DesignCreate, *, quick: bool = False) -> CoreDesign:
