@@ -72,9 +72,12 @@ class DerivativeRunner:
         self._wake.set()
         self._thread.join(timeout=timeout_s)
         claim = self._current
-        if self._thread.is_alive() and claim is not None:
+        solving = self._thread.is_alive()
+        if solving and claim is not None:
             self._requeue(claim, "the service stopped during the run")
-        self._pool.shutdown(wait=False, cancel_futures=True)
+        # an idle pool is shut down and waited for: a pool left running at interpreter exit can
+        # race concurrent.futures' exit hook (EBADF on its wake-up pipe, a traceback in the log)
+        self._pool.shutdown(wait=not solving, cancel_futures=True)
         self._thread = None
 
     def wake(self) -> None:
