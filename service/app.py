@@ -1,7 +1,8 @@
 """``create_app(settings)``: the FastAPI app. Its lifespan opens the database, applies the
-migrations, recovers the jobs of a previous run, loads the demo designs if asked, and starts the
-job runner and the derivative-job runner; at exit it stops them (running jobs go back to the queue)
-and closes the engine."""
+migrations, loads the demo designs if asked, starts the job runner and the derivative-job runner,
+and asks for the dispatcher lease (taking it recovers the jobs of the previous dispatcher; on
+SQLite it is this service's from the start); at exit it stops the runners (running jobs go back to
+the queue), releases the lease and closes the engine."""
 
 from __future__ import annotations
 
@@ -22,8 +23,10 @@ from service.db import Database
 from service.demo import load_demo_designs
 from service.deps import Services
 from service.documents import MAX_DEPTH, audit_stored
+from service.jobs import lease as leases
 from service.jobs.derivative_runner import DerivativeRunner
 from service.jobs.feed import ChangeFeed
+from service.jobs.lease import Lease
 from service.jobs.runner import JobRunner
 from service.limits import BodyLimitMiddleware
 from service.problems import install
@@ -49,7 +52,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
-        services = await run_in_threadpool(start, settings)
+        services, lease = await run_in_threadpool(start, settings)
         app.state.services = services
         services.feed.start(getattr(app.state, "exiting", lambda: False))  # set by ``auvsim serve``
         try:
@@ -58,6 +61,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             await services.feed.stop()
             await run_in_threadpool(services.runner.stop)
             await run_in_threadpool(services.derivative_runner.stop)
+            await run_in_threadpool(lease.stop)
             services.db.dispose()
 
     app = FastAPI(
@@ -88,11 +92,13 @@ def contract(app: FastAPI) -> dict[str, Any]:
     return app.openapi_schema or {}
 
 
-def start(settings: Settings) -> Services:
-    """Open and migrate the database, recover jobs, load demo designs, start the runner."""
+def start(settings: Settings) -> tuple[Services, Lease]:
+    """Open and migrate the database, load demo designs, start the runners and the lease."""
     db = Database(settings.database_url)
     revision = migrations.upgrade(db.engine)
-    runner = JobRunner(db, settings.workers, settings.max_attempts)
+    lease = leases.for_service(db, settings.lease_s, dispatches=settings.workers > 0)
+    runner = JobRunner(db, settings.workers, settings.max_attempts, lease)
+    derivative_runner = DerivativeRunner(db, settings.workers > 0, settings.max_attempts, lease)
     if settings.load_demo:
         added = load_demo_designs(db)
         if added:
@@ -107,21 +113,12 @@ def start(settings: Settings) -> Services:
                 settings.max_body_bytes,
                 ", ".join(ids),
             )
-    recovered = runner.start()
-    if any(recovered.values()):
-        log.warning(
-            "jobs of the previous run: %(requeued)d queued again, %(failed)d failed, %(cancelled)d cancelled",
-            recovered,
-        )
-    derivative_runner = DerivativeRunner(db, settings.workers > 0, settings.max_attempts)
-    recovered = derivative_runner.start()
-    if any(recovered.values()):
-        log.warning(
-            "derivative jobs of the previous run: %(requeued)d queued again, %(failed)d failed", recovered
-        )
+    runner.start()
+    derivative_runner.start()
+    lease.start()
     auth = Authenticator(db, open_local=settings.is_loopback)
     feed = ChangeFeed(db, settings.max_streams, settings.max_streams_per_team)
-    return Services(
+    services = Services(
         settings=settings,
         db=db,
         runner=runner,
@@ -130,3 +127,4 @@ def start(settings: Settings) -> Services:
         schema_revision=revision,
         derivative_runner=derivative_runner,
     )
+    return services, lease

@@ -1,10 +1,21 @@
 """The database: one engine per app (made in the lifespan), read and write sessions.
 
-SQLite is set up as it should be for a small server: WAL journal (readers never block the
-writer), a busy timeout, foreign keys on, and every write transaction opened with
-``BEGIN IMMEDIATE`` so that two writers queue on the lock at the start instead of failing with
-"database is locked" half-way. Reads open a plain deferred ``BEGIN``. Other databases
-(PostgreSQL, by ``AUVSIM_DATABASE_URL``) get ordinary transactions.
+Writers take turns, on both databases, so that every read-then-write of the service (a team's job
+count before its insert, a name looked up before it is added) sees all that the writers before it
+committed, whatever the number of processes:
+
+- SQLite is set up as it should be for a small server: WAL journal (readers never block the
+  writer), a busy timeout, foreign keys on, and every write transaction opened with
+  ``BEGIN IMMEDIATE`` so that two writers queue on the lock at the start instead of failing with
+  "database is locked" half-way. Reads open a plain deferred ``BEGIN``.
+- PostgreSQL (``AUVSIM_DATABASE_URL=postgresql+psycopg://…``), at its default READ COMMITTED: a
+  write transaction starts with ``pg_advisory_xact_lock`` on one key, the writers' queue across
+  all the replicas on the database, released at commit or rollback; each statement after it sees
+  what was committed before. Reads take no lock (MVCC). Waiting longer than the busy timeout for
+  the queue fails the transaction, as SQLite's "database is locked" does.
+
+A conditional ``UPDATE … WHERE`` (a claim, a lease) is atomic on its own on both, and may run
+outside the queue, in a transaction of ``Database.engine`` itself.
 """
 
 from __future__ import annotations
@@ -19,6 +30,7 @@ from sqlalchemy.engine import make_url
 from sqlmodel import Session, create_engine
 
 BUSY_TIMEOUT_MS = 10_000
+WRITE_LOCK_KEY = 0x41555653  # "AUVS": PostgreSQL's advisory lock of the writers' queue
 _WRITE = "auvsim_write"
 
 
@@ -28,19 +40,24 @@ class Database:
     def __init__(self, url: str) -> None:
         self.url = url
         parsed = make_url(url)
+        if parsed.drivername == "postgresql":  # no driver named: psycopg (3), the one installed
+            parsed = parsed.set(drivername="postgresql+psycopg")
         self.is_sqlite = parsed.get_backend_name() == "sqlite"
         if self.is_sqlite:
             if parsed.database and parsed.database != ":memory:":
                 Path(parsed.database).parent.mkdir(parents=True, exist_ok=True)
             self.engine: Engine = create_engine(
-                url,
+                parsed,
                 connect_args={"check_same_thread": False, "timeout": BUSY_TIMEOUT_MS / 1000},
                 pool_size=16,
                 max_overflow=48,
             )
             _configure_sqlite(self.engine)
         else:
-            self.engine = create_engine(url, pool_pre_ping=True)
+            self.engine = create_engine(
+                parsed, pool_pre_ping=True, pool_size=8, max_overflow=16, connect_args={"connect_timeout": 10}
+            )
+            _configure_postgresql(self.engine)
         self._write_engine = self.engine.execution_options(**{_WRITE: True})
 
     @property
@@ -56,7 +73,8 @@ class Database:
 
     @contextmanager
     def write(self) -> Iterator[Session]:
-        """A session in one write transaction (``BEGIN IMMEDIATE`` on SQLite), committed at exit."""
+        """A session in one write transaction, its turn in the writers' queue taken at the start
+        (``BEGIN IMMEDIATE`` on SQLite, the advisory lock on PostgreSQL), committed at exit."""
         with Session(self._write_engine, expire_on_commit=False) as session, session.begin():
             yield session
 
@@ -80,3 +98,11 @@ def _configure_sqlite(engine: Engine) -> None:
     def _on_begin(connection: Any) -> None:
         immediate = connection.get_execution_options().get(_WRITE, False)
         connection.exec_driver_sql("BEGIN IMMEDIATE" if immediate else "BEGIN")
+
+
+def _configure_postgresql(engine: Engine) -> None:
+    @event.listens_for(engine, "begin")
+    def _on_begin(connection: Any) -> None:
+        if connection.get_execution_options().get(_WRITE, False):
+            connection.exec_driver_sql(f"SET LOCAL lock_timeout = {BUSY_TIMEOUT_MS}")
+            connection.exec_driver_sql(f"SELECT pg_advisory_xact_lock({WRITE_LOCK_KEY})")

@@ -28,6 +28,8 @@ class Settings:
     max_steps_per_job : int — largest number of integration steps of one job (``AUVSIM_MAX_STEPS_PER_JOB``)
     max_jobs_per_team : int — most queued + running jobs of one team (``AUVSIM_MAX_JOBS_PER_TEAM``)
     max_attempts : int — runs of a job interrupted by restarts before it is failed (``AUVSIM_MAX_ATTEMPTS``)
+    lease_s : int — the dispatcher lease of replicas sharing a PostgreSQL database [s], renewed every
+        third of it: the longest a dead dispatcher holds up the jobs (``AUVSIM_LEASE_S``)
     max_streams : int — most open event streams of this process (``AUVSIM_MAX_STREAMS``, 503 above)
     max_streams_per_team : int — most open event streams of one team (``AUVSIM_MAX_STREAMS_PER_TEAM``, 429)
     load_demo : bool — load the shipped demo designs at start (``auvsim serve --demo``)
@@ -42,6 +44,7 @@ class Settings:
     max_steps_per_job: int = 200_000
     max_jobs_per_team: int = 100
     max_attempts: int = 3
+    lease_s: int = 6
     max_streams: int = 1000
     max_streams_per_team: int = 500
     load_demo: bool = False
@@ -62,6 +65,7 @@ class Settings:
             max_steps_per_job=_integer(env, "AUVSIM_MAX_STEPS_PER_JOB", base.max_steps_per_job, 1, 10**9),
             max_jobs_per_team=_integer(env, "AUVSIM_MAX_JOBS_PER_TEAM", base.max_jobs_per_team, 1, 10**6),
             max_attempts=_integer(env, "AUVSIM_MAX_ATTEMPTS", base.max_attempts, 1, 100),
+            lease_s=_integer(env, "AUVSIM_LEASE_S", base.lease_s, 1, 600),
             max_streams=_integer(env, "AUVSIM_MAX_STREAMS", base.max_streams, 1, 100_000),
             max_streams_per_team=_integer(
                 env, "AUVSIM_MAX_STREAMS_PER_TEAM", base.max_streams_per_team, 1, 100_000

@@ -15,6 +15,8 @@ from pathlib import Path
 from typing import Any
 
 import httpx
+from sqlalchemy import create_engine, text
+from sqlalchemy.pool import NullPool
 
 START_TIMEOUT_S = 60.0
 STOP_TIMEOUT_S = 30.0
@@ -66,6 +68,15 @@ class Server:
     def log(self) -> str:
         return self.log_path.read_text()
 
+    @property
+    def database_url(self) -> str:
+        """The server's database: ``AUVSIM_DATABASE_URL``, else the SQLite file of its data folder."""
+        return self.settings.get("AUVSIM_DATABASE_URL") or f"sqlite:///{self.data_dir / 'auvsim.db'}"
+
+    def sql(self, statement: str, **params: Any) -> list[tuple[Any, ...]]:
+        """The rows of ``statement`` (``:name`` parameters) run on the server's database."""
+        return query(self.database_url, statement, **params)
+
     def stop(self) -> int:
         """SIGTERM (graceful: running jobs go back to the queue), then SIGKILL after a bound;
         whatever is left of the process group (workers) is killed too. Returns the exit status:
@@ -88,6 +99,17 @@ class Server:
     def _kill_group(self) -> None:
         with suppress(ProcessLookupError):
             os.killpg(self.process.pid, signal.SIGKILL)
+
+
+def query(url: str, statement: str, **params: Any) -> list[tuple[Any, ...]]:
+    """The rows of ``statement`` (``:name`` parameters, committed) on the database ``url``."""
+    engine = create_engine(url, poolclass=NullPool)
+    try:
+        with engine.begin() as connection:
+            result = connection.execute(text(statement), params)
+            return [tuple(row) for row in result] if result.returns_rows else []
+    finally:
+        engine.dispose()
 
 
 def start_server(data_dir: Path, *args: str, port: int | None = None, **settings: str) -> Server:

@@ -1,10 +1,15 @@
-"""Shared fixtures: the shipped demo designs, parsed."""
+"""Shared fixtures: the shipped demo designs, parsed; the databases (SQLite, PostgreSQL) of the
+storage and service tests."""
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
 from typing import Any
 
 import pytest
+from pg_support import Cluster, start_cluster
 
 from auvsim_core import library
 from auvsim_core.design import Design, parse_design
@@ -24,3 +29,55 @@ def load_design(name: str) -> Design:
 def design_doc(name: str = "fig5-myring") -> dict[str, Any]:
     """A fresh copy of a shipped design document."""
     return library.load("designs", name)
+
+
+# -- the two databases the service runs on ---------------------------------------------------------
+
+BACKENDS = ("sqlite", "postgresql")
+
+
+@pytest.fixture(scope="session")
+def pg_cluster() -> Iterator[Cluster]:
+    """This test process's throwaway PostgreSQL (tests/pg_support.py), started on first use."""
+    cluster = start_cluster()
+    try:
+        yield cluster
+    finally:
+        cluster.stop()
+
+
+@contextmanager
+def database_url(
+    backend: str, request: pytest.FixtureRequest, folder: Path, *, migrated: bool = True
+) -> Iterator[str]:
+    """The URL of a fresh database: a file in ``folder`` (made by whoever opens it first), or a
+    database of the cluster (at the migrations' head, empty with ``migrated=False``), dropped after."""
+    if backend == "sqlite":
+        yield f"sqlite:///{folder / 'auvsim.db'}"
+        return
+    cluster: Cluster = request.getfixturevalue("pg_cluster")
+    name = cluster.create_database(migrated=migrated)
+    try:
+        yield cluster.url(name)
+    finally:
+        cluster.drop_database(name)
+
+
+@pytest.fixture(params=BACKENDS)
+def backend(request: pytest.FixtureRequest) -> str:
+    """Each database the service runs on in turn: ``sqlite``, ``postgresql``."""
+    return str(request.param)
+
+
+@pytest.fixture
+def db_url(backend: str, request: pytest.FixtureRequest, tmp_path: Path) -> Iterator[str]:
+    """The URL of a fresh database of ``backend``, dropped after the test."""
+    with database_url(backend, request, tmp_path) as url:
+        yield url
+
+
+@pytest.fixture(scope="module", params=BACKENDS)
+def module_db_url(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
+    """As ``db_url``, shared by a module's tests (a module-scoped server's), for each backend."""
+    with database_url(str(request.param), request, tmp_path_factory.mktemp("db")) as url:
+        yield url

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import sqlite3
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -15,8 +14,10 @@ pytestmark = pytest.mark.server  # starts real `auvsim serve` processes
 
 
 @pytest.fixture(scope="module")
-def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Server]:
-    with running(tmp_path_factory.mktemp("designs"), "--demo", AUVSIM_WORKERS="0") as srv:
+def server(tmp_path_factory: pytest.TempPathFactory, module_db_url: str) -> Iterator[Server]:
+    """The module's server, on SQLite and on PostgreSQL in turn."""
+    settings = {"AUVSIM_WORKERS": "0", "AUVSIM_DATABASE_URL": module_db_url}
+    with running(tmp_path_factory.mktemp("designs"), "--demo", **settings) as srv:
         yield srv
 
 
@@ -135,12 +136,11 @@ def test_derivatives_are_computed_once_per_version(client: httpx.Client, server:
     second = client.get(url)
     assert second.headers["etag"] == '"v2-json"'
     assert second.content != first.content
-    with sqlite3.connect(server.data_dir / "auvsim.db") as db:
-        stored = db.execute(
-            "SELECT d.version FROM design_derivatives AS d JOIN design AS g ON g.pk = d.design_pk "
-            "WHERE g.id = ?",
-            (created["id"],),
-        ).fetchall()
+    stored = server.sql(
+        "SELECT d.version FROM design_derivatives AS d JOIN design AS g ON g.pk = d.design_pk "
+        "WHERE g.id = :id",
+        id=created["id"],
+    )
     assert sorted(stored) == [(1,), (2,)]  # one stored table per version, however often it was read
 
 

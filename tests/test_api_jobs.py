@@ -34,8 +34,13 @@ def turning(duration_s: float = 10.0, **extra: Any) -> dict[str, Any]:
 
 
 @pytest.fixture(scope="module")
-def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Server]:
-    settings = {"AUVSIM_WORKERS": "2", "AUVSIM_MAX_STEPS_PER_JOB": str(MAX_STEPS)}
+def server(tmp_path_factory: pytest.TempPathFactory, module_db_url: str) -> Iterator[Server]:
+    """The module's server, on SQLite and on PostgreSQL in turn."""
+    settings = {
+        "AUVSIM_WORKERS": "2",
+        "AUVSIM_MAX_STEPS_PER_JOB": str(MAX_STEPS),
+        "AUVSIM_DATABASE_URL": module_db_url,
+    }
     with running(tmp_path_factory.mktemp("jobs"), "--demo", **settings) as srv:
         yield srv
 

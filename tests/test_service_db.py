@@ -1,38 +1,78 @@
-"""SQLite set up as it should be: WAL, busy timeout, writes in BEGIN IMMEDIATE; migrations at head."""
+"""The database as the service sets it up: SQLite with WAL, a busy timeout and writes in BEGIN
+IMMEDIATE; PostgreSQL with the writers' advisory lock; the migrations at head on both, the same
+schema as the models, and safe when several replicas start at once."""
 
 from __future__ import annotations
 
 import sqlite3
+import threading
+from collections.abc import Iterator
 from pathlib import Path
 
+import psycopg
 import pytest
-from sqlalchemy import text
+from alembic import command
+from alembic.config import Config
+from conftest import database_url
+from sqlalchemy import inspect, text
+from sqlmodel import SQLModel
 
 from service import migrations
-from service.db import BUSY_TIMEOUT_MS, Database
+from service.db import BUSY_TIMEOUT_MS, WRITE_LOCK_KEY, Database
+from service.jobs import lease  # noqa: F401  (its table is one of the models)
+
+TABLES = {
+    "team",
+    "api_key",
+    "design",
+    "design_derivatives",
+    "job",
+    "job_result",
+    "derivative_job",
+    "trajectory_block",
+    "dispatcher_lease",
+}
 
 
 @pytest.fixture
-def db(tmp_path: Path) -> Database:
+def db(db_url: str) -> Iterator[Database]:
+    database = Database(db_url)
+    migrations.upgrade(database.engine)
+    yield database
+    database.dispose()
+
+
+@pytest.fixture
+def blank(backend: str, request: pytest.FixtureRequest, tmp_path: Path) -> Iterator[Database]:
+    """An empty database of each backend (no migration applied)."""
+    with database_url(backend, request, tmp_path, migrated=False) as url:
+        database = Database(url)
+        yield database
+        database.dispose()
+
+
+@pytest.fixture
+def sqlite_db(tmp_path: Path) -> Iterator[Database]:
     database = Database(f"sqlite:///{tmp_path / 'auvsim.db'}")
     migrations.upgrade(database.engine)
-    return database
+    yield database
+    database.dispose()
 
 
-def test_wal_and_busy_timeout(db: Database) -> None:
-    with db.read() as session:
+def test_wal_and_busy_timeout(sqlite_db: Database) -> None:
+    with sqlite_db.read() as session:
         assert session.exec(text("PRAGMA journal_mode")).one()[0] == "wal"  # type: ignore[call-overload]
         assert session.exec(text("PRAGMA busy_timeout")).one()[0] == BUSY_TIMEOUT_MS  # type: ignore[call-overload]
         assert session.exec(text("PRAGMA foreign_keys")).one()[0] == 1  # type: ignore[call-overload]
 
 
-def test_write_sessions_take_the_lock_at_begin_reads_do_not(db: Database, tmp_path: Path) -> None:
+def test_write_sessions_take_the_lock_at_begin_reads_do_not(sqlite_db: Database, tmp_path: Path) -> None:
     other = sqlite3.connect(tmp_path / "auvsim.db", timeout=0, isolation_level=None)
-    with db.read() as session:
+    with sqlite_db.read() as session:
         session.exec(text("SELECT count(*) FROM team")).one()  # type: ignore[call-overload]
         other.execute("BEGIN IMMEDIATE")  # a reader does not hold the write lock
         other.execute("ROLLBACK")
-    with db.write() as session:
+    with sqlite_db.write() as session:
         session.exec(text("SELECT count(*) FROM team")).one()  # type: ignore[call-overload]  # no write yet
         with pytest.raises(sqlite3.OperationalError, match="locked"):
             other.execute("BEGIN IMMEDIATE")
@@ -41,19 +81,69 @@ def test_write_sessions_take_the_lock_at_begin_reads_do_not(db: Database, tmp_pa
     other.close()
 
 
-def test_migrations_are_idempotent_and_at_head(db: Database) -> None:
-    assert migrations.current(db.engine) == migrations.head() == "0003"
-    assert migrations.upgrade(db.engine) == "0003"
-    with db.read() as session:
-        tables = {row[0] for row in session.exec(text("SELECT name FROM sqlite_master WHERE type='table'"))}  # type: ignore[call-overload]
-    assert {
-        "team",
-        "api_key",
-        "design",
-        "design_derivatives",
-        "job",
-        "job_result",
-        "derivative_job",
-        "trajectory_block",
-        "alembic_version",
-    } <= tables
+@pytest.mark.parametrize("backend", ["postgresql"])
+def test_postgresql_writers_take_turns_readers_do_not(db: Database) -> None:
+    url = db.engine.url.set(drivername="postgresql")
+    with psycopg.connect(url.render_as_string(hide_password=False), autocommit=True) as other:
+
+        def free() -> bool:
+            return bool(other.execute(f"SELECT pg_try_advisory_lock({WRITE_LOCK_KEY})").fetchone() == (True,))
+
+        def unlock() -> None:
+            other.execute(f"SELECT pg_advisory_unlock({WRITE_LOCK_KEY})")
+
+        with db.read() as session:
+            session.exec(text("SELECT count(*) FROM team")).one()  # type: ignore[call-overload]
+            assert free()  # a reader does not hold the writers' lock
+            unlock()
+        with db.write() as session:
+            session.exec(text("SELECT count(*) FROM team")).one()  # type: ignore[call-overload]  # no write yet
+            assert not free()
+        assert free()  # released at commit
+        unlock()
+
+
+def test_migrations_build_the_models_schema_and_are_idempotent(blank: Database) -> None:
+    assert migrations.current(blank.engine) is None
+    assert migrations.upgrade(blank.engine) == migrations.head()
+    assert migrations.current(blank.engine) == migrations.head()
+    assert migrations.upgrade(blank.engine) == migrations.head()
+    inspector = inspect(blank.engine)
+    assert set(inspector.get_table_names()) >= TABLES | {"alembic_version"}
+    for table in SQLModel.metadata.sorted_tables:
+        columns = {c["name"] for c in inspector.get_columns(table.name)}
+        assert columns == set(table.columns.keys()), table.name
+
+
+def test_migrations_go_down_and_up_again(blank: Database) -> None:
+    config = Config()
+    config.set_main_option("script_location", str(migrations.FOLDER))
+    for target in ("head", "base", "head"):
+        with blank.engine.begin() as connection:
+            config.attributes["connection"] = connection
+            (command.upgrade if target == "head" else command.downgrade)(config, target)
+    assert migrations.current(blank.engine) == migrations.head()
+
+
+@pytest.mark.parametrize("backend", ["postgresql"])
+def test_replicas_starting_at_once_migrate_one_after_the_other(blank: Database) -> None:
+    replicas = [Database(blank.url) for _ in range(3)]
+    start = threading.Barrier(len(replicas))
+    errors: list[BaseException] = []
+
+    def replica(db: Database) -> None:
+        start.wait()
+        try:
+            migrations.upgrade(db.engine)
+        except BaseException as exc:
+            errors.append(exc)
+
+    threads = [threading.Thread(target=replica, args=(db,)) for db in replicas]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join(timeout=60)
+    for db in replicas:
+        db.dispose()
+    assert not errors
+    assert migrations.current(blank.engine) == migrations.head()

@@ -4,7 +4,7 @@ recovery after a restart, orphans of a deleted design, and the migration that ma
 from __future__ import annotations
 
 import json
-from pathlib import Path
+from collections.abc import Iterator
 
 import pytest
 from sqlalchemy import inspect
@@ -20,10 +20,12 @@ TABLES = {"json": "{}", "txt": "# table", "csv": "name,value"}
 
 
 @pytest.fixture
-def db(tmp_path: Path) -> Database:
-    database = Database(f"sqlite:///{tmp_path / 'auvsim.db'}")
+def db(db_url: str) -> Iterator[Database]:
+    """A fresh database of each backend (SQLite, PostgreSQL), at head."""
+    database = Database(db_url)
     migrations.upgrade(database.engine)
-    return database
+    yield database
+    database.dispose()
 
 
 def add_job(db: Database) -> tuple[Design, str]:

@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 import json
-from pathlib import Path
+import threading
+from collections.abc import Iterator
+from typing import Any
 
 import pytest
+from sqlalchemy import event
 from sqlmodel import select
 
 from service import migrations
@@ -16,10 +19,12 @@ from service.models import Job, JobResult, JobStatus
 
 
 @pytest.fixture
-def db(tmp_path: Path) -> Database:
-    database = Database(f"sqlite:///{tmp_path / 'auvsim.db'}")
+def db(db_url: str) -> Iterator[Database]:
+    """A fresh database of each backend (SQLite, PostgreSQL), at head."""
+    database = Database(db_url)
     migrations.upgrade(database.engine)
-    return database
+    yield database
+    database.dispose()
 
 
 def add_job(db: Database) -> str:
@@ -96,3 +101,57 @@ def test_an_interrupted_run_that_was_asked_to_cancel_is_not_run_again(db: Databa
     assert queue.recover(db, max_attempts=3) == {"requeued": 0, "failed": 0, "cancelled": 1}
     assert status(db, job_id).status == "cancelled"
     assert queue.claim_next(db) is None
+
+
+@pytest.mark.parametrize("writers_queue", [True, False], ids=["writers-queue", "bare-update"])
+def test_racing_dispatchers_claim_every_job_exactly_once(
+    db: Database, writers_queue: bool, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """8 threads claim from one queue of 120 jobs at once: each job is taken by one of them, once.
+    ``bare-update``: the claims run outside the writers' queue, in plain transactions, so only the
+    conditional UPDATE keeps them apart (on PostgreSQL at READ COMMITTED, the second updater of a
+    row waits for the first and re-checks ``status = 'queued'`` on the row it committed)."""
+    if not writers_queue:
+        if db.is_sqlite:
+            pytest.skip("SQLite: a deferred transaction cannot turn into a writer while another writes")
+        monkeypatch.setattr(db, "_write_engine", db.engine)
+    lost: list[int] = []  # claims whose UPDATE found the row taken by another meanwhile
+
+    @event.listens_for(db.engine, "after_cursor_execute")
+    def _count(_c: Any, cursor: Any, statement: str, *_: Any) -> None:
+        if statement.startswith("UPDATE job") and cursor.rowcount == 0:
+            lost.append(1)
+
+    team = ensure_team(db, "local")
+    with db.write() as session:
+        for _ in range(120):
+            session.add(Job(team_pk=team.pk, scenario="{}", request_hash="x" * 64))
+    start = threading.Barrier(8)
+    taken: list[list[queue.Claim]] = [[] for _ in range(8)]
+
+    errors: list[BaseException] = []
+
+    def dispatcher(mine: list[queue.Claim]) -> None:
+        start.wait()
+        try:
+            while (claim := queue.claim_next(db)) is not None:
+                mine.append(claim)
+        except BaseException as exc:
+            errors.append(exc)
+
+    threads = [threading.Thread(target=dispatcher, args=(mine,)) for mine in taken]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join(timeout=60)
+    assert not errors
+    claims = [claim for mine in taken for claim in mine]
+    assert len(claims) == 120
+    assert len({claim.pk for claim in claims}) == 120
+    assert {claim.attempt for claim in claims} == {1}
+    assert sum(1 for mine in taken if mine) >= 2  # they did race
+    if not writers_queue:
+        assert lost  # and the re-check of the WHERE is what kept them apart
+    with db.read() as session:
+        rows = session.exec(select(Job.status, Job.attempts)).all()
+    assert sorted(set(rows)) == [("running", 1)]

@@ -18,6 +18,8 @@ def test_defaults_and_overrides(tmp_path: Path) -> None:
     assert settings.workers == 0
     assert settings.database_url == f"sqlite:///{tmp_path.resolve() / 'auvsim.db'}"
     assert settings.url == "http://127.0.0.1:9001"
+    assert settings.lease_s == 6
+    assert Settings.from_env({"AUVSIM_LEASE_S": "2"}).lease_s == 2
     other = Settings.from_env({"AUVSIM_DATABASE_URL": "postgresql://u@db/auvsim"})
     assert other.database_url == "postgresql://u@db/auvsim"
 
@@ -29,6 +31,7 @@ def test_defaults_and_overrides(tmp_path: Path) -> None:
         ("AUVSIM_PORT", "70000"),
         ("AUVSIM_WORKERS", "-1"),
         ("AUVSIM_MAX_BODY_BYTES", "10"),
+        ("AUVSIM_LEASE_S", "0"),
     ],
 )
 def test_bad_values_name_the_variable_and_the_range(name: str, value: str) -> None:

@@ -114,8 +114,9 @@ def requeue(db: Database, claim: Claim, reason: str, max_attempts: int) -> JobSt
 
 
 def recover(db: Database, max_attempts: int) -> dict[str, int]:
-    """At start: jobs left running by a stopped or killed service are queued again (failed past
-    ``max_attempts``); queued jobs whose design was deleted fail, naming it."""
+    """When a replica takes the dispatcher lease (at start, for a lone service): jobs left running
+    by the previous dispatcher, stopped or killed, are queued again (failed past ``max_attempts``);
+    queued jobs whose design was deleted fail, naming it."""
     with db.read() as session:
         stale = session.exec(
             select(DerivativeJob.pk, DerivativeJob.id, DerivativeJob.attempts).where(

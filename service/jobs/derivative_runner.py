@@ -1,15 +1,19 @@
 """The derivative-job runner: one worker process (its own pool), fed by one dispatcher thread.
 
-- The dispatcher claims the oldest queued derivative job (:func:`derivative_queue.claim_next`),
-  hands its design document to the worker and waits for the table (a BEM design takes seconds,
-  any other design milliseconds), stores it, and takes the next; with nothing queued it sleeps
-  until woken (a job was submitted) or for a second. One job at a time: a BEM solve uses a core
-  and hundreds of MB, and simulations have their own pool (:mod:`service.jobs.runner`).
+- The dispatcher claims the oldest queued derivative job (:func:`derivative_queue.claim_next`)
+  while this replica holds the dispatcher lease (:mod:`service.jobs.lease`), hands its design
+  document to the worker and waits for the table (a BEM design takes seconds, any other design
+  milliseconds), stores it, and takes the next; with nothing queued it sleeps until woken (a job
+  was submitted, the lease changed hands) or for a second. One job at a time: a BEM solve uses a
+  core and hundreds of MB, and simulations have their own pool (:mod:`service.jobs.runner`).
 - Before each claim, queued jobs whose design was deleted fail, naming it.
 - Stop (service shutdown): no claim after it; the run in progress may finish (a BEM solve is not
   interrupted) within the bound, else it goes back to the queue. A worker process that dies puts
   its job back in the queue and is replaced; after ``max_attempts`` interrupted runs the job fails.
-- At start, jobs left ``running`` by a killed service are queued again (:func:`derivative_queue.recover`).
+- Taking the lease queues again the jobs left ``running`` by the previous holder, or by this
+  service before it was killed (:func:`derivative_queue.recover`). A run in progress when the
+  lease is lost is not interrupted: its table is stored if no other replica re-queued the job
+  meanwhile (the claim token decides), dropped otherwise.
 - ``workers = 0`` (a paused service): no process; jobs stay queued, like simulation jobs.
 - The worker dies with the service, even after a SIGKILL (:mod:`lifeline`).
 """
@@ -25,6 +29,7 @@ from concurrent.futures.process import BrokenProcessPool
 
 from service.db import Database
 from service.jobs import derivative_queue, derivative_worker
+from service.jobs.lease import Lease
 from service.jobs.worker import failure
 from service.models import JobStatus
 
@@ -32,27 +37,38 @@ log = logging.getLogger("auvsim.jobs")
 
 
 class DerivativeRunner:
-    """Runs the queued derivative jobs of ``db`` on one worker process (none when ``enabled`` is False)."""
+    """Runs the queued derivative jobs of ``db`` on one worker process (none when ``enabled`` is
+    False) while ``lease`` is held."""
 
-    def __init__(self, db: Database, enabled: bool, max_attempts: int) -> None:
+    def __init__(self, db: Database, enabled: bool, max_attempts: int, lease: Lease) -> None:
         self.db = db
         self.enabled = enabled
         self.max_attempts = max_attempts
+        self.lease = lease
+        lease.watch(acquired=self.recover, changed=self.wake)
         self._wake = threading.Event()
         self._stopping = threading.Event()
         self._pool: ProcessPoolExecutor | None = None
         self._thread: threading.Thread | None = None
         self._current: derivative_queue.Claim | None = None
 
-    def start(self) -> dict[str, int]:
-        """Recover jobs of a previous run and start the worker; returns the recovery counts."""
+    def recover(self) -> dict[str, int]:
+        """Queue again the jobs left running by the previous holder of the lease; the counts."""
         recovered = derivative_queue.recover(self.db, self.max_attempts)
+        if any(recovered.values()):
+            log.warning(
+                "derivative jobs of the previous dispatcher: %(requeued)d queued again, %(failed)d failed",
+                recovered,
+            )
+        return recovered
+
+    def start(self) -> None:
+        """Start the worker (it waits, warm, until this replica holds the lease)."""
         if not self.enabled:
-            return recovered
+            return
         self._pool = self._new_pool()
         self._thread = threading.Thread(target=self._dispatch, name="auvsim-derivatives", daemon=True)
         self._thread.start()
-        return recovered
 
     def _new_pool(self) -> ProcessPoolExecutor:
         pool = ProcessPoolExecutor(
@@ -92,7 +108,9 @@ class DerivativeRunner:
             self._wake.clear()
 
     def _run_next(self) -> bool:
-        """Run the oldest queued job to its end; False when none is queued."""
+        """Run the oldest queued job to its end; False when none is queued or the lease is not held."""
+        if not self.lease.held():
+            return False
         derivative_queue.fail_orphans(self.db)
         claim = derivative_queue.claim_next(self.db)
         if claim is None:

@@ -157,7 +157,8 @@ def requeue(db: Database, claim: Claim, reason: str, max_attempts: int) -> JobSt
 
 
 def recover(db: Database, max_attempts: int) -> dict[str, int]:
-    """At start: jobs left running by a stopped service are queued again (failed past the limit,
+    """When a replica takes the dispatcher lease (at start, for a lone service): the jobs left
+    running by the previous dispatcher, stopped or dead, are queued again (failed past the limit,
     cancelled when a cancel was asked)."""
     with db.write() as session:
         stale = session.exec(
@@ -183,6 +184,16 @@ def interrupted_problem(reason: str, attempts: int) -> dict[str, Any]:
         "status": 500,
         "detail": f"{reason}; the job was started {attempts} times and is not retried again",
     }
+
+
+def cancel_requested(db: Database, job_ids: list[str]) -> list[str]:
+    """Those of ``job_ids`` whose cancel was asked (at any replica)."""
+    with db.read() as session:
+        return list(
+            session.exec(
+                select(Job.id).where(col(Job.id).in_(job_ids), col(Job.cancel_requested).is_(True))
+            ).all()
+        )
 
 
 def cancel_if_queued(db: Database, table: Any, pk: int, **values: Any) -> bool:

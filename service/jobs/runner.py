@@ -4,11 +4,18 @@
   breaks only its slot, so only the job it ran is queued again (a shared pool would fail every
   running job). The dispatcher starts a new process in that slot and logs it.
 - The dispatcher claims queued jobs (atomically, :func:`queue.claim_next`) while a slot is
-  free, and sleeps until woken (a job was submitted or finished) or for a second (jobs written by
-  another process are seen too).
+  free and this replica holds the dispatcher lease (:mod:`lease`), and sleeps until woken (a job
+  was submitted or finished, the lease changed hands) or for a second (jobs written by another
+  process are seen too).
+- Taking the lease recovers the jobs left running by the previous holder (or by this service
+  before a restart): they are queued again (:func:`queue.recover`), before the first claim.
+  Losing it (another replica took it over) stops the claims at once and tells the running jobs to
+  stop; they go back to the queue, as at a shutdown.
 - Workers report progress on a Manager queue; one thread writes it to the database, the latest
   value per job, a few times per second at most.
-- Cancel: the job id is put in a Manager dict that the worker's ``should_cancel`` reads.
+- Cancel: the job id is put in a Manager dict that the worker's ``should_cancel`` reads; a cancel
+  asked at another replica (the job's ``cancel_requested``) is read from the database at each
+  pass of the dispatcher.
 - Stop (service shutdown): running jobs are told to stop and go back to the queue, so the next
   start runs them again; a worker process that dies puts its job back too (logged with the
   reason). After ``max_attempts`` interrupted runs a job fails with the reason.
@@ -31,20 +38,28 @@ from typing import Any
 
 from service.db import Database
 from service.jobs import lifeline, queue, worker
+from service.jobs.lease import Lease
 from service.models import JobStatus
 
 log = logging.getLogger("auvsim.jobs")
 SHUTDOWN = "shutdown"
+LEASE_LOST = "lease-lost"
 USER = "user"
+INTERRUPTED = {
+    SHUTDOWN: "the service stopped during the run",
+    LEASE_LOST: "this replica lost the dispatcher lease during the run",
+}
 
 
 class JobRunner:
-    """Runs the queued jobs of ``db`` on ``workers`` processes."""
+    """Runs the queued jobs of ``db`` on ``workers`` processes while ``lease`` is held."""
 
-    def __init__(self, db: Database, workers: int, max_attempts: int) -> None:
+    def __init__(self, db: Database, workers: int, max_attempts: int, lease: Lease) -> None:
         self.db = db
         self.workers = workers
         self.max_attempts = max_attempts
+        self.lease = lease
+        lease.watch(acquired=self.recover, changed=self.wake)
         self._wake = threading.Event()
         self._stopping = threading.Event()
         self._lock = threading.Lock()
@@ -59,11 +74,21 @@ class JobRunner:
 
     # -- life cycle -------------------------------------------------------------------------------
 
-    def start(self) -> dict[str, int]:
-        """Recover jobs of a previous run and start the pool; returns the recovery counts."""
+    def recover(self) -> dict[str, int]:
+        """Queue again the jobs left running by the previous holder of the lease; the counts."""
         recovered = queue.recover(self.db, self.max_attempts)
+        if any(recovered.values()):
+            log.warning(
+                "jobs of the previous dispatcher: %(requeued)d queued again, %(failed)d failed, "
+                "%(cancelled)d cancelled",
+                recovered,
+            )
+        return recovered
+
+    def start(self) -> None:
+        """Start the pool (its workers wait, warm, until this replica holds the lease)."""
         if self.workers == 0:
-            return recovered
+            return
         self._manager = SyncManager(ctx=multiprocessing.get_context("spawn"))
         self._manager.start(initializer=lifeline.adopt, initargs=(os.getpid(),))
         self._progress = self._manager.Queue()
@@ -73,7 +98,6 @@ class JobRunner:
             thread = threading.Thread(target=target, name=name, daemon=True)
             thread.start()
             self._threads.append(thread)
-        return recovered
 
     def _new_worker(self) -> ProcessPoolExecutor:
         """One worker process, spawned and warmed now (the no-op task makes the executor start it)."""
@@ -93,11 +117,7 @@ class JobRunner:
         self._stopping.set()
         self._wake.set()
         self._threads[0].join(timeout=timeout_s)  # the dispatcher: no claim after this
-        with self._lock:
-            running = list(self._inflight.values())
-            for claim, _ in running:
-                self._cancels[claim.id] = SHUTDOWN
-        for _, future in running:
+        for future in self._interrupt(SHUTDOWN):
             try:
                 future.result(timeout=timeout_s)
             except Exception:
@@ -117,7 +137,7 @@ class JobRunner:
     def cancel(self, job_id: str) -> None:
         """Ask the run of ``job_id`` (if it runs here) to stop."""
         with self._lock:
-            if job_id in self._inflight and self._cancels is not None:
+            if job_id in self._inflight and self._cancels is not None and job_id not in self._cancels:
                 self._cancels[job_id] = USER
 
     @property
@@ -146,7 +166,11 @@ class JobRunner:
             dead, self._dead = sorted(self._dead), set()
         for index in dead:
             self._replace(index)
-        while not self._stopping.is_set():
+        if not self.lease.held():
+            self._interrupt(LEASE_LOST)
+            return
+        self._forward_cancels()
+        while not self._stopping.is_set() and self.lease.held():
             with self._lock:
                 free = [i for i in range(len(self._slots)) if i not in self._running and i not in self._dead]
             if not free:
@@ -164,6 +188,22 @@ class JobRunner:
                 self._inflight[claim.id] = (claim, future)
                 self._running[index] = claim.id
             future.add_done_callback(functools.partial(self._finished, claim, index))
+
+    def _interrupt(self, reason: str) -> list[Future[queue.Outcome]]:
+        """Tell every running job to stop for ``reason`` (once); their futures."""
+        with self._lock:
+            running = list(self._inflight.values())
+            for claim, _ in running:
+                if claim.id not in self._cancels:
+                    self._cancels[claim.id] = reason
+        return [future for _, future in running]
+
+    def _forward_cancels(self) -> None:
+        """Stop the running jobs whose cancel was asked at another replica."""
+        with self._lock:
+            running = list(self._inflight)
+        for job_id in queue.cancel_requested(self.db, running) if running else ():
+            self.cancel(job_id)
 
     def _submit(self, index: int, claim: queue.Claim) -> Future[queue.Outcome]:
         return self._slots[index].submit(
@@ -188,8 +228,8 @@ class JobRunner:
         try:
             if outcome is None:
                 self._requeue(claim, index, "the worker process running the job died")
-            elif outcome.kind is JobStatus.cancelled and reason == SHUTDOWN:
-                self._requeue(claim, index, "the service stopped during the run")
+            elif outcome.kind is JobStatus.cancelled and reason in INTERRUPTED:
+                self._requeue(claim, index, INTERRUPTED[reason])
             elif not queue.finish(self.db, claim, outcome):
                 log.warning("job %s: run %d no longer owns the job; result dropped", claim.id, claim.attempt)
         except Exception:
