@@ -81,3 +81,17 @@ def module_db_url(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempP
     """As ``db_url``, shared by a module's tests (a module-scoped server's), for each backend."""
     with database_url(str(request.param), request, tmp_path_factory.mktemp("db")) as url:
         yield url
+
+
+@pytest.fixture
+def pg_url(request: pytest.FixtureRequest, tmp_path: Path) -> Iterator[str]:
+    """A fresh PostgreSQL database (for the tests of what only PostgreSQL serves: replicas)."""
+    with database_url("postgresql", request, tmp_path) as url:
+        yield url
+
+
+@pytest.fixture(scope="module")
+def module_pg_url(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
+    """As ``pg_url``, shared by a module's tests."""
+    with database_url("postgresql", request, tmp_path_factory.mktemp("pg")) as url:
+        yield url

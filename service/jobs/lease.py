@@ -135,6 +135,7 @@ class DatabaseLease(Lease):
         self.holder = holder or replica_id()
         self._valid_until = 0.0  # monotonic: the end of the lease as this replica knows it
         self._ready = False  # taken, and the ``acquired`` callbacks have run
+        self._told = False  # what the ``changed`` callbacks were last told: held or not
         self._stopping = threading.Event()
         self._thread: threading.Thread | None = None
 
@@ -165,7 +166,6 @@ class DatabaseLease(Lease):
 
     def attempt(self) -> float:
         """Take or renew the lease once; the seconds until the next attempt."""
-        was_held = self.held()
         sent = time.monotonic()
         try:
             taken, other_s = self._take()
@@ -173,7 +173,7 @@ class DatabaseLease(Lease):
             # unknown whether it was renewed: nobody else can take it before it expires, so it
             # stays held until then (or until the next attempt, before, says otherwise)
             log.warning("dispatcher lease: could not be taken or renewed (%s)", exc)
-            self._tell(was_held)
+            self._tell()
             return self.renew_s
         if taken:
             self._valid_until = sent + self.lease_s
@@ -184,16 +184,20 @@ class DatabaseLease(Lease):
                     log.exception("dispatcher lease: taken, but the recovery failed; tried again")
                 else:
                     self._ready = True
-                    log.info("dispatcher lease: taken by this replica (%s)", self.holder)
+                    log.warning("dispatcher lease: this replica (%s) runs the jobs now", self.holder)
         else:
-            if was_held:
+            if self._ready:
                 log.warning("dispatcher lease: taken over by another replica; this one stops dispatching")
             self._ready, self._valid_until = False, 0.0
-        self._tell(was_held)
+        self._tell()
         return self.renew_s if taken else min(self.renew_s, max(other_s, 0.0) + 0.02)
 
-    def _tell(self, was_held: bool) -> None:
-        if self.held() != was_held:
+    def _tell(self) -> None:
+        """Call the ``changed`` callbacks if the lease was taken or lost (expired, too) since the
+        last call."""
+        held = self.held()
+        if held != self._told:
+            self._told = held
             self._changed()
 
     def _clock(self) -> tuple[Any, Any]:
@@ -248,7 +252,7 @@ class DatabaseLease(Lease):
                 .where(col(DispatcherLease.name) == self.name, col(DispatcherLease.holder) == self.holder)
                 .values(holder="", expires_at=FREE)
             )
-        log.info("dispatcher lease: released by this replica")
+        log.warning("dispatcher lease: released by this replica (%s)", self.holder)
 
 
 def for_service(db: Database, lease_s: float, dispatches: bool) -> Lease:
