@@ -4,11 +4,11 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: install run test lint typecheck browser openapi bench container-test clean docs lock
+.PHONY: install run test lint typecheck browser postgres openapi bench container-test clean docs lock
 
 LOCK := --quiet --generate-hashes --strip-extras --allow-unsafe --no-emit-index-url --no-emit-find-links
 
-# The locked versions (requirements/test.txt: the package's, test and bem extras, with hashes), then
+# The locked versions (requirements/test.txt: the package's, test, bem and postgres extras, with hashes), then
 # the project itself on top, editable and without resolving anything again.
 $(STAMP): pyproject.toml requirements/test.txt
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
@@ -42,16 +42,28 @@ browser:
 	    exit 1; \
 	  fi; }
 
+# PostgreSQL's server for the tests on PostgreSQL: tests/pg_support.py starts a throwaway cluster of
+# its own (a temp folder, a free 127.0.0.1 port), stopped and removed when the tests end.
+postgres:
+	@test -x "$$(pg_config --bindir 2>/dev/null)/initdb" || ls /usr/lib/postgresql/*/bin/initdb >/dev/null 2>&1 || { \
+	  if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+	    apt-get update && apt-get install -y postgresql; \
+	  else \
+	    echo "the PostgreSQL tests need PostgreSQL's server: run  sudo apt-get install -y postgresql" >&2; \
+	    exit 1; \
+	  fi; }
+
 # The suite in a random order (pytest-randomly; the seed is printed, `-p randomly -p "randomly_seed=N"`
 # replays it) on two processes, each test file on one of them (its real servers shared there).
-test: install lint typecheck browser
+test: install lint typecheck browser postgres
 	$(BIN)/python -m pytest -n 2 --dist loadfile
 
-# Lock files from pyproject.toml's ranges (pip-tools): base (the image) and test (make, CI).
+# Lock files from pyproject.toml's ranges (pip-tools): base (the image: the package and PostgreSQL's
+# driver) and test (make, CI).
 lock: install
 	$(BIN)/python -m pip install --quiet pip-tools==7.7.0
-	$(BIN)/pip-compile $(LOCK) -o requirements/base.txt pyproject.toml
-	$(BIN)/pip-compile $(LOCK) --extra test --extra bem -o requirements/test.txt pyproject.toml
+	$(BIN)/pip-compile $(LOCK) --extra postgres -o requirements/base.txt pyproject.toml
+	$(BIN)/pip-compile $(LOCK) --extra test --extra bem --extra postgres -o requirements/test.txt pyproject.toml
 
 # The documentation site (MkDocs, docs/ and the API reference from the docstrings) into build/site.
 docs: install

@@ -18,8 +18,13 @@ from sqlalchemy import inspect, text
 from sqlmodel import SQLModel
 
 from service import migrations
+from service.auth import ensure_team
 from service.db import BUSY_TIMEOUT_MS, WRITE_LOCK_KEY, Database
-from service.jobs import lease  # noqa: F401  (its table is one of the models)
+from service.jobs import (
+    lease,  # noqa: F401  (its table is one of the models)
+    queue,
+)
+from service.models import Job
 
 TABLES = {
     "team",
@@ -147,3 +152,30 @@ def test_replicas_starting_at_once_migrate_one_after_the_other(blank: Database) 
         db.dispose()
     assert not errors
     assert migrations.current(blank.engine) == migrations.head()
+
+
+def test_a_read_then_write_sees_every_writer_before_it(db: Database) -> None:
+    """12 writers at once each count the team's active jobs and add one while fewer than 5 are
+    there, as ``POST /jobs`` checks ``AUVSIM_MAX_JOBS_PER_TEAM``: 5 are added, not one more, the
+    writers being replicas or threads alike."""
+    team = ensure_team(db, "local")
+    start = threading.Barrier(12)
+    errors: list[BaseException] = []
+
+    def writer() -> None:
+        start.wait()
+        try:
+            with db.write() as session:
+                if queue.active_count(session, team.pk) < 5:
+                    session.add(Job(team_pk=team.pk, scenario="{}", request_hash="x" * 64))
+        except BaseException as exc:
+            errors.append(exc)
+
+    threads = [threading.Thread(target=writer) for _ in range(12)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join(timeout=60)
+    assert not errors
+    with db.read() as session:
+        assert queue.active_count(session, team.pk) == 5
