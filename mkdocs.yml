@@ -36,6 +36,7 @@ nav:
       - The web service: service.md
       - The browser GUI: gui.md
       - Deployment: deployment.md
+      - Running a cluster: cluster.md
   - Physics and validation:
       - The models and their switches: physics.md
       - Stability of the straight run: stability.md

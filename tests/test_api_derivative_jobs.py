@@ -228,4 +228,4 @@ def test_jobs_survive_a_sigkill_and_each_completes_once(tmp_path: Path) -> None:
     assert stored.json()["components"]["body"]["Yvdot"] == pytest.approx(BEM_YVDOT_KG, rel=1e-6)
     with sqlite3.connect(tmp_path / "auvsim.db") as db:
         assert db.execute("SELECT count(*) FROM design_derivatives").fetchone()[0] == 1
-    assert "derivative jobs of the previous run: 1 queued again" in server.log()
+    assert "derivative jobs of the previous dispatcher: 1 queued again" in server.log()
