@@ -34,6 +34,7 @@ import api_support
 import pg_support
 from api_support import Server, wait_final
 
+LOAD_AT_START = os.getloadavg()[0]  # other work on the machine shares its cores with the figures
 SHORT = {
     "design": "fig5-myring",
     "maneuver": {"type": "turning", "rudder_deg": 15.0, "start_s": 1.0, "hold_depth": True},
@@ -151,7 +152,11 @@ def main(argv: list[str] | None = None) -> int:
                 "kill_to_job_started_s": [round(w, 2) for w in waits],
                 "max_s": round(max(waits), 2) if waits else None,
             },
-            "machine": {"cpus": os.cpu_count(), "python": platform.python_version()},
+            "machine": {
+                "cpus": os.cpu_count(),
+                "python": platform.python_version(),
+                "load_average_1min_at_start": round(LOAD_AT_START, 2),
+            },
         }
         print(json.dumps(figures))
     finally:

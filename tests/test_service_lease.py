@@ -103,6 +103,10 @@ def test_a_holder_that_cannot_renew_holds_until_its_lease_ends(
     assert not a.held()
     a.attempt()
     assert events == ["a recovers", "a holds", "a lost"]
+    monkeypatch.undo()  # the database is back, and nobody took the lease meanwhile: a new term
+    a.attempt()  # that starts with a recovery (the runs a stopped may be left "running")
+    assert a.held()
+    assert events == ["a recovers", "a holds", "a lost", "a recovers", "a holds"]
 
 
 def test_a_failed_recovery_is_tried_again_before_any_claim(db: Database) -> None:

@@ -166,6 +166,10 @@ class DatabaseLease(Lease):
 
     def attempt(self) -> float:
         """Take or renew the lease once; the seconds until the next attempt."""
+        if self._ready and not self.held():
+            # it ran out on this replica's clock: whatever happens next is a new term, and a new
+            # term starts with the recovery (runs stopped meanwhile may be left "running")
+            self._ready = False
         sent = time.monotonic()
         try:
             taken, other_s = self._take()
@@ -184,21 +188,23 @@ class DatabaseLease(Lease):
                     log.exception("dispatcher lease: taken, but the recovery failed; tried again")
                 else:
                     self._ready = True
-                    log.warning("dispatcher lease: this replica (%s) runs the jobs now", self.holder)
         else:
-            if self._ready:
-                log.warning("dispatcher lease: taken over by another replica; this one stops dispatching")
             self._ready, self._valid_until = False, 0.0
         self._tell()
         return self.renew_s if taken else min(self.renew_s, max(other_s, 0.0) + 0.02)
 
     def _tell(self) -> None:
-        """Call the ``changed`` callbacks if the lease was taken or lost (expired, too) since the
-        last call."""
+        """Log and call the ``changed`` callbacks if the lease was taken or lost (taken over, or
+        run out) since the last call."""
         held = self.held()
-        if held != self._told:
-            self._told = held
-            self._changed()
+        if held == self._told:
+            return
+        self._told = held
+        if held:
+            log.warning("dispatcher lease: this replica (%s) runs the jobs now", self.holder)
+        else:
+            log.warning("dispatcher lease: lost by this replica (%s), which stops dispatching", self.holder)
+        self._changed()
 
     def _clock(self) -> tuple[Any, Any]:
         """Now, and the end of a lease taken now: the database's clock (PostgreSQL); this
