@@ -3,12 +3,15 @@
 Jobs submitted to either replica run once each, on the holder of the dispatcher lease; a replica
 follows (event stream), cancels and replays (Idempotency-Key) jobs run by the other; a replica
 restarting leaves the running jobs of the dispatcher alone; after a SIGKILL of the dispatcher the
-other replica takes over within the lease (plus a moment) and every job ends once.
+other replica takes over within the lease (plus a moment) and every job ends once; a dispatcher
+paused past its lease stops its stale run when it resumes, and stores nothing.
 """
 
 from __future__ import annotations
 
 import json
+import os
+import signal
 import time
 from collections.abc import Iterator
 from concurrent.futures import ThreadPoolExecutor
@@ -200,3 +203,31 @@ def failover(a: Server, b: Server) -> None:
     assert results(b) == dict.fromkeys([job["id"], *queued], 1)
     assert "jobs of the previous dispatcher: 1 queued again" in b.log(), b.log()
     print(json.dumps({"failover_s": round(failover_s, 2), "lease_s": LEASE_S}))
+
+
+def test_a_dispatcher_cut_off_past_its_lease_stops_its_run_and_stores_nothing(
+    tmp_path: Path, pg_url: str
+) -> None:
+    """SIGSTOP of the holder and its workers (a paused VM, a long GC, a network cut) for longer than
+    the lease: the other replica takes over and runs the job again; once the first one resumes, it
+    knows its lease ran out, stops its stale run, and its result is never stored."""
+    with replicas_on(tmp_path, pg_url) as pair:
+        a, b = pair.holder, pair.standby
+        job = submit(b, MEDIUM)
+        wait_running(a, job["id"])
+        os.killpg(a.process.pid, signal.SIGSTOP)
+        try:
+            wait_running(b, job["id"], attempts=2)  # b's recovery and claim
+        finally:
+            os.killpg(a.process.pid, signal.SIGCONT)
+        with b.client() as client:
+            ended = wait_final(client, job["id"], timeout_s=120)
+        assert (ended["status"], ended["attempts"]) == ("succeeded", 2)
+        wait_for(
+            lambda: "run by another claim" in a.log() or "result dropped" in a.log(),
+            30,
+            "a's stale run to end",
+        )
+        assert "lost by this replica" in a.log(), a.log()
+        assert results(b) == {job["id"]: 1}
+        assert holder_pid(a) == b.process.pid
