@@ -26,8 +26,10 @@ import sys
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import psycopg
+if TYPE_CHECKING:  # imported where used: the SQLite tests run without the postgres extra
+    import psycopg
 
 INSTALL = "sudo apt-get install -y postgresql"
 SYSTEM_USER = "auvsim-pg"
@@ -110,6 +112,8 @@ class Cluster:
 
     def admin(self) -> psycopg.Connection[tuple[object, ...]]:
         """A connection to the ``postgres`` database in autocommit (CREATE / DROP DATABASE)."""
+        import psycopg
+
         return psycopg.connect(
             host="127.0.0.1", port=self.port, user="postgres", dbname="postgres", autocommit=True
         )

@@ -9,7 +9,6 @@ import threading
 from collections.abc import Iterator
 from pathlib import Path
 
-import psycopg
 import pytest
 from alembic import command
 from alembic.config import Config
@@ -88,24 +87,21 @@ def test_write_sessions_take_the_lock_at_begin_reads_do_not(sqlite_db: Database,
 
 @pytest.mark.parametrize("backend", ["postgresql"])
 def test_postgresql_writers_take_turns_readers_do_not(db: Database) -> None:
-    url = db.engine.url.set(drivername="postgresql")
-    with psycopg.connect(url.render_as_string(hide_password=False), autocommit=True) as other:
+    with db.engine.connect() as other:  # another session, as another replica's would be
 
         def free() -> bool:
-            return bool(other.execute(f"SELECT pg_try_advisory_lock({WRITE_LOCK_KEY})").fetchone() == (True,))
-
-        def unlock() -> None:
-            other.execute(f"SELECT pg_advisory_unlock({WRITE_LOCK_KEY})")
+            taken = bool(other.execute(text(f"SELECT pg_try_advisory_lock({WRITE_LOCK_KEY})")).scalar())
+            if taken:
+                other.execute(text(f"SELECT pg_advisory_unlock({WRITE_LOCK_KEY})"))
+            return taken
 
         with db.read() as session:
             session.exec(text("SELECT count(*) FROM team")).one()  # type: ignore[call-overload]
             assert free()  # a reader does not hold the writers' lock
-            unlock()
         with db.write() as session:
             session.exec(text("SELECT count(*) FROM team")).one()  # type: ignore[call-overload]  # no write yet
             assert not free()
         assert free()  # released at commit
-        unlock()
 
 
 def test_migrations_build_the_models_schema_and_are_idempotent(blank: Database) -> None:
