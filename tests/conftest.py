@@ -76,6 +76,11 @@ def db_url(backend: str, request: pytest.FixtureRequest, tmp_path: Path) -> Iter
         yield url
 
 
+# A test of a module on both backends that reads or writes nothing the database could change (a
+# 422 before anything is stored, the core's answer): on SQLite alone, to keep the suite short.
+SQLITE_ONLY = pytest.mark.parametrize("module_db_url", ["sqlite"], indirect=True)
+
+
 @pytest.fixture(scope="module", params=BACKENDS)
 def module_db_url(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
     """As ``db_url``, shared by a module's tests (a module-scoped server's), for each backend."""

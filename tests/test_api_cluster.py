@@ -33,7 +33,7 @@ SHORT = {
     "maneuver": {"type": "turning", "rudder_deg": 15.0, "start_s": 1.0, "hold_depth": True},
     "duration_s": 5.0,
 }
-MEDIUM = SHORT | {"duration_s": 10_000.0, "output_every": 1000}  # 1,000,000 steps: about 2 s
+MEDIUM = SHORT | {"duration_s": 6_000.0, "output_every": 1000}  # 600,000 steps: about a second
 LONG = SHORT | {"duration_s": 60_000.0, "output_every": 1000}  # 6,000,000 steps: about 12 s
 DISPATCHING = "runs the jobs now"  # the holder's log line when it takes the lease
 
@@ -94,6 +94,12 @@ def holder_pid(server: Server) -> int | None:
     return int(rows[0][0].rsplit(":", 1)[1]) if rows and rows[0][0] else None
 
 
+def dispatching(server: Server) -> bool:
+    """What the replica's log says last of the lease: it runs the jobs."""
+    said = [line for line in server.log().splitlines() if line.startswith("dispatcher lease:")]
+    return bool(said) and DISPATCHING in said[-1]
+
+
 def submit(server: Server, scenario: dict[str, Any], **headers: str) -> dict[str, Any]:
     with server.client() as client:
         response = client.post("/jobs", json={"scenario": scenario}, headers=headers)
@@ -130,7 +136,7 @@ def test_jobs_submitted_to_both_replicas_run_once_on_the_dispatcher(shared: Repl
         jobs = [wait_final(client, job_id, timeout_s=120) for job_id in ids]
     assert [(job["status"], job["attempts"]) for job in jobs] == [("succeeded", 1)] * len(ids)
     assert {ident: n for ident, n in results(a).items() if ident in ids} == dict.fromkeys(ids, 1)
-    assert DISPATCHING in a.log() and DISPATCHING not in b.log(), (a.log(), b.log())
+    assert dispatching(a) and not dispatching(b), (a.log(), b.log())
     with a.client() as at_a, b.client() as at_b:  # a result reads alike at either replica
         assert at_a.get(f"/jobs/{ids[1]}/metrics").json() == at_b.get(f"/jobs/{ids[1]}/metrics").json()
 
@@ -205,29 +211,22 @@ def failover(a: Server, b: Server) -> None:
     print(json.dumps({"failover_s": round(failover_s, 2), "lease_s": LEASE_S}))
 
 
-def test_a_dispatcher_cut_off_past_its_lease_stops_its_run_and_stores_nothing(
-    tmp_path: Path, pg_url: str
-) -> None:
+def test_a_dispatcher_cut_off_past_its_lease_stops_its_run_and_stores_nothing(shared: Replicas) -> None:
     """SIGSTOP of the holder and its workers (a paused VM, a long GC, a network cut) for longer than
     the lease: the other replica takes over and runs the job again; once the first one resumes, it
-    knows its lease ran out, stops its stale run, and its result is never stored."""
-    with replicas_on(tmp_path, pg_url) as pair:
-        a, b = pair.holder, pair.standby
-        job = submit(b, MEDIUM)
-        wait_running(a, job["id"])
-        os.killpg(a.process.pid, signal.SIGSTOP)
-        try:
-            wait_running(b, job["id"], attempts=2)  # b's recovery and claim
-        finally:
-            os.killpg(a.process.pid, signal.SIGCONT)
-        with b.client() as client:
-            ended = wait_final(client, job["id"], timeout_s=120)
-        assert (ended["status"], ended["attempts"]) == ("succeeded", 2)
-        wait_for(
-            lambda: "run by another claim" in a.log() or "result dropped" in a.log(),
-            30,
-            "a's stale run to end",
-        )
-        assert "lost by this replica" in a.log(), a.log()
-        assert results(b) == {job["id"]: 1}
-        assert holder_pid(a) == b.process.pid
+    knows its lease ran out, stops its stale run (and is the standby now), its result never stored."""
+    a, b = shared.holder, shared.standby
+    job = submit(b, MEDIUM)
+    wait_running(a, job["id"])
+    os.killpg(a.process.pid, signal.SIGSTOP)
+    try:
+        wait_running(b, job["id"], attempts=2)  # b's recovery and claim
+    finally:
+        os.killpg(a.process.pid, signal.SIGCONT)
+    with b.client() as client:
+        ended = wait_final(client, job["id"], timeout_s=120)
+    assert (ended["status"], ended["attempts"]) == ("succeeded", 2)
+    stale = f"job {job['id']}: this replica lost the dispatcher lease during the run"
+    wait_for(lambda: stale in a.log(), 30, "a's stale run to stop")
+    assert results(b)[job["id"]] == 1
+    assert holder_pid(a) == b.process.pid

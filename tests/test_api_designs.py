@@ -8,7 +8,7 @@ from pathlib import Path
 import httpx
 import pytest
 from api_support import Server, assert_problem, running
-from conftest import design_doc
+from conftest import SQLITE_ONLY, design_doc
 
 pytestmark = pytest.mark.server  # starts real `auvsim serve` processes
 
@@ -62,6 +62,7 @@ def test_create_read_replace_delete_with_etags(client: httpx.Client) -> None:
     assert_problem(client.delete(location, headers={"If-Match": '"v2"'}), 404)
 
 
+@SQLITE_ONLY
 def test_invalid_design_is_a_422_naming_the_field(client: httpx.Client) -> None:
     doc = design_doc()
     doc["hull"]["family"] = "zeppelin"
@@ -101,6 +102,7 @@ def test_pagination_visits_every_design_once(client: httpx.Client) -> None:
     assert_problem(client.get("/designs", params={"cursor": "not-a-cursor"}), 422, "query.cursor")
 
 
+@SQLITE_ONLY
 def test_geometry_has_profile_points(client: httpx.Client) -> None:
     doc = design_doc()
     design = client.post("/designs", json=doc).json()

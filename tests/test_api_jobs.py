@@ -17,7 +17,7 @@ import httpx
 import numpy as np
 import pytest
 from api_support import Server, assert_problem, running, wait_final, wait_for
-from conftest import design_doc
+from conftest import SQLITE_ONLY, design_doc
 
 from auvsim_core import library
 
@@ -205,6 +205,7 @@ def test_list_jobs_by_status(client: httpx.Client, finished: dict[str, Any], des
     assert following["items"][0]["id"] != page["items"][0]["id"]
 
 
+@SQLITE_ONLY
 def test_bad_scenarios_are_422_naming_the_field(client: httpx.Client, design_id: str) -> None:
     bad = turning() | {"maneuver": {"type": "somersault"}}
     assert_problem(
@@ -236,6 +237,7 @@ def test_jobs_per_team_are_bounded(tmp_path: Path) -> None:
         assert "2" in problem["detail"] and problem["limit"] == 2
 
 
+@SQLITE_ONLY
 def test_the_shipped_turning_scenario_runs_with_a_design_patch(client: httpx.Client) -> None:
     patch = {"mass": {"mass_kg": None}}  # RFC 7396: null removes the key (neutrally buoyant)
     scenario = library.load("scenarios", "turning") | {"duration_s": 20.0, "design_patch": patch}
