@@ -4,7 +4,7 @@
   breaks only its slot, so only the job it ran is queued again (a shared pool would fail every
   running job). The dispatcher starts a new process in that slot and logs it.
 - The dispatcher claims queued jobs (atomically, :func:`queue.claim_next`) while a slot is
-  free and this replica holds the dispatcher lease (:mod:`lease`), and sleeps until woken (a job
+  free and this replica holds the dispatcher lease (:mod:`service.jobs.lease`), and sleeps until woken (a job
   was submitted or finished, the lease changed hands) or for a second (jobs written by another
   process are seen too).
 - Taking the lease recovers the jobs left running by the previous holder (or by this service
