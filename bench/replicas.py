@@ -22,6 +22,7 @@ import asyncio
 import json
 import os
 import platform
+import shutil
 import sys
 import tempfile
 import time
@@ -127,8 +128,8 @@ def main(argv: list[str] | None = None) -> int:
 
     cluster = pg_support.start_cluster()
     servers: list[Server] = []
+    root = Path(tempfile.mkdtemp(prefix="auvsim-replicas-"))
     try:
-        root = Path(tempfile.mkdtemp(prefix="auvsim-replicas-"))
         settings = {
             "AUVSIM_DATABASE_URL": cluster.url(cluster.create_database()),
             "AUVSIM_WORKERS": "1",
@@ -163,6 +164,7 @@ def main(argv: list[str] | None = None) -> int:
         for server in servers:
             server.crash()
         cluster.stop()
+        shutil.rmtree(root, ignore_errors=True)
     return 0
 
 
