@@ -2,21 +2,22 @@
 
 from __future__ import annotations
 
-import sqlite3
 from collections.abc import Iterator
 from pathlib import Path
 
 import httpx
 import pytest
 from api_support import Server, assert_problem, running
-from conftest import design_doc
+from conftest import SQLITE_ONLY, design_doc
 
 pytestmark = pytest.mark.server  # starts real `auvsim serve` processes
 
 
 @pytest.fixture(scope="module")
-def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Server]:
-    with running(tmp_path_factory.mktemp("designs"), "--demo", AUVSIM_WORKERS="0") as srv:
+def server(tmp_path_factory: pytest.TempPathFactory, module_db_url: str) -> Iterator[Server]:
+    """The module's server, on SQLite and on PostgreSQL in turn."""
+    settings = {"AUVSIM_WORKERS": "0", "AUVSIM_DATABASE_URL": module_db_url}
+    with running(tmp_path_factory.mktemp("designs"), "--demo", **settings) as srv:
         yield srv
 
 
@@ -61,6 +62,7 @@ def test_create_read_replace_delete_with_etags(client: httpx.Client) -> None:
     assert_problem(client.delete(location, headers={"If-Match": '"v2"'}), 404)
 
 
+@SQLITE_ONLY
 def test_invalid_design_is_a_422_naming_the_field(client: httpx.Client) -> None:
     doc = design_doc()
     doc["hull"]["family"] = "zeppelin"
@@ -100,6 +102,7 @@ def test_pagination_visits_every_design_once(client: httpx.Client) -> None:
     assert_problem(client.get("/designs", params={"cursor": "not-a-cursor"}), 422, "query.cursor")
 
 
+@SQLITE_ONLY
 def test_geometry_has_profile_points(client: httpx.Client) -> None:
     doc = design_doc()
     design = client.post("/designs", json=doc).json()
@@ -135,12 +138,11 @@ def test_derivatives_are_computed_once_per_version(client: httpx.Client, server:
     second = client.get(url)
     assert second.headers["etag"] == '"v2-json"'
     assert second.content != first.content
-    with sqlite3.connect(server.data_dir / "auvsim.db") as db:
-        stored = db.execute(
-            "SELECT d.version FROM design_derivatives AS d JOIN design AS g ON g.pk = d.design_pk "
-            "WHERE g.id = ?",
-            (created["id"],),
-        ).fetchall()
+    stored = server.sql(
+        "SELECT d.version FROM design_derivatives AS d JOIN design AS g ON g.pk = d.design_pk "
+        "WHERE g.id = :id",
+        id=created["id"],
+    )
     assert sorted(stored) == [(1,), (2,)]  # one stored table per version, however often it was read
 
 
