@@ -100,7 +100,7 @@ def holder_pid(server: Server) -> int | None:
     return int(rows[0][0].rsplit(":", 1)[1]) if rows and rows[0][0] else None
 
 
-def failover(servers: list[Server], root: Path, settings: dict[str, str], round_: int) -> float:
+def failover(servers: list[Server], root: Path, settings: dict[str, Any], round_: int) -> float:
     """Kill the holder, submit a job to the other; seconds from the kill to the job's start."""
     api_support.wait_for(lambda: holder_pid(servers[0]) is not None, 60, "a dispatcher")
     holder = next(s for s in servers if s.process.pid == holder_pid(s))
@@ -130,7 +130,7 @@ def main(argv: list[str] | None = None) -> int:
     servers: list[Server] = []
     root = Path(tempfile.mkdtemp(prefix="auvsim-replicas-"))
     try:
-        settings = {
+        settings: dict[str, Any] = {
             "AUVSIM_DATABASE_URL": cluster.url(cluster.create_database()),
             "AUVSIM_WORKERS": "1",
             "AUVSIM_LEASE_S": str(args.lease_s),

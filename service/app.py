@@ -28,7 +28,7 @@ from service.jobs.derivative_runner import DerivativeRunner
 from service.jobs.feed import ChangeFeed
 from service.jobs.lease import Lease
 from service.jobs.runner import JobRunner
-from service.limits import BodyLimitMiddleware
+from service.limits import BodyLimitMiddleware, NulPathMiddleware
 from service.problems import install
 from service.routes import catalog, derivative_jobs, designs, gui, health, jobs, results, stateless
 from service.settings import Settings
@@ -72,6 +72,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         generate_unique_id_function=operation_id,
     )
     app.add_middleware(BodyLimitMiddleware, limit=settings.max_body_bytes)
+    app.add_middleware(NulPathMiddleware)
     install(app)  # last: its middleware is the outermost, around the body limit too
     for module in (health, catalog, designs, jobs, results, derivative_jobs, stateless):
         app.include_router(module.router)

@@ -54,6 +54,24 @@ class BodyLimitMiddleware:
         await self.app(scope, counted, send)
 
 
+class NulPathMiddleware:
+    """A path with a NUL character names no resource: 404 before any route reads it.
+
+    SQLite compares such an id and finds nothing; PostgreSQL refuses the NUL in a text parameter
+    (a 500): both databases answer alike when the request never reaches a query.
+    """
+
+    def __init__(self, app: ASGIApp) -> None:
+        self.app = app
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] == "http" and "\x00" in scope["path"]:
+            problem = Problem(404, "not-found", "Not found", "no resource has a NUL character in its path")
+            await problem_response(problem, Request(scope))(scope, receive, send)
+            return
+        await self.app(scope, receive, send)
+
+
 class StrictJSONRequest(Request):
     """A request whose JSON body is UTF-8, holds no NaN / Infinity, and stays in the document bounds."""
 

@@ -132,9 +132,10 @@ class Cluster:
 
     def run(self, *args: str) -> subprocess.CompletedProcess[str]:
         """``bindir/args[0] args[1:]`` as the cluster's user; raises with its output on failure."""
-        ids: dict[str, object] = {}
+        uid = gid = None
+        groups: list[int] | None = None
         if self.user is not None:
-            ids = {"user": self.user.pw_uid, "group": self.user.pw_gid, "extra_groups": []}
+            uid, gid, groups = self.user.pw_uid, self.user.pw_gid, []
         done = subprocess.run(
             [str(self.bindir / args[0]), *args[1:]],
             capture_output=True,
@@ -142,7 +143,9 @@ class Cluster:
             cwd=self.root,
             timeout=120,
             start_new_session=True,  # a Ctrl-C of the tests reaches the tests, not the server
-            **ids,  # type: ignore[arg-type]
+            user=uid,
+            group=gid,
+            extra_groups=groups,
         )
         if done.returncode != 0:
             raise RuntimeError(f"{' '.join(args)} failed ({done.returncode}):\n{done.stdout}{done.stderr}")

@@ -436,3 +436,14 @@ def test_off_loopback_without_a_key_nothing_is_served(tmp_path: Path) -> None:
     with app_client(tmp_path, host="0.0.0.0") as client:
         assert client.get("/health").status_code == 200
         assert_problem(client.get("/designs"), 401)
+
+
+@pytest.mark.parametrize(
+    "path", ["/jobs/%00", "/designs/ab%00cd", "/derivative-jobs/%00", "/designs/%00/stability"]
+)
+def test_a_nul_in_the_path_is_a_404_on_both_databases(db_url: str, tmp_path: Path, path: str) -> None:
+    # PostgreSQL refuses a NUL in a text parameter (a 500 before the check); SQLite found nothing
+    with app_client(tmp_path, database_url=db_url) as c:
+        response = c.get(path)
+    assert response.status_code == 404
+    assert response.json()["type"] == TYPE_PREFIX + "not-found"
