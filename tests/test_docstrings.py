@@ -33,6 +33,7 @@ CHECKED = (
     "auvsim_core.simulation",
     "auvsim_core.metrics",
     "auvsim_core.stability",
+    "auvsim_core.explore",
 )
 
 # the entry points a reader meets first: each shows itself in an Examples section

@@ -1,0 +1,197 @@
+"""``auvsim sweep|sensitivity|compare|optimize STUDY`` and ``auvsim studies list|show``: design exploration.
+
+Each command takes a study document (a JSON file, or the name of a shipped study), runs it on a
+local process pool (``--workers``; 1 runs in this process), shows a progress bar on stderr when it
+is a terminal and ends with a summary line there (points, failed, wall time, points/s).
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import sys
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from auvsim_cli.common import CliError, dumps, read_document, write_output
+from auvsim_core import api
+
+
+def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    studies = sub.add_parser("studies", help="list or show the shipped example studies")
+    actions = studies.add_subparsers(dest="action", required=True, metavar="ACTION")
+    actions.add_parser("list", help="names, kinds and one-line descriptions").set_defaults(func=_list)
+    show = actions.add_parser("show", help="print a study document")
+    show.add_argument("name", choices=api.study_names())
+    show.set_defaults(func=_show)
+
+    sweep = _command(sub, "sweep", "sweep", "run a parameter sweep: a row of metrics per point", _sweep)
+    sweep.add_argument("-o", "--out", help="results file, .csv or .json (default: CSV on stdout)")
+    sweep.add_argument("--metrics", help="comma-separated metric columns to keep (default: all)")
+
+    sens = _command(
+        sub, "sensitivity", "sensitivity", "one-at-a-time sensitivity: a tornado table", _sensitivity
+    )
+    sens.add_argument("-o", "--out", help="also write the results, .csv (rows) or .json (with the table)")
+    sens.add_argument("--top", type=int, default=10, help="bars shown per metric (default 10; 0: all)")
+
+    compare = _command(
+        sub, "compare", "comparison", "run designs through one scenario, side by side", _compare
+    )
+    compare.add_argument(
+        "-o", "--out", help="also write the table .csv, or the results .json (with the runs)"
+    )
+    compare.add_argument("--metrics", help="comma-separated metrics to show (default: all)")
+
+    opt = _command(
+        sub, "optimize", "optimization", "optimise design variables by differential evolution", _optimize
+    )
+    opt.add_argument("-o", "--out", help="write the best design document (JSON) to this file")
+    opt.add_argument("--results", help="write the whole result (history, best, plot data) as JSON")
+
+
+def _command(
+    sub: argparse._SubParsersAction[argparse.ArgumentParser],
+    name: str,
+    kind: str,
+    text: str,
+    func: Callable[[argparse.Namespace], int],
+) -> argparse.ArgumentParser:
+    parser = sub.add_parser(name, help=text)
+    parser.add_argument("study", help=f"{kind} study JSON file, or the name of a shipped study")
+    parser.add_argument("--workers", type=int, help="worker processes (1: in this process; default: by size)")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar, even on a terminal")
+    parser.add_argument("-q", "--quiet", action="store_true", help="no summary line on stderr")
+    parser.set_defaults(func=func, kind=kind)
+    return parser
+
+
+def _list(args: argparse.Namespace) -> int:
+    names = api.study_names()
+    width = max(map(len, names)) + 2
+    for name in names:
+        doc = api.load_study(name)
+        print(f"{name:<{width}} {doc.get('kind', ''):<13} {str(doc.get('description', ''))[:100]}")
+    return 0
+
+
+def _show(args: argparse.Namespace) -> int:
+    print(dumps(api.load_study(args.name)), end="")
+    return 0
+
+
+def _run(args: argparse.Namespace) -> api.StudyResult:
+    """Read, validate and run the study of ``args`` (its kind is the command's)."""
+    if Path(args.study).is_file():
+        doc = read_document(args.study, "scenarios")  # a file: the kind only names shipped documents
+    elif args.study in api.study_names():
+        doc = api.load_study(args.study)
+    else:
+        raise CliError(f"{args.study}: no such file, nor a shipped study ({', '.join(api.study_names())})")
+    study = api.parse_study(doc, args.kind)
+    if args.workers is not None and args.workers < 1:
+        raise CliError(f"--workers {args.workers}: must be >= 1")
+    show = not args.no_progress and sys.stderr.isatty()
+    result = api.run_study(study, workers=args.workers, progress=_progress_bar() if show else None)
+    if show:
+        sys.stderr.write("\n")
+    if not args.quiet:
+        print(result.summary(), file=sys.stderr)
+    return result
+
+
+def _names(text: str | None) -> list[str] | None:
+    return None if text is None else [n.strip() for n in text.split(",") if n.strip()]
+
+
+def _write_results(result: api.StudyResult, out: str, csv: Callable[[], str]) -> None:
+    suffix = out.rsplit(".", 1)[-1].lower()
+    if suffix not in ("csv", "json"):
+        raise CliError(f"--out {out}: the file must end in .csv or .json")
+    write_output(csv() if suffix == "csv" else result.to_json(), out)
+
+
+def _sweep(args: argparse.Namespace) -> int:
+    result = _run(args)
+    metrics = _names(args.metrics)
+    if args.out in (None, "-"):
+        write_output(result.to_csv(metrics), None)
+    else:
+        _write_results(result, args.out, lambda: result.to_csv(metrics))
+    return 0
+
+
+def _sensitivity(args: argparse.Namespace) -> int:
+    result = _run(args)
+    print(result.tornado().to_text(top=args.top or None), end="")
+    if args.out:
+        _write_results(result, args.out, result.to_csv)
+    return 0
+
+
+def _compare(args: argparse.Namespace) -> int:
+    result = _run(args)
+    table = result.comparison()
+    wanted = _names(args.metrics)
+    if wanted is not None:
+        known = [r.metric for r in table.rows]
+        for name in wanted:
+            if name not in known:
+                raise CliError(f"--metrics: {name} is not a metric of these runs ({', '.join(known)})")
+        table = dataclasses.replace(table, rows=tuple(r for r in table.rows if r.metric in wanted))
+    print(table.to_text(), end="")
+    if args.out:
+        _write_results(result, args.out, table.to_csv)
+    return 0
+
+
+def _optimize(args: argparse.Namespace) -> int:
+    result = _run(args)
+    outcome = result.optimization
+    if outcome is None:  # cancelled
+        return 1
+    print(_optimum_text(outcome), end="")
+    if args.results:
+        write_output(result.to_json(), args.results)
+    if args.out:
+        design = outcome.best_design()
+        if design is None:
+            raise CliError("no feasible point: no design written")
+        write_output(dumps(design), args.out)
+    return 0
+
+
+def _optimum_text(outcome: api.OptimizationResult) -> str:
+    objective = outcome.spec.objective
+    best, start = outcome.best, outcome.start
+    result = outcome.best_result
+    unit = "-" if result is None else result.units.get(objective.metric, "-")
+    sense = "minimise" if objective.sense == "min" else "maximise"
+    lines = [
+        f"{sense} {objective.metric} [{unit}] over {len(outcome.spec.variables)} variables: "
+        f"{len(outcome.history)} evaluations, {outcome.generations + 1} generations"
+    ]
+    if start is not None:
+        lines.append(f"start (evaluation {start.index}): {_evaluation_text(start, objective.metric)}")
+    if best is None:
+        lines.append("no feasible point found")
+        return "\n".join(lines) + "\n"
+    lines.append(f"best (evaluation {best.index}): {_evaluation_text(best, objective.metric)}")
+    lines += [f"  {path} = {value:.6g}" for path, value in best.values.items()]
+    return "\n".join(lines) + "\n"
+
+
+def _evaluation_text(e: Any, metric: str) -> str:
+    value = "undefined" if e.objective is None else f"{e.objective:.6g}"
+    state = "feasible" if e.feasible else f"infeasible ({', '.join(e.violations) or e.status})"
+    return f"{metric} = {value}, {state}"
+
+
+def _progress_bar(width: int = 30) -> Callable[[int, int], None]:
+    def show(done: int, total: int) -> None:
+        filled = round(width * done / total) if total else width
+        sys.stderr.write(f"\r[{'#' * filled}{' ' * (width - filled)}] {done}/{total} points")
+        sys.stderr.flush()
+
+    return show
