@@ -1,7 +1,7 @@
 """``create_app(settings)``: the FastAPI app. Its lifespan opens the database, applies the
 migrations, recovers the jobs of a previous run, loads the demo designs if asked, and starts the
-job runner and the derivative-job runner; at exit it stops them (running jobs go back to the queue)
-and closes the engine."""
+job runner, the derivative-job runner and the study runner; at exit it stops them (running jobs and
+studies go back to the queue) and closes the engine."""
 
 from __future__ import annotations
 
@@ -25,9 +25,10 @@ from service.documents import MAX_DEPTH, audit_stored
 from service.jobs.derivative_runner import DerivativeRunner
 from service.jobs.feed import ChangeFeed
 from service.jobs.runner import JobRunner
+from service.jobs.study_runner import StudyRunner
 from service.limits import BodyLimitMiddleware
 from service.problems import install
-from service.routes import catalog, derivative_jobs, designs, gui, health, jobs, results, stateless
+from service.routes import catalog, derivative_jobs, designs, gui, health, jobs, results, stateless, studies
 from service.settings import Settings
 
 log = logging.getLogger("auvsim.service")
@@ -58,6 +59,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             await services.feed.stop()
             await run_in_threadpool(services.runner.stop)
             await run_in_threadpool(services.derivative_runner.stop)
+            await run_in_threadpool(services.study_runner.stop)
             services.db.dispose()
 
     app = FastAPI(
@@ -71,6 +73,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     install(app)  # last: its middleware is the outermost, around the body limit too
     for module in (health, catalog, designs, jobs, results, derivative_jobs, stateless):
         app.include_router(module.router)
+    for router in studies.routers():
+        app.include_router(router)
     gui.install(app)
     app.openapi = functools.partial(contract, app)  # type: ignore[method-assign]
     return app
@@ -119,6 +123,14 @@ def start(settings: Settings) -> Services:
         log.warning(
             "derivative jobs of the previous run: %(requeued)d queued again, %(failed)d failed", recovered
         )
+    study_runner = StudyRunner(db, settings.study_worker_count, settings.max_attempts)
+    recovered = study_runner.start()
+    if any(recovered.values()):
+        log.warning(
+            "studies of the previous run: %(requeued)d queued again (their stored points kept), "
+            "%(failed)d failed, %(cancelled)d cancelled",
+            recovered,
+        )
     auth = Authenticator(db, open_local=settings.is_loopback)
     feed = ChangeFeed(db, settings.max_streams, settings.max_streams_per_team)
     return Services(
@@ -129,4 +141,5 @@ def start(settings: Settings) -> Services:
         feed=feed,
         schema_revision=revision,
         derivative_runner=derivative_runner,
+        study_runner=study_runner,
     )

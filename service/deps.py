@@ -13,6 +13,7 @@ from service.db import Database
 from service.jobs.derivative_runner import DerivativeRunner
 from service.jobs.feed import ChangeFeed
 from service.jobs.runner import JobRunner
+from service.jobs.study_runner import StudyRunner
 from service.settings import Settings
 
 
@@ -27,6 +28,7 @@ class Services:
     feed: ChangeFeed
     schema_revision: str
     derivative_runner: DerivativeRunner
+    study_runner: StudyRunner
 
 
 def get_services(request: Request) -> Services:

@@ -166,3 +166,62 @@ class TrajectoryBlock(SQLModel, table=True):
     block: int = Field(primary_key=True)
     column: int = Field(primary_key=True)
     data: bytes = Field(sa_column=Column(LargeBinary, nullable=False))
+
+
+class Study(SQLModel, table=True):
+    """A sweep, sensitivity, comparison or optimisation run in the background (issue 11).
+
+    ``document`` is the normalised study document (its designs inline: a ``design_id`` or a shipped
+    name replaced by the document), so a resumed run reads the same study whatever changed since.
+    ``attempts`` is the claim token, as for :class:`Job`: a point is stored, and the final status
+    written, only by the run that claimed the study last. ``n_done`` and ``n_failed`` count the
+    stored points (failed ones among them); ``result`` is the kind's summary once it has ended (the
+    tornado table, the comparison table, the optimisation's best and history; a sweep has none)."""
+
+    __tablename__ = "study"
+    __table_args__ = (UniqueConstraint("team_pk", "idempotency_key", name="uq_study_team_idempotency"),)
+    pk: int | None = Field(default=None, primary_key=True)
+    id: str = Field(default_factory=new_id, unique=True, index=True, max_length=32)
+    team_pk: int = Field(foreign_key="team.pk", index=True)
+    kind: str = Field(index=True, max_length=16)
+    name: str = Field(default="", max_length=200)
+    status: str = Field(default=JobStatus.queued.value, index=True, max_length=16)
+    document: str = Field(sa_column=Column(Text, nullable=False))
+    design_id: str | None = Field(default=None, max_length=32)
+    design_version: int | None = None
+    n_points: int = 0
+    n_done: int = 0
+    n_failed: int = 0
+    progress: float = 0.0
+    idempotency_key: str | None = Field(default=None, max_length=200)
+    request_hash: str = Field(max_length=64)
+    cancel_requested: bool = False
+    attempts: int = 0
+    error: str | None = Field(default=None, sa_column=Column(Text, nullable=True))
+    result: str | None = Field(default=None, sa_column=Column(Text, nullable=True))
+    created_at: datetime = Field(default_factory=utcnow, sa_column=_time())
+    started_at: datetime | None = Field(default=None, sa_column=_time(nullable=True))
+    finished_at: datetime | None = Field(default=None, sa_column=_time(nullable=True))
+
+
+class StudyPoint(SQLModel, table=True):
+    """One evaluated point of a study, stored once (the primary key is ``(study_pk, idx)``).
+
+    ``values`` are the fields the point set; ``metrics``, ``properties`` and ``stability`` are the
+    JSON of the core's ``PointResult`` (empty objects when the point failed, ``error`` saying why);
+    ``attempt`` is the run of the study that evaluated it. ``trajectory`` (compact npz) when the
+    study keeps trajectories, ``plot_data`` (zlib JSON) when it draws runs (a comparison)."""
+
+    __tablename__ = "study_point"
+    study_pk: int = Field(foreign_key="study.pk", primary_key=True, ondelete="CASCADE")
+    idx: int = Field(primary_key=True)
+    attempt: int
+    status: str = Field(max_length=16)
+    values: str = Field(sa_column=Column(Text, nullable=False))
+    metrics: str = Field(sa_column=Column(Text, nullable=False))
+    properties: str = Field(sa_column=Column(Text, nullable=False))
+    stability: str | None = Field(default=None, sa_column=Column(Text, nullable=True))
+    error: str | None = Field(default=None, sa_column=Column(Text, nullable=True))
+    elapsed_s: float = 0.0
+    trajectory: bytes | None = Field(default=None, sa_column=Column(LargeBinary, nullable=True))
+    plot_data: bytes | None = Field(default=None, sa_column=Column(LargeBinary, nullable=True))

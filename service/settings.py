@@ -31,6 +31,10 @@ class Settings:
     max_streams : int — most open event streams of this process (``AUVSIM_MAX_STREAMS``, 503 above)
     max_streams_per_team : int — most open event streams of one team (``AUVSIM_MAX_STREAMS_PER_TEAM``, 429)
     load_demo : bool — load the shipped demo designs at start (``auvsim serve --demo``)
+    study_workers : int | None — study worker processes, 0 keeps studies queued; None: as many as
+        ``workers`` (``AUVSIM_STUDY_WORKERS``)
+    study_max_trajectory_rows : int — most trajectory rows a study may keep, over all its points
+        (``AUVSIM_STUDY_MAX_TRAJECTORY_ROWS``)
     """
 
     host: str = "127.0.0.1"
@@ -45,6 +49,8 @@ class Settings:
     max_streams: int = 1000
     max_streams_per_team: int = 500
     load_demo: bool = False
+    study_workers: int | None = None
+    study_max_trajectory_rows: int = 5_000_000
 
     @classmethod
     def from_env(cls, env: Mapping[str, str] | None = None) -> Settings:
@@ -66,6 +72,12 @@ class Settings:
             max_streams_per_team=_integer(
                 env, "AUVSIM_MAX_STREAMS_PER_TEAM", base.max_streams_per_team, 1, 100_000
             ),
+            study_workers=None  # as many as the job workers
+            if env.get("AUVSIM_STUDY_WORKERS", "") == ""
+            else _integer(env, "AUVSIM_STUDY_WORKERS", 0, 0, 256),
+            study_max_trajectory_rows=_integer(
+                env, "AUVSIM_STUDY_MAX_TRAJECTORY_ROWS", base.study_max_trajectory_rows, 0, 10**10
+            ),
         )
 
     def with_overrides(self, **changes: object) -> Settings:
@@ -74,6 +86,11 @@ class Settings:
         if not new.database_url:
             new = replace(new, database_url=f"sqlite:///{(new.data_dir / 'auvsim.db').resolve()}")
         return new
+
+    @property
+    def study_worker_count(self) -> int:
+        """Study worker processes: ``study_workers``, or as many as the job workers."""
+        return self.workers if self.study_workers is None else self.study_workers
 
     @property
     def is_loopback(self) -> bool:

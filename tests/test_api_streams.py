@@ -29,7 +29,8 @@ def test_one_read_per_tick_for_all_streams() -> None:
     reads: list[list[int]] = []
     ticks = iter(range(3))
 
-    def read(pks: list[int]) -> list[Job]:
+    def read(table: type[Job], pks: list[int]) -> list[Job]:
+        assert table is Job
         reads.append(sorted(pks))
         return [
             Job(pk=pk, team_pk=1, scenario="{}", request_hash="h", status="running", progress=0.5)

@@ -42,8 +42,8 @@ def test_write_sessions_take_the_lock_at_begin_reads_do_not(db: Database, tmp_pa
 
 
 def test_migrations_are_idempotent_and_at_head(db: Database) -> None:
-    assert migrations.current(db.engine) == migrations.head() == "0003"
-    assert migrations.upgrade(db.engine) == "0003"
+    assert migrations.current(db.engine) == migrations.head() == "0004"
+    assert migrations.upgrade(db.engine) == "0004"
     with db.read() as session:
         tables = {row[0] for row in session.exec(text("SELECT name FROM sqlite_master WHERE type='table'"))}  # type: ignore[call-overload]
     assert {
@@ -55,5 +55,7 @@ def test_migrations_are_idempotent_and_at_head(db: Database) -> None:
         "job_result",
         "derivative_job",
         "trajectory_block",
+        "study",
+        "study_point",
         "alembic_version",
     } <= tables

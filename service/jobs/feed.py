@@ -1,10 +1,10 @@
 """One change feed per process for every open event stream: one poller, fanned out.
 
-The poller reads, four times a second, the rows of the jobs that open streams follow, in one
-query whatever the number of streams, and hands each stream the row when its status or progress
-changed. It reads the database, not this process's own runner, so it stays right when several
-replicas share one database. Streams are bounded, per team (429) and per process (503), each
-refusal with ``Retry-After`` and the bound in the problem.
+The poller reads, four times a second, the rows of the jobs and studies that open streams follow,
+in one query per table whatever the number of streams, and hands each stream the row when its
+status, progress or stored points changed. It reads the database, not this process's own runners,
+so it stays right when several replicas share one database. Streams are bounded, per team (429) and
+per process (503), each refusal with ``Retry-After`` and the bound in the problem.
 """
 
 from __future__ import annotations
@@ -14,36 +14,41 @@ import logging
 from collections import Counter, defaultdict
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
+from typing import Any
 
 from sqlmodel import col, select
 from starlette.concurrency import run_in_threadpool
 
 from service.db import Database
-from service.models import Job
+from service.models import Job, Study
 from service.problems import Problem
 
 log = logging.getLogger("auvsim.service")
 POLL_S = 0.25
 RETRY_AFTER_S = 5
-QUERY_CHUNK = 500  # job rows per query (well under any database's parameter limit)
+QUERY_CHUNK = 500  # rows per query (well under any database's parameter limit)
+
+Followed = Job | Study
+"""A row a stream follows: a simulation job or a study (both have status and progress)."""
 
 
-def state(row: Job) -> tuple[str, float]:
-    """What a stream reports a change of: status and progress (to 1e-4)."""
-    return row.status, round(row.progress, 4)
+def state(row: Followed) -> tuple[str, float, int]:
+    """What a stream reports a change of: status, progress (to 1e-4) and a study's stored points."""
+    return row.status, round(row.progress, 4), getattr(row, "n_done", 0)
 
 
 @dataclass(eq=False)
 class Subscription:
-    """One open stream of one job: the feed puts the job's row here when its state differs from
-    the last one this stream was given (``seen``); ``None`` when the feed ends (service stopping)."""
+    """One open stream of one job or study (``key``: its table and pk): the feed puts its row here
+    when its state differs from the last one this stream was given (``seen``); ``None`` when the
+    feed ends (service stopping)."""
 
-    job_pk: int
+    key: tuple[type[Any], int]
     team_pk: int
-    seen: tuple[str, float]
-    updates: asyncio.Queue[Job | None] = field(default_factory=lambda: asyncio.Queue(maxsize=1))
+    seen: tuple[str, float, int]
+    updates: asyncio.Queue[Any] = field(default_factory=lambda: asyncio.Queue(maxsize=1))
 
-    def offer(self, row: Job | None) -> None:
+    def offer(self, row: Followed | None) -> None:
         """Keep only the newest row: a slow reader skips states, never falls behind."""
         if row is not None:
             self.seen = state(row)
@@ -59,7 +64,7 @@ class ChangeFeed:
         self.db = db
         self.max_streams = max_streams
         self.max_streams_per_team = max_streams_per_team
-        self._subscribers: dict[int, set[Subscription]] = defaultdict(set)
+        self._subscribers: dict[tuple[type[Any], int], set[Subscription]] = defaultdict(set)
         self._per_team: Counter[int] = Counter()
         self._task: asyncio.Task[None] | None = None
         self._closed = False
@@ -68,9 +73,9 @@ class ChangeFeed:
     def open_streams(self) -> int:
         return sum(self._per_team.values())
 
-    def subscribe(self, job: Job) -> Subscription:
-        """A new stream of ``job`` (as just read and sent); 503 past the process bound, 429 past
-        the team's."""
+    def subscribe(self, job: Followed) -> Subscription:
+        """A new stream of ``job`` (a job or a study, as just read and sent); 503 past the process
+        bound, 429 past the team's."""
         assert job.pk is not None
         if self.open_streams >= self.max_streams:
             raise Problem(
@@ -92,21 +97,21 @@ class ChangeFeed:
                 headers={"Retry-After": str(RETRY_AFTER_S)},
                 limit=self.max_streams_per_team,
             )
-        subscription = Subscription(job.pk, job.team_pk, state(job))
-        self._subscribers[job.pk].add(subscription)
+        subscription = Subscription((type(job), job.pk), job.team_pk, state(job))
+        self._subscribers[subscription.key].add(subscription)
         self._per_team[job.team_pk] += 1
         if self._closed:
             subscription.offer(None)
         return subscription
 
     def unsubscribe(self, subscription: Subscription) -> None:
-        followers = self._subscribers.get(subscription.job_pk)
+        followers = self._subscribers.get(subscription.key)
         if followers is None or subscription not in followers:
             return
         followers.discard(subscription)
         self._per_team[subscription.team_pk] -= 1
         if not followers:
-            del self._subscribers[subscription.job_pk]
+            del self._subscribers[subscription.key]
 
     # -- the poller -------------------------------------------------------------------------------
 
@@ -127,28 +132,31 @@ class ChangeFeed:
 
     async def _run(self, exiting: Callable[[], bool]) -> None:
         while not exiting():
-            if self._subscribers:
+            tables: dict[type[Any], list[int]] = defaultdict(list)
+            for table, pk in self._subscribers:
+                tables[table].append(pk)
+            for table, pks in tables.items():
                 try:
-                    rows = await run_in_threadpool(self._read, list(self._subscribers))
+                    rows = await run_in_threadpool(self._read, table, pks)
                 except Exception:
-                    log.exception("event streams: could not read the followed jobs")
+                    log.exception("event streams: could not read the followed %s rows", table.__tablename__)
                 else:
                     self._fan_out(rows)
             await asyncio.sleep(POLL_S)
         self._close()
 
-    def _read(self, pks: list[int]) -> list[Job]:
-        rows: list[Job] = []
+    def _read(self, table: type[Any], pks: list[int]) -> list[Any]:
+        rows: list[Any] = []
         with self.db.read() as session:
             for start in range(0, len(pks), QUERY_CHUNK):
                 chunk = pks[start : start + QUERY_CHUNK]
-                rows += session.exec(select(Job).where(col(Job.pk).in_(chunk))).all()
+                rows += session.exec(select(table).where(col(table.pk).in_(chunk))).all()
         return rows
 
-    def _fan_out(self, rows: Iterable[Job]) -> None:
+    def _fan_out(self, rows: Iterable[Followed]) -> None:
         for row in rows:
             assert row.pk is not None
             now = state(row)
-            for subscription in self._subscribers.get(row.pk, ()):
+            for subscription in self._subscribers.get((type(row), row.pk), ()):
                 if subscription.seen != now:
                     subscription.offer(row)

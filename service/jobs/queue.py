@@ -18,7 +18,7 @@ from sqlalchemy import insert, update
 from sqlmodel import Session, col, func, select
 
 from service.db import Database
-from service.models import Job, JobResult, JobStatus, TrajectoryBlock, utcnow
+from service.models import Job, JobResult, JobStatus, Study, TrajectoryBlock, utcnow
 
 
 @dataclass(frozen=True)
@@ -133,25 +133,37 @@ def finish(db: Database, claim: Claim, outcome: Outcome) -> bool:
 def requeue(db: Database, claim: Claim, reason: str, max_attempts: int) -> JobStatus | None:
     """Put an interrupted run back in the queue; cancel it if a cancel was asked meanwhile, fail it
     after ``max_attempts`` runs. Returns the new status (None: the run no longer owned the job)."""
+    return requeue_row(db, Job, claim.pk, claim.attempt, reason, max_attempts, progress=0.0)
+
+
+def requeue_row(
+    db: Database, table: Any, pk: int, attempt: int, reason: str, max_attempts: int, **reset: Any
+) -> JobStatus | None:
+    """:func:`requeue` for a row of a job table with ``cancel_requested`` (``job``, ``study``):
+    ``reset`` holds the columns a queued row starts again with."""
     owned = (
-        col(Job.pk) == claim.pk,
-        col(Job.status) == JobStatus.running.value,
-        col(Job.attempts) == claim.attempt,
+        col(table.pk) == pk,
+        col(table.status) == JobStatus.running.value,
+        col(table.attempts) == attempt,
     )
     with db.write() as session:
         cancelled = session.exec(
-            update(Job)
-            .where(*owned, col(Job.cancel_requested).is_(True))
+            update(table)
+            .where(*owned, col(table.cancel_requested).is_(True))
             .values(status=JobStatus.cancelled.value, finished_at=utcnow())
         )
         if cancelled.rowcount == 1:
             return JobStatus.cancelled
-    if claim.attempt >= max_attempts:
-        failed = Outcome(JobStatus.failed, interrupted_problem(reason, claim.attempt))
-        return JobStatus.failed if finish(db, claim, failed) else None
-    with db.write() as session:
+        if attempt >= max_attempts:
+            error = json.dumps(interrupted_problem(reason, attempt))
+            failed = session.exec(
+                update(table)
+                .where(*owned)
+                .values(status=JobStatus.failed.value, finished_at=utcnow(), error=error)
+            )
+            return JobStatus.failed if failed.rowcount == 1 else None
         done = session.exec(
-            update(Job).where(*owned).values(status=JobStatus.queued.value, started_at=None, progress=0.0)
+            update(table).where(*owned).values(status=JobStatus.queued.value, started_at=None, **reset)
         )
         return JobStatus.queued if done.rowcount == 1 else None
 
@@ -159,15 +171,19 @@ def requeue(db: Database, claim: Claim, reason: str, max_attempts: int) -> JobSt
 def recover(db: Database, max_attempts: int) -> dict[str, int]:
     """At start: jobs left running by a stopped service are queued again (failed past the limit,
     cancelled when a cancel was asked)."""
+    return recover_rows(db, Job, max_attempts, progress=0.0)
+
+
+def recover_rows(db: Database, table: Any, max_attempts: int, **reset: Any) -> dict[str, int]:
+    """:func:`recover` for a job table with ``cancel_requested`` (:func:`requeue_row`'s ``reset``)."""
     with db.write() as session:
         stale = session.exec(
-            select(Job.pk, Job.id, Job.attempts).where(Job.status == JobStatus.running.value)
+            select(table.pk, table.attempts).where(table.status == JobStatus.running.value)
         ).all()
     counts = {"requeued": 0, "failed": 0, "cancelled": 0}
-    for pk, ident, attempts in stale:
-        assert pk is not None
-        status = requeue(
-            db, Claim(pk, ident, {}, attempts), "the service stopped during the run", max_attempts
+    for pk, attempts in stale:
+        status = requeue_row(
+            db, table, pk, attempts, "the service stopped during the run", max_attempts, **reset
         )
         if status is JobStatus.queued:
             counts["requeued"] += 1
@@ -203,24 +219,31 @@ def cancel_queued(db: Database, pk: int) -> bool:
 
 def flag_cancel_running(db: Database, pk: int) -> bool:
     """Mark a running job for cancellation (the runner stops it); False when it is not running."""
+    return flag_cancel_if_running(db, Job, pk)
+
+
+def flag_cancel_if_running(db: Database, table: Any, pk: int) -> bool:
+    """Mark row ``pk`` of a job table with ``cancel_requested`` for cancellation if it is running."""
     with db.write() as session:
         done = session.exec(
-            update(Job)
-            .where(col(Job.pk) == pk, col(Job.status) == JobStatus.running.value)
+            update(table)
+            .where(col(table.pk) == pk, col(table.status) == JobStatus.running.value)
             .values(cancel_requested=True)
         )
         return bool(done.rowcount == 1)
 
 
 def active_count(session: Session, team_pk: int) -> int:
-    """Queued and running jobs of a team (in the caller's transaction)."""
-    return int(
-        session.exec(
-            select(func.count())
-            .select_from(Job)
-            .where(
-                Job.team_pk == team_pk,
-                col(Job.status).in_([JobStatus.queued.value, JobStatus.running.value]),
-            )
-        ).one()
+    """Queued and running jobs of a team (in the caller's transaction): simulation jobs and
+    studies alike, a study counting as one job (the bound ``AUVSIM_MAX_JOBS_PER_TEAM`` is on both)."""
+    active = [JobStatus.queued.value, JobStatus.running.value]
+    return sum(
+        int(
+            session.exec(
+                select(func.count())
+                .select_from(table)
+                .where(table.team_pk == team_pk, col(table.status).in_(active))
+            ).one()
+        )
+        for table in (Job, Study)
     )

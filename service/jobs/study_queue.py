@@ -1,0 +1,319 @@
+"""The study queue is the ``study`` table, its results the ``study_point`` rows (issue 11).
+
+A study moves queued → running → succeeded | failed | cancelled, or running → queued when its run
+is interrupted, by the conditional updates of :mod:`service.jobs.queue` (claiming bumps
+``attempts``, the claim token). Its points are stored as they are evaluated, a chunk at a time,
+each in one transaction that first checks the study is still ``running`` under the same claim
+(``UPDATE … WHERE status = 'running' AND attempts = <claim>``, which also takes the row's lock),
+then inserts the points ignoring any index already stored (the primary key is
+``(study_pk, idx)``), then counts them again. So a point is stored exactly once, by one run, and a
+stale run (interrupted, then claimed again) stores nothing; a run that resumes a study skips the
+indices stored before.
+"""
+
+from __future__ import annotations
+
+import json
+import zlib
+from collections.abc import Iterable, Iterator, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from sqlalchemy import case, insert, update
+from sqlalchemy import select as sa_select
+from sqlalchemy.dialects import postgresql, sqlite
+from sqlmodel import Session, col, func, select
+
+from auvsim_core import api
+from service.db import Database
+from service.jobs.queue import (
+    cancel_if_queued,
+    claim_oldest,
+    flag_cancel_if_running,
+    recover_rows,
+    requeue_row,
+)
+from service.models import JobStatus, Study, StudyPoint, utcnow
+
+PAGE = 500
+"""Points per read when a whole study is read (results, summaries): memory is one page of them."""
+
+
+@dataclass(frozen=True)
+class Claim:
+    """A study taken by a runner: its row, kind, normalised document and claim token."""
+
+    pk: int
+    id: str
+    kind: str
+    document: str
+    attempt: int
+    n_points: int
+
+
+@dataclass(frozen=True)
+class StoredPoint:
+    """A point's result as the worker encodes it for its row (JSON texts, compressed blobs)."""
+
+    index: int
+    status: str
+    values: str
+    metrics: str
+    properties: str
+    stability: str | None
+    error: str | None
+    elapsed_s: float
+    trajectory: bytes | None = None
+    plot_data: bytes | None = None
+
+    @property
+    def failed(self) -> bool:
+        return self.status != "ok"
+
+
+def claim_next(db: Database) -> Claim | None:
+    """Take the oldest queued study (running, attempt + 1), or None when there is none."""
+    taken = claim_oldest(db, Study, Study.document)
+    if taken is None:
+        return None
+    pk, ident, document, attempt = taken
+    with db.read() as session:
+        kind, n_points = session.exec(select(Study.kind, Study.n_points).where(Study.pk == pk)).one()
+    return Claim(pk, ident, kind, document, attempt, n_points)
+
+
+def _owned(claim: Claim) -> tuple[Any, ...]:
+    return (
+        col(Study.pk) == claim.pk,
+        col(Study.status) == JobStatus.running.value,
+        col(Study.attempts) == claim.attempt,
+    )
+
+
+def _insert_ignoring_duplicates(session: Session, rows: list[dict[str, Any]]) -> None:
+    """``INSERT … ON CONFLICT DO NOTHING`` on the point's primary key (SQLite, PostgreSQL)."""
+    dialect = session.get_bind().dialect.name
+    if dialect == "sqlite":
+        session.execute(sqlite.insert(StudyPoint).on_conflict_do_nothing(), rows)
+    elif dialect == "postgresql":
+        session.execute(postgresql.insert(StudyPoint).on_conflict_do_nothing(), rows)
+    else:  # no portable form: the claim check above already keeps a second writer out
+        stored = set(
+            session.exec(
+                select(StudyPoint.idx).where(
+                    StudyPoint.study_pk == rows[0]["study_pk"],
+                    col(StudyPoint.idx).in_([r["idx"] for r in rows]),
+                )
+            ).all()
+        )
+        fresh = [r for r in rows if r["idx"] not in stored]
+        if fresh:
+            session.execute(insert(StudyPoint), fresh)
+
+
+def counts(session: Session, study_pk: int) -> tuple[int, int]:
+    """(stored points, failed ones among them) of a study."""
+    done, failed = session.exec(
+        select(func.count(), func.coalesce(func.sum(case((col(StudyPoint.status) != "ok", 1), else_=0)), 0))
+        .select_from(StudyPoint)
+        .where(StudyPoint.study_pk == study_pk)
+    ).one()
+    return int(done), int(failed)
+
+
+def store_points(db: Database, claim: Claim, points: Sequence[StoredPoint], n_points: int) -> int | None:
+    """Store ``points`` of the run ``claim`` (an index stored before is ignored), the study's counts,
+    and its progress (stored / ``n_points``, never lower than before); returns the number of stored
+    points, or None, storing nothing, when that run no longer owns the study."""
+    with db.write() as session:
+        held = session.exec(update(Study).where(*_owned(claim)).values(attempts=claim.attempt))
+        if held.rowcount != 1:
+            return None
+        if points:
+            _insert_ignoring_duplicates(session, [_row(claim, p) for p in points])
+        done, failed = counts(session, claim.pk)
+        session.exec(
+            update(Study)
+            .where(col(Study.pk) == claim.pk)
+            .values(n_done=done, n_failed=failed, progress=_at_least(done / max(1, n_points)))
+        )
+        return done
+
+
+def _row(claim: Claim, p: StoredPoint) -> dict[str, Any]:
+    return {
+        "study_pk": claim.pk,
+        "idx": p.index,
+        "attempt": claim.attempt,
+        "status": p.status,
+        "values": p.values,
+        "metrics": p.metrics,
+        "properties": p.properties,
+        "stability": p.stability,
+        "error": p.error,
+        "elapsed_s": p.elapsed_s,
+        "trajectory": p.trajectory,
+        "plot_data": p.plot_data,
+    }
+
+
+def _at_least(fraction: float) -> Any:
+    """The progress column set to ``fraction`` (clipped to 0–1) unless it is higher already."""
+    value = min(max(float(fraction), 0.0), 1.0)
+    return case((col(Study.progress) > value, col(Study.progress)), else_=value)
+
+
+def set_points(db: Database, claim: Claim, n_points: int) -> None:
+    """The study's number of points, as its run counts them (an optimisation ending early)."""
+    with db.write() as session:
+        session.exec(update(Study).where(*_owned(claim)).values(n_points=n_points))
+
+
+def record_progress(db: Database, progress: Mapping[int, float]) -> None:
+    """The latest progress (0–1, never going back) of running studies, by study pk."""
+    with db.write() as session:
+        for pk, fraction in progress.items():
+            session.exec(
+                update(Study)
+                .where(col(Study.pk) == pk, col(Study.status) == JobStatus.running.value)
+                .values(progress=_at_least(fraction))
+            )
+
+
+def finish(
+    db: Database,
+    claim: Claim,
+    status: JobStatus,
+    *,
+    error: dict[str, Any] | None = None,
+    result: dict[str, Any] | None = None,
+) -> bool:
+    """End the run ``claim`` with ``status`` (and its problem document or summary); False when that
+    run no longer owns the study."""
+    values: dict[str, Any] = {"status": status.value, "finished_at": utcnow()}
+    if status is JobStatus.succeeded:
+        values["progress"] = 1.0
+    if error is not None:
+        values["error"] = json.dumps(error, allow_nan=False)
+    if result is not None:
+        values["result"] = json.dumps(result, allow_nan=False, separators=(",", ":"))
+    with db.write() as session:
+        return bool(session.exec(update(Study).where(*_owned(claim)).values(**values)).rowcount == 1)
+
+
+def requeue(db: Database, claim: Claim, reason: str, max_attempts: int) -> JobStatus | None:
+    """Put an interrupted run back in the queue (its stored points stay: the next run skips them);
+    cancelled if a cancel was asked meanwhile, failed after ``max_attempts`` runs."""
+    return requeue_row(db, Study, claim.pk, claim.attempt, reason, max_attempts)
+
+
+def recover(db: Database, max_attempts: int) -> dict[str, int]:
+    """At start (or when a dispatcher takes the lease): studies left running by a stopped or killed
+    service are queued again, failed past ``max_attempts``, cancelled when a cancel was asked."""
+    return recover_rows(db, Study, max_attempts)
+
+
+def cancel_queued(db: Database, pk: int) -> bool:
+    """Cancel a study that has not started; False when it is no longer queued."""
+    return cancel_if_queued(db, Study, pk, cancel_requested=True)
+
+
+def flag_cancel_running(db: Database, pk: int) -> bool:
+    """Mark a running study for cancellation (its runner stops it); False when it is not running."""
+    return flag_cancel_if_running(db, Study, pk)
+
+
+def cancels_asked(db: Database, pks: Sequence[int]) -> set[int]:
+    """Which of the studies ``pks`` were asked to cancel (by any replica's route)."""
+    if not pks:
+        return set()
+    with db.read() as session:
+        found = session.exec(
+            select(Study.pk).where(col(Study.pk).in_(list(pks)), col(Study.cancel_requested).is_(True))
+        ).all()
+    return {pk for pk in found if pk is not None}
+
+
+# -- reading the points ---------------------------------------------------------------------------
+
+POINT_COLUMNS = tuple(
+    col(c)
+    for c in (
+        StudyPoint.idx,
+        StudyPoint.status,
+        StudyPoint.values,
+        StudyPoint.metrics,
+        StudyPoint.properties,
+        StudyPoint.stability,
+        StudyPoint.error,
+        StudyPoint.elapsed_s,
+    )
+)
+
+
+def _result(row: Any, plot_data: dict[str, Any] | None = None) -> api.PointResult:
+    idx, status, values, metrics, properties, stability, error, elapsed_s = row
+    return api.PointResult(
+        index=idx,
+        values=json.loads(values),
+        status=status,
+        metrics=json.loads(metrics),
+        error=error,
+        stability=json.loads(stability) if stability else None,
+        properties=json.loads(properties),
+        plot_data=plot_data,
+        elapsed_s=elapsed_s,
+    )
+
+
+def stored_indices(db: Database, study_pk: int) -> set[int]:
+    """The indices of the points stored so far."""
+    with db.read() as session:
+        return set(session.exec(select(StudyPoint.idx).where(StudyPoint.study_pk == study_pk)).all())
+
+
+def points(db: Database, study_pk: int, indices: Iterable[int]) -> dict[int, api.PointResult]:
+    """The stored results of ``indices`` (those stored), without trajectories or plot data."""
+    wanted = sorted(set(indices))
+    found: dict[int, api.PointResult] = {}
+    with db.read() as session:
+        for start in range(0, len(wanted), PAGE):
+            query = sa_select(*POINT_COLUMNS).where(
+                col(StudyPoint.study_pk) == study_pk, col(StudyPoint.idx).in_(wanted[start : start + PAGE])
+            )
+            for row in session.execute(query).all():
+                found[row[0]] = _result(row)
+    return found
+
+
+def pages(db: Database, study_pk: int, *, plot_data: bool = False) -> Iterator[list[api.PointResult]]:
+    """Every stored point in index order, :data:`PAGE` at a time (one short read per page), with the
+    plot data when asked (a comparison's runs)."""
+    after = -1
+    columns = (*POINT_COLUMNS, col(StudyPoint.plot_data)) if plot_data else POINT_COLUMNS
+    while True:
+        with db.read() as session:
+            rows = session.execute(
+                sa_select(*columns)
+                .where(col(StudyPoint.study_pk) == study_pk, col(StudyPoint.idx) > after)
+                .order_by(col(StudyPoint.idx))
+                .limit(PAGE)
+            ).all()
+        if not rows:
+            return
+        if plot_data:
+            yield [_result(r[:-1], json.loads(zlib.decompress(r[-1])) if r[-1] else None) for r in rows]
+        else:
+            yield [_result(r) for r in rows]
+        after = rows[-1][0]
+
+
+def trajectory(db: Database, study_pk: int, index: int) -> tuple[bool, bytes | None]:
+    """(whether point ``index`` is stored, its kept trajectory's npz bytes or None)."""
+    with db.read() as session:
+        row = session.exec(
+            select(StudyPoint.idx, StudyPoint.trajectory).where(
+                StudyPoint.study_pk == study_pk, StudyPoint.idx == index
+            )
+        ).first()
+    return (False, None) if row is None else (True, row[1])

@@ -1,0 +1,563 @@
+"""The study runner: studies claimed from the ``study`` table, their points in chunks on worker slots.
+
+- **Workers.** ``AUVSIM_STUDY_WORKERS`` processes of its own (default: as many as the job workers),
+  each a one-process pool, a *slot*, spawned and warmed at start (:mod:`study_worker`). They are
+  not the job runner's: a sweep of 10,000 points never keeps a single simulation job waiting, and
+  a worker that dies loses one chunk, never a job. ``0`` keeps studies queued (a paused service).
+- **Claims.** A dispatcher thread claims queued studies (:func:`study_queue.claim_next`, asking the
+  ``held`` hook before each claim: a dispatcher lease) while fewer than one per slot run. Each
+  claimed study gets a driver thread (:class:`StudyRun`): it parses the document, lists its points
+  (``Study.points()``), skips the indices stored by an earlier run, cuts the rest in chunks (about
+  four per slot, 1 to :data:`MAX_CHUNK` points) and hands them to the runner. An optimisation's
+  driver runs ``api.optimize``, whose ``evaluate_batch`` first looks up the generation's points
+  stored by an earlier run (same index, same values) and evaluates only the others.
+- **Slots.** Chunks wait per study and go to free slots in turn, one study after the other, so two
+  running studies share the workers. A chunk's rows are stored as soon as it returns, in one
+  transaction under the study's claim (:func:`study_queue.store_points`): partial results are
+  readable while the study runs, and a kill loses at most the chunks in flight.
+- **Progress.** A monitor thread writes, twice a second at most, (stored points + the points done
+  in the chunks running now, read from each slot's shared counter) / ``n_points``, never going back,
+  and looks up which running studies were asked to cancel (by any replica's route).
+- **Cancel.** The chunks still waiting are dropped and the cancel events of the slots running the
+  study's chunks are set; the workers stop between points (or within a long run), within about a
+  second. The points done so far are stored; the study ends ``cancelled``. A failed point never
+  fails the study.
+- **Stop** (service shutdown): the same stop, then the study goes back to the queue, its stored
+  points kept; the next run resumes it. After a kill -9 the next start queues it again
+  (:func:`study_queue.recover`). After ``max_attempts`` interrupted runs it fails.
+- **A dead worker** (killed, out of memory): its slot is replaced and its chunk evaluated again,
+  one point per chunk; a point whose worker dies again is stored as failed, saying so.
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import logging
+import math
+import multiprocessing
+import os
+import threading
+from collections import deque
+from collections.abc import Callable, Sequence
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import dataclass, field
+from typing import Any
+
+from auvsim_core import api
+from auvsim_core.api import DesignError, SimulationCancelled
+from service.db import Database
+from service.jobs import study_queue, study_worker
+from service.jobs.study_queue import Claim, StoredPoint
+from service.jobs.worker import failure
+from service.models import JobStatus
+from service.problems import design_problem
+
+log = logging.getLogger("auvsim.studies")
+
+CHUNKS_PER_WORKER = 4
+MAX_CHUNK = 50
+"""Points per chunk: about four chunks per slot, at most this many points each."""
+MONITOR_S = 0.5
+"""How often progress is written and cancels are looked up [s]."""
+SHUTDOWN = "shutdown"
+USER = "user"
+WORKER_DIED = "the worker process died evaluating this point (killed, or out of memory)"
+
+
+class WorkerDied(Exception):
+    """The slot's process died while it evaluated the chunk."""
+
+
+def chunk_size(n_points: int, workers: int) -> int:
+    """Points per chunk: about :data:`CHUNKS_PER_WORKER` chunks per worker, 1 to :data:`MAX_CHUNK`."""
+    return max(1, min(MAX_CHUNK, math.ceil(n_points / (CHUNKS_PER_WORKER * max(1, workers)))))
+
+
+def finite_json(doc: Any) -> Any:
+    """``doc`` with NaN and infinities as None (a summary the core built from the points)."""
+    return json.loads(json.dumps(doc), parse_constant=lambda _: None)
+
+
+@dataclass(eq=False)
+class Chunk:
+    """Points of one study on their way to a slot; ``future`` gets their rows."""
+
+    run: StudyRun
+    points: list[api.Point]
+    future: Future[list[StoredPoint]] = field(default_factory=Future)
+
+
+@dataclass(eq=False)
+class Slot:
+    """One worker process (a one-process pool), its cancel event and progress counter."""
+
+    executor: ProcessPoolExecutor
+    cancel: Any
+    done: Any
+    chunk: Chunk | None = None
+    dead: bool = False
+
+
+class StudyRunner:
+    """Runs the queued studies of ``db`` on ``workers`` processes.
+
+    Parameters
+    ----------
+    db : Database
+        The database.
+    workers : int
+        Worker processes (0: none, studies stay queued).
+    max_attempts : int
+        Runs of a study interrupted by restarts before it is failed.
+    held : Callable[[], bool]
+        Asked before each claim: False takes no study (another dispatcher holds the lease).
+    """
+
+    def __init__(
+        self, db: Database, workers: int, max_attempts: int, held: Callable[[], bool] = lambda: True
+    ) -> None:
+        self.db = db
+        self.workers = workers
+        self.max_attempts = max_attempts
+        self.held = held
+        self._context = multiprocessing.get_context("spawn")
+        self._lock = threading.Lock()
+        self._wake = threading.Event()
+        self._stopping = threading.Event()
+        self._threads: list[threading.Thread] = []
+        self._slots: list[Slot] = []
+        self._runs: list[StudyRun] = []
+        self._turn = 0
+
+    # -- life cycle -------------------------------------------------------------------------------
+
+    def start(self) -> dict[str, int]:
+        """Queue again the studies a stopped service left running; start the slots and threads."""
+        recovered = study_queue.recover(self.db, self.max_attempts)
+        if self.workers == 0:
+            return recovered
+        self._slots = [self._new_slot() for _ in range(self.workers)]
+        for target, name in ((self._dispatch, "auvsim-studies"), (self._monitor, "auvsim-study-progress")):
+            thread = threading.Thread(target=target, name=name, daemon=True)
+            thread.start()
+            self._threads.append(thread)
+        return recovered
+
+    def _new_slot(self, old: Slot | None = None) -> Slot:
+        cancel = old.cancel if old else self._context.Event()
+        done = old.done if old else self._context.Value("i", 0, lock=False)
+        executor = ProcessPoolExecutor(
+            max_workers=1,
+            mp_context=self._context,
+            initializer=study_worker.init_worker,
+            initargs=(os.getpid(), cancel, done),
+        )
+        executor.submit(study_worker.ready)
+        return Slot(executor, cancel, done)
+
+    def stop(self, timeout_s: float = 10.0) -> None:
+        """Take no more studies; stop the running ones (stored points kept, queued again); shut the slots."""
+        if not self._slots:
+            return
+        self._stopping.set()
+        self._wake.set()
+        self._threads[0].join(timeout=timeout_s)
+        with self._lock:
+            runs = list(self._runs)
+        for run in runs:
+            run.interrupt(SHUTDOWN)
+        for run in runs:
+            run.thread.join(timeout=timeout_s)
+            if run.thread.is_alive():
+                log.warning("study %s did not stop within %.0f s at shutdown", run.claim.id, timeout_s)
+                run.requeue("the service stopped during the run")
+        self._threads[1].join(timeout=timeout_s)
+        for slot in self._slots:
+            slot.executor.shutdown(wait=True, cancel_futures=True)
+        self._slots = []
+
+    # -- requests from the routes -----------------------------------------------------------------
+
+    def wake(self) -> None:
+        """A study was queued: look for work now."""
+        self._wake.set()
+
+    def cancel(self, study_id: str) -> None:
+        """Stop the run of ``study_id`` if it runs here (the monitor also finds cancels in the database)."""
+        with self._lock:
+            runs = [r for r in self._runs if r.claim.id == study_id]
+        for run in runs:
+            run.interrupt(USER)
+
+    @property
+    def size(self) -> int:
+        """Worker slots."""
+        return len(self._slots)
+
+    @property
+    def busy(self) -> int:
+        """Slots evaluating a chunk now."""
+        with self._lock:
+            return sum(1 for s in self._slots if s.chunk is not None)
+
+    # -- chunks to slots --------------------------------------------------------------------------
+
+    def submit(self, run: StudyRun, points: list[api.Point]) -> Future[list[StoredPoint]]:
+        """Queue a chunk of ``run``'s points; its future gets their rows (raises :class:`WorkerDied`)."""
+        chunk = Chunk(run, points)
+        with self._lock:
+            run.waiting.append(chunk)
+        self._pump()
+        return chunk.future
+
+    def withdraw(self, run: StudyRun) -> None:
+        """Drop ``run``'s waiting chunks (their futures get no rows) and stop its running ones."""
+        with self._lock:
+            dropped = list(run.waiting)
+            run.waiting.clear()
+            for slot in self._slots:
+                if slot.chunk is not None and slot.chunk.run is run:
+                    slot.cancel.set()
+        for chunk in dropped:
+            chunk.future.set_result([])
+
+    def in_flight(self, run: StudyRun) -> int:
+        """Points of ``run`` done in the chunks its slots evaluate now."""
+        with self._lock:
+            return sum(s.done.value for s in self._slots if s.chunk is not None and s.chunk.run is run)
+
+    def _next_chunk(self) -> Chunk | None:
+        """The next waiting chunk, taking the running studies in turn (under the lock)."""
+        for i in range(len(self._runs)):
+            run = self._runs[(self._turn + i) % len(self._runs)]
+            if run.waiting:
+                self._turn = (self._turn + i + 1) % len(self._runs)
+                return run.waiting.popleft()
+        return None
+
+    def _pump(self) -> None:
+        """Give waiting chunks to free slots (the done callbacks are added outside the lock: a task
+        that has already ended runs its callback at once, which takes the lock)."""
+        started: list[tuple[Slot, Chunk, Future[list[StoredPoint]]]] = []
+        with self._lock:
+            while True:
+                free = [s for s in self._slots if s.chunk is None and not s.dead]
+                chunk = self._next_chunk() if free else None
+                if chunk is None:
+                    break
+                slot = free[0]
+                slot.cancel.clear()
+                slot.done.value = 0
+                slot.chunk = chunk
+                try:
+                    claim = chunk.run.claim
+                    task = slot.executor.submit(
+                        study_worker.evaluate_chunk, claim.id, claim.kind, claim.document, chunk.points
+                    )
+                except (BrokenProcessPool, RuntimeError):  # its idle worker died (or the pool is shut)
+                    slot.chunk, slot.dead = None, True
+                    chunk.run.waiting.appendleft(chunk)
+                    self._wake.set()
+                    continue
+                started.append((slot, chunk, task))
+        for slot, chunk, task in started:
+            task.add_done_callback(functools.partial(self._finished, slot, chunk))
+
+    def _finished(self, slot: Slot, chunk: Chunk, task: Future[list[StoredPoint]]) -> None:
+        with self._lock:
+            slot.chunk = None
+        try:
+            chunk.future.set_result(task.result())
+        except BrokenProcessPool:
+            with self._lock:
+                slot.dead = True
+            self._wake.set()  # the dispatcher replaces it
+            chunk.future.set_exception(WorkerDied())
+        except Exception as exc:
+            chunk.future.set_exception(exc)
+        self._pump()
+
+    # -- threads ----------------------------------------------------------------------------------
+
+    def _dispatch(self) -> None:
+        while not self._stopping.is_set():
+            try:
+                self._replace_dead()
+                self._claim()
+            except Exception:
+                log.exception("study dispatcher error")
+            self._wake.wait(timeout=1.0)
+            self._wake.clear()
+
+    def _replace_dead(self) -> None:
+        for index, slot in enumerate(self._slots):
+            if slot.dead:
+                slot.executor.shutdown(wait=False, cancel_futures=True)
+                with self._lock:
+                    self._slots[index] = self._new_slot(slot)
+                log.warning("study worker %d: its process died; a new worker process is started", index)
+        self._pump()
+
+    def _claim(self) -> None:
+        while not self._stopping.is_set():
+            with self._lock:
+                if len(self._runs) >= len(self._slots):
+                    return
+            if not self.held():
+                return
+            claim = study_queue.claim_next(self.db)
+            if claim is None:
+                return
+            run = StudyRun(self, claim)
+            with self._lock:
+                self._runs.append(run)
+            run.thread.start()
+
+    def forget(self, run: StudyRun) -> None:
+        """``run`` has ended: its slots are free for the others."""
+        with self._lock:
+            if run in self._runs:
+                self._runs.remove(run)
+        self._wake.set()
+
+    def _monitor(self) -> None:
+        written: dict[int, float] = {}
+        while not self._stopping.wait(MONITOR_S):
+            with self._lock:
+                runs = list(self._runs)
+            try:
+                self._interrupt_cancelled(runs)
+                latest = {r.claim.pk: r.progress() for r in runs}
+                changed = {pk: p for pk, p in latest.items() if p > written.get(pk, -1.0) + 1e-4}
+                if changed:
+                    study_queue.record_progress(self.db, changed)
+                written = {pk: max(p, written.get(pk, 0.0)) for pk, p in latest.items()}
+            except Exception:
+                log.exception("could not store study progress")
+
+    def _interrupt_cancelled(self, runs: Sequence[StudyRun]) -> None:
+        asked = study_queue.cancels_asked(self.db, [r.claim.pk for r in runs if r.stop_reason is None])
+        for run in runs:
+            if run.claim.pk in asked:
+                run.interrupt(USER)
+
+
+class StudyRun:
+    """The driver of one claimed study, in its own thread (see the module's docstring)."""
+
+    def __init__(self, runner: StudyRunner, claim: Claim) -> None:
+        self.runner = runner
+        self.db = runner.db
+        self.claim = claim
+        self.waiting: deque[Chunk] = deque()
+        self.stop_reason: str | None = None
+        self.lost = False  # the study was claimed again meanwhile (this run is stale)
+        self.n_done = 0
+        self.n_points = max(1, claim.n_points)
+        self.evaluated = 0
+        self.reused = 0
+        self._checked_metrics = False
+        self.thread = threading.Thread(target=self._main, name=f"auvsim-study-{claim.id[:8]}", daemon=True)
+
+    @property
+    def interrupted(self) -> bool:
+        return self.stop_reason is not None or self.lost
+
+    def interrupt(self, reason: str) -> None:
+        """Stop the run (``USER``: cancelled; ``SHUTDOWN``: queued again)."""
+        if self.stop_reason is None:
+            self.stop_reason = reason
+        self.runner.withdraw(self)
+
+    def progress(self) -> float:
+        """(Stored points + those done in the running chunks) / n_points."""
+        return min(1.0, (self.n_done + self.runner.in_flight(self)) / self.n_points)
+
+    # -- the run ----------------------------------------------------------------------------------
+
+    def _main(self) -> None:
+        claim = self.claim
+        try:
+            study = api.parse_study(json.loads(claim.document), claim.kind)
+            stored = study_queue.stored_indices(self.db, claim.pk)
+            self.n_done = len(stored)
+            if self.n_done:
+                log.info(
+                    "study %s: run %d resumes with %d of %d points stored",
+                    claim.id,
+                    claim.attempt,
+                    self.n_done,
+                    claim.n_points,
+                )
+            outcome = None
+            if claim.kind == "optimization":
+                outcome = self._optimize(study)
+            else:
+                self.evaluate([p for p in study.points() if p.index not in stored], study)
+            self._end(study, outcome)
+        except DesignError as exc:  # e.g. an objective metric the maneuver does not have
+            self._fail(design_problem(exc).document())
+        except ReplayMismatch as exc:
+            self._fail(failure("study-replay", "Study cannot resume", str(exc), 500))
+        except Exception as exc:
+            log.exception("study %s: run %d failed", claim.id, claim.attempt)
+            self._fail(failure("internal-error", "Study error", f"{type(exc).__name__}: {exc}", 500))
+        finally:
+            self.runner.forget(self)
+
+    def _optimize(self, study: api.Study) -> api.OptimizationResult | None:
+        def evaluate_batch(batch: list[api.Point]) -> list[api.PointResult]:
+            found = study_queue.points(self.db, self.claim.pk, [p.index for p in batch])
+            for p in batch:
+                if p.index in found and found[p.index].values != p.assignments:
+                    raise ReplayMismatch(p, found[p.index])
+            missing = [p for p in batch if p.index not in found]
+            self.reused += len(batch) - len(missing)
+            if missing:
+                self.evaluate(missing, study)
+                found |= study_queue.points(self.db, self.claim.pk, [p.index for p in missing])
+            answered = []
+            for p in batch:  # in order, up to the first missing one (cancelled: fewer)
+                if p.index not in found or self.interrupted:
+                    break
+                answered.append(found[p.index])
+            return answered
+
+        try:
+            return api.optimize(study, evaluate_batch)
+        except SimulationCancelled:
+            return None
+
+    def evaluate(self, points: list[api.Point], study: api.Study) -> None:
+        """Evaluate ``points`` in chunks on the slots, storing each chunk's rows as it returns."""
+        if not points or self.interrupted:
+            return
+        size = chunk_size(len(points), self.runner.size)
+        pending = {
+            self.runner.submit(self, points[i : i + size]): points[i : i + size]
+            for i in range(0, len(points), size)
+        }
+        while pending:
+            done, _ = wait(pending, return_when=FIRST_COMPLETED)
+            for future in done:
+                chunk = pending.pop(future)
+                try:
+                    rows = future.result()
+                except WorkerDied:
+                    if self.interrupted:
+                        continue
+                    if len(chunk) > 1:  # again, one point per chunk: only the culprit is lost
+                        pending |= {self.runner.submit(self, [p]): [p] for p in chunk}
+                        continue
+                    rows = [died(chunk[0])]
+                self._store(rows, study)
+
+    def _store(self, rows: list[StoredPoint], study: api.Study) -> None:
+        if not rows or self.lost:
+            return
+        counted = study_queue.store_points(self.db, self.claim, rows, self.n_points)
+        if counted is None:
+            log.warning("study %s: run %d no longer owns the study; stops", self.claim.id, self.claim.attempt)
+            self.lost = True
+            self.runner.withdraw(self)
+            return
+        self.n_done = counted
+        self.evaluated += len(rows)
+        if not self._checked_metrics and study.kind == "sensitivity":
+            self._check_metrics(study, rows)
+
+    def _check_metrics(self, study: api.Study, rows: list[StoredPoint]) -> None:
+        """A sensitivity's metric names, checked on the base point (index 0) as soon as it is in."""
+        base = study_queue.points(self.db, self.claim.pk, [0]).get(0)
+        if base is None:
+            return
+        self._checked_metrics = True
+        try:
+            api.StudyResult(study, (base,)).tornado()
+        except DesignError:
+            self.interrupt(USER)
+            raise
+
+    # -- the end ----------------------------------------------------------------------------------
+
+    def _end(self, study: api.Study, outcome: api.OptimizationResult | None) -> None:
+        claim = self.claim
+        if self.lost:
+            return
+        if self.stop_reason == SHUTDOWN:
+            self.requeue("the service stopped during the run")
+            return
+        status = JobStatus.cancelled if self.stop_reason == USER else JobStatus.succeeded
+        if outcome is not None and len(outcome.history) != claim.n_points:
+            study_queue.set_points(self.db, claim, len(outcome.history))  # DE stopped early
+        result = summary(self.db, claim.pk, study, outcome)
+        if not study_queue.finish(self.db, claim, status, result=result):
+            log.warning("study %s: run %d no longer owns the study; outcome dropped", claim.id, claim.attempt)
+            return
+        log.info(
+            "study %s (%s): %s; %d points evaluated in run %d, %d stored before, %d reused by the optimiser",
+            claim.id,
+            claim.kind,
+            status.value,
+            self.evaluated,
+            claim.attempt,
+            self.n_done - self.evaluated,
+            self.reused,
+        )
+
+    def _fail(self, problem: dict[str, Any]) -> None:
+        self.runner.withdraw(self)
+        if not self.lost and not study_queue.finish(self.db, self.claim, JobStatus.failed, error=problem):
+            log.warning("study %s: run %d no longer owns the study", self.claim.id, self.claim.attempt)
+
+    def requeue(self, why: str) -> None:
+        """Put the study back in the queue (its stored points stay) and log what became of it."""
+        status = study_queue.requeue(self.db, self.claim, why, self.runner.max_attempts)
+        log.warning(
+            "study %s: %s (run %d of at most %d, %d points stored); the study is now %s",
+            self.claim.id,
+            why,
+            self.claim.attempt,
+            self.runner.max_attempts,
+            self.n_done,
+            status.value if status else "run by another claim",
+        )
+
+
+class ReplayMismatch(Exception):
+    """A resumed optimisation asks for a point whose stored values differ: the run is not replayed."""
+
+    def __init__(self, point: api.Point, stored: api.PointResult) -> None:
+        super().__init__(
+            f"point {point.index}: the optimiser asks for {point.assignments}, but the earlier run "
+            f"stored {stored.values}; the optimisation does not replay the same way (a changed "
+            "scipy?) and cannot resume"
+        )
+
+
+def died(point: api.Point) -> StoredPoint:
+    """The row of a point whose worker process died twice under it."""
+    values = json.dumps(point.assignments, allow_nan=False)
+    return StoredPoint(point.index, "failed", values, "{}", "{}", None, WORKER_DIED, 0.0)
+
+
+def summary(
+    db: Database, study_pk: int, study: api.Study, outcome: api.OptimizationResult | None
+) -> dict[str, Any] | None:
+    """The kind's table from the stored points: a sensitivity's tornado (with its plot data), a
+    comparison's side-by-side table (the runs' plot data stay with the points), an optimisation's
+    outcome; a sweep has none."""
+    if study.kind == "optimization":
+        return None if outcome is None else finite_json(outcome.to_dict())
+    if study.kind not in ("sensitivity", "comparison"):
+        return None
+    points = tuple(p for page in study_queue.pages(db, study_pk) for p in page)
+    result = api.StudyResult(study, points)
+    if study.kind == "sensitivity":
+        table = result.tornado()
+        return finite_json({"tornado": table.to_dict(), "plot_data": table.plot_data()})
+    doc = result.comparison().to_dict()
+    doc.pop("plot_data")
+    return finite_json({"comparison": doc})

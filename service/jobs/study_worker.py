@@ -1,0 +1,93 @@
+"""What runs in a study worker process: one chunk of one study's points, evaluated by the core.
+
+The worker never touches the database (the parent stores what it returns). Each worker is its own
+one-process pool, a *slot* (:mod:`service.jobs.study_runner`), given two shared values when it is
+started: a cancel event, which the runner sets when the chunk's study is cancelled or the service
+stops and which ``api.evaluate_points`` asks between points (and during long runs), and a counter
+of the current chunk's points done, which the runner reads for the study's progress. No manager
+process and no message per point: both are shared memory.
+
+A chunk carries the study's id, kind and normalised document and the points ``(index,
+assignments)``; the document is parsed once per study in each process (a few studies are kept). The
+answer is each point's row as :class:`~service.jobs.study_queue.StoredPoint`: JSON texts (NaN as
+null), the trajectory's compact npz when the study keeps them, the plot data zlib-compressed.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import logging
+import zlib
+from collections import OrderedDict
+from typing import Any
+
+from auvsim_core import api
+from service.jobs import lifeline
+from service.jobs.study_queue import StoredPoint
+
+CACHED_STUDIES = 4
+
+_cancel: Any = None
+_done: Any = None
+_studies: OrderedDict[str, api.Study] = OrderedDict()
+
+
+def init_worker(parent_pid: int, cancel: Any, done: Any) -> None:
+    """Pool initializer: die with the service (``parent_pid``); keep the slot's cancel event and
+    progress counter; load and compile the simulator before any chunk."""
+    global _cancel, _done
+    lifeline.adopt(parent_pid)
+    _cancel, _done = cancel, done
+    try:
+        api.warm_up()
+    except Exception:  # only a head start: an initializer that raises would break the pool
+        logging.getLogger("auvsim.studies").exception("study worker warm-up failed")
+
+
+def ready() -> None:
+    """A no-op task: submitting one at start makes the pool spawn (and warm) its worker."""
+
+
+def _study(study_id: str, kind: str, document: str) -> api.Study:
+    study = _studies.get(study_id)
+    if study is None:
+        study = api.parse_study(json.loads(document), kind)
+        _studies[study_id] = study
+        while len(_studies) > CACHED_STUDIES:
+            _studies.popitem(last=False)
+    _studies.move_to_end(study_id)
+    return study
+
+
+def evaluate_chunk(study_id: str, kind: str, document: str, points: list[api.Point]) -> list[StoredPoint]:
+    """The rows of ``points`` of the study (fewer when cancelled: those finished before)."""
+
+    def progress(done: int, total: int) -> None:
+        _done.value = done
+
+    study = _study(study_id, kind, document)
+    return [encode(r) for r in api.evaluate_points(study, points, _cancel.is_set, progress)]
+
+
+def encode(result: api.PointResult) -> StoredPoint:
+    """A point's result as its row's columns."""
+    doc = dataclasses.replace(result, trajectory=None).to_dict()  # JSON-safe (NaN as null)
+    plot = doc["plot_data"]
+    return StoredPoint(
+        index=result.index,
+        status=result.status,
+        values=json.dumps(doc["values"], allow_nan=False),
+        metrics=json.dumps(doc["metrics"], allow_nan=False),
+        properties=json.dumps(doc["properties"], allow_nan=False),
+        stability=None if doc["stability"] is None else json.dumps(doc["stability"], allow_nan=False),
+        error=result.error,
+        elapsed_s=result.elapsed_s,
+        trajectory=result.trajectory,
+        plot_data=None if plot is None else zlib.compress(json.dumps(plot, allow_nan=False).encode()),
+    )
+
+
+def finite_json(doc: Any) -> Any:
+    """``doc`` with NaN and infinities as None (a summary that the core built from the points)."""
+    return json.loads(json.dumps(doc), parse_constant=lambda _: None)
