@@ -384,8 +384,8 @@ class StudyRun:
             stored = study_queue.stored_indices(self.db, claim.pk)
             self.n_done = len(stored)
             if self.n_done:
-                log.info(
-                    "study %s: run %d resumes with %d of %d points stored",
+                log.warning(
+                    "study %s: run %d resumes it with %d of %d points stored",
                     claim.id,
                     claim.attempt,
                     self.n_done,
@@ -496,16 +496,17 @@ class StudyRun:
         if not study_queue.finish(self.db, claim, status, result=result):
             log.warning("study %s: run %d no longer owns the study; outcome dropped", claim.id, claim.attempt)
             return
-        log.info(
-            "study %s (%s): %s; %d points evaluated in run %d, %d stored before, %d reused by the optimiser",
-            claim.id,
-            claim.kind,
-            status.value,
-            self.evaluated,
-            claim.attempt,
-            self.n_done - self.evaluated,
-            self.reused,
-        )
+        if self.n_done > self.evaluated:  # a resumed run: what it reused, in the log
+            log.warning(
+                "study %s: run %d ended %s: %d points evaluated, %d stored by earlier runs (%d of them "
+                "reused by the optimiser)",
+                claim.id,
+                claim.attempt,
+                status.value,
+                self.evaluated,
+                self.n_done - self.evaluated,
+                self.reused,
+            )
 
     def _fail(self, problem: dict[str, Any]) -> None:
         self.runner.withdraw(self)

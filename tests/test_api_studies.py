@@ -1,0 +1,351 @@
+"""Studies through a real ``auvsim serve`` (issue 11): a sweep to its CSV, a point equal to the job
+of its scenario, a failed point that does not fail the sweep, results while it runs, cancel, a kill
+-9 and a restart (each point stored once), team isolation, and a sensitivity, a comparison and an
+optimisation end to end (its resume after a kill reusing the stored points)."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import re
+import sqlite3
+import time
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import httpx
+import pytest
+from api_support import Server, assert_problem, cli, running, start_server, wait_final, wait_for
+
+from auvsim_core import api
+
+pytestmark = pytest.mark.server  # starts real `auvsim serve` processes
+
+FINAL = ("succeeded", "failed", "cancelled")
+TURN: dict[str, Any] = {
+    "design": "fig5-myring",
+    "initial_depth_m": 5.0,  # the REMUS 100-like design surfaces in a turn started at 1 m
+    "duration_s": 30.0,  # 3,000 steps: long enough for the advance (90 deg of heading)
+    "maneuver": {"type": "turning", "rudder_deg": 15.0, "start_s": 1.0, "hold_depth": True},
+}
+LONG_TURN = TURN | {"duration_s": 100.0}  # 10,000 steps a point
+GRID: dict[str, Any] = {
+    "scenario": TURN,
+    "axes": [
+        {"path": "maneuver.rudder_deg", "values": [5.0, 10.0, 15.0]},
+        {"path": "design.fins.rudder.area_m2", "start": 0.006, "stop": 0.01, "num": 3},
+    ],
+}
+SETTINGS = {"AUVSIM_WORKERS": "1", "AUVSIM_STUDY_WORKERS": "2"}
+
+
+@pytest.fixture(scope="module")
+def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Server]:
+    with running(tmp_path_factory.mktemp("studies"), **SETTINGS) as srv:
+        yield srv
+
+
+@pytest.fixture
+def client(server: Server) -> Iterator[httpx.Client]:
+    with server.client() as c:
+        yield c
+
+
+def submit(client: httpx.Client, path: str, body: dict[str, Any]) -> dict[str, Any]:
+    response = client.post(path, json=body)
+    assert response.status_code == 202, response.text
+    study: dict[str, Any] = response.json()
+    return study
+
+
+def wait_study(client: httpx.Client, study: dict[str, Any], timeout_s: float = 60.0) -> dict[str, Any]:
+    def final() -> dict[str, Any] | None:
+        now: dict[str, Any] = client.get(study["links"]["self"]).json()
+        return now if now["status"] in FINAL else None
+
+    result: dict[str, Any] = wait_for(final, timeout_s, f"{study['kind']} {study['id']} to end", every_s=0.1)
+    return result
+
+
+def csv_rows(client: httpx.Client, study: dict[str, Any]) -> list[dict[str, str]]:
+    response = client.get(study["links"]["results"])
+    assert response.status_code == 200, response.text
+    return list(csv.DictReader(io.StringIO(response.text)))
+
+
+def point_rows(data_dir: Path, study_id: str) -> list[tuple[int, int, int]]:
+    """(idx, how many rows of it, the attempt that stored it) of every stored point."""
+    with sqlite3.connect(data_dir / "auvsim.db") as db:
+        return db.execute(
+            "SELECT idx, count(*), min(attempt) FROM study_point "
+            "JOIN study ON study.pk = study_point.study_pk WHERE study.id = ? GROUP BY idx ORDER BY idx",
+            (study_id,),
+        ).fetchall()
+
+
+def test_a_grid_to_its_csv(client: httpx.Client) -> None:
+    sweep = wait_study(client, submit(client, "/sweeps", GRID))
+    assert (sweep["status"], sweep["n_points"], sweep["n_done"], sweep["n_failed"]) == ("succeeded", 9, 9, 0)
+    assert sweep["progress"] == 1.0
+    rows = csv_rows(client, sweep)
+    assert len(rows) == 9
+    assert [float(r["maneuver.rudder_deg"]) for r in rows] == [5.0] * 3 + [10.0] * 3 + [15.0] * 3
+    assert [float(r["design.fins.rudder.area_m2"]) for r in rows] == [0.006, 0.008, 0.01] * 3
+    assert {r["status"] for r in rows} == {"ok"} and {r["error"] for r in rows} == {""}
+    doc = client.get(f"{sweep['links']['self']}/results?format=json").json()
+    assert doc["columns"][:3] == ["index", "maneuver.rudder_deg", "design.fins.rudder.area_m2"]
+    assert doc["columns"][-2:] == ["status", "error"] and list(rows[0]) == doc["columns"]
+    for metric, unit in (("advance_m", "m"), ("steady_yaw_rate_deg_s", "deg/s"), ("fin_area_m2", "m^2")):
+        assert metric in doc["columns"] and doc["units"][metric] == unit
+    # a bigger rudder angle turns tighter: advance falls along each area's series (sanity, not a pin)
+    plot = client.get(
+        f"{sweep['links']['self']}/plot-data", params={"x": "maneuver.rudder_deg", "y": "advance_m"}
+    ).json()
+    assert len(plot["series"]) == 3 and plot["units"] == {"y": "m"}
+    assert plot["grid"]["axis"] == "design.fins.rudder.area_m2" and len(plot["grid"]["values"]) == 3
+
+
+def test_a_point_equals_the_job_of_its_scenario(client: httpx.Client) -> None:
+    sweep = wait_study(client, submit(client, "/sweeps", GRID))
+    point = api.parse_study(GRID, "sweep").points()[4]  # rudder 10 deg, area 0.008 m²
+    job = client.post(
+        "/jobs", json={"scenario": api.parse_study(GRID, "sweep").scenario_document(point.assignments)}
+    )
+    assert job.status_code == 202, job.text
+    assert wait_final(client, job.json()["id"])["status"] == "succeeded"
+    metrics = client.get(f"/jobs/{job.json()['id']}/metrics").json()
+    row = client.get(f"{sweep['links']['self']}/results?format=json").json()["rows"][4]
+    assert row["index"] == 4 and row["maneuver.rudder_deg"] == 10.0
+    compared = [k for k in metrics if k not in ("maneuver", "undefined")]
+    assert len(compared) > 20
+    for name in compared:
+        value = json.loads(row[name]) if isinstance(metrics[name], list) else row[name]
+        assert value == pytest.approx(metrics[name], rel=1e-12, abs=1e-12), name  # the same run
+
+
+def test_a_failed_point_does_not_fail_the_sweep(client: httpx.Client) -> None:
+    body = {
+        "scenario": TURN,
+        "mode": "list",  # the axes zipped: (10, 0.01), (20, 0.01), (10, 1.0)
+        "axes": [
+            {"path": "maneuver.rudder_deg", "values": [10.0, 20.0, 10.0]},
+            {"path": "dt_s", "values": [0.01, 0.01, 1.0]},
+        ],
+    }
+    sweep = wait_study(client, submit(client, "/sweeps", body))
+    assert (sweep["status"], sweep["n_done"], sweep["n_failed"]) == ("succeeded", 3, 2)
+    ok, invalid, diverged = csv_rows(client, sweep)
+    assert ok["status"] == "ok" and ok["error"] == "" and float(ok["advance_m"]) > 0
+    assert invalid["status"] == "failed" and invalid["advance_m"] == ""
+    assert "maneuver.rudder_deg = 20.0: must be within ±15 deg" in invalid["error"]
+    assert diverged["status"] == "failed" and "diverged" in diverged["error"], diverged["error"]
+
+
+def test_results_while_it_runs_then_cancel(client: httpx.Client, server: Server) -> None:
+    body = {
+        "scenario": LONG_TURN,
+        "axes": [{"path": "maneuver.rudder_deg", "start": 3.0, "stop": 15.0, "num": 400}],
+    }
+    sweep = submit(client, "/sweeps", body)
+
+    def partway() -> dict[str, Any] | None:
+        now: dict[str, Any] = client.get(sweep["links"]["self"]).json()
+        return now if now["n_done"] >= 20 else None
+
+    wait_for(partway, 60, "some points stored")
+    rows = csv_rows(client, sweep)
+    now = client.get(sweep["links"]["self"]).json()
+    assert now["status"] == "running", now
+    assert 20 <= len(rows) <= now["n_done"] < 400  # the stored points so far, in index order
+    assert [int(r["index"]) for r in rows] == sorted(int(r["index"]) for r in rows)
+    asked = time.monotonic()
+    cancel = client.post(sweep["links"]["cancel"])
+    assert cancel.status_code == 202, cancel.text
+    ended = wait_study(client, sweep, timeout_s=10)
+    stopped_s = time.monotonic() - asked
+    assert ended["status"] == "cancelled" and ended["cancel_requested"] is True
+    assert stopped_s < 2.0, (
+        f"stopped {stopped_s:.2f} s after the cancel"
+    )  # about a second, on a loaded machine
+    assert ended["n_done"] < 400
+    assert len(csv_rows(client, sweep)) == ended["n_done"]  # the points done before the cancel are kept
+    assert all(n == 1 for _, n, _ in point_rows(server.data_dir, sweep["id"]))
+    assert_problem(client.post(sweep["links"]["cancel"]), 409)
+
+
+def test_a_killed_service_resumes_the_sweep_each_point_once(tmp_path: Path) -> None:
+    body = {
+        "scenario": LONG_TURN,
+        "axes": [{"path": "maneuver.rudder_deg", "start": 3.0, "stop": 15.0, "num": 200}],
+    }
+    first = start_server(tmp_path, **SETTINGS)
+    try:
+        with first.client() as client:
+            sweep = submit(client, "/sweeps", body)
+            wait_for(lambda: client.get(sweep["links"]["self"]).json()["n_done"] >= 20, 60, "points stored")
+    finally:
+        first.crash()  # SIGKILL of the service and its workers, mid-sweep
+    before = point_rows(tmp_path, sweep["id"])
+    assert 20 <= len(before) < 200
+    second = start_server(tmp_path, **SETTINGS)
+    try:
+        with second.client() as client:
+            ended = wait_study(client, sweep, timeout_s=120)
+            assert (ended["status"], ended["n_done"], ended["attempts"]) == ("succeeded", 200, 2)
+            assert len(csv_rows(client, sweep)) == 200
+    finally:
+        second.stop()
+    after = point_rows(tmp_path, sweep["id"])
+    assert [idx for idx, _, _ in after] == list(range(200))
+    assert all(n == 1 for _, n, _ in after)  # each point exactly once
+    assert after[: len(before)] == before or {i for i, _, a in after if a == 1} == {i for i, _, _ in before}
+    assert {a for _, _, a in after} == {1, 2}
+    assert "resumes it with" in second.log(), second.log()
+
+
+def test_another_team_sees_nothing(tmp_path: Path) -> None:
+    keys = []
+    for team in ("alpha", "beta"):
+        made = cli(tmp_path, "keys", "create", "--team", team)
+        assert made.returncode == 0, made.stderr
+        keys.append(made.stdout.strip())
+    server = start_server(tmp_path, "--demo", AUVSIM_WORKERS="0")  # the studies stay queued
+    try:
+        with server.client(keys[0]) as alpha, server.client(keys[1]) as beta:
+            sweep = submit(alpha, "/sweeps", GRID)
+            base = sweep["links"]["self"]
+            for path in (
+                base,
+                f"{base}/document",
+                f"{base}/results",
+                f"{base}/events",
+                f"{base}/plot-data?x=a&y=b",
+            ):
+                assert_problem(beta.get(path), 404)
+            assert_problem(beta.post(f"{base}/cancel"), 404)
+            assert beta.get("/sweeps").json()["items"] == []
+            design = next(
+                d for d in alpha.get("/designs?limit=200").json()["items"] if d["name"] == "remus100"
+            )
+            scenario = {k: v for k, v in TURN.items() if k != "design"}
+            stolen = beta.post("/sweeps", json=GRID | {"scenario": scenario, "design_id": design["id"]})
+            assert_problem(stolen, 422, "design_id")
+            assert alpha.get(base).json()["status"] == "queued"
+    finally:
+        server.stop()
+
+
+def test_a_sensitivity_end_to_end(client: httpx.Client) -> None:
+    body = {
+        "scenario": TURN,
+        "parameters": ["design.fins.rudder.area_m2", "speed_m_s"],
+        "step_percent": 10.0,
+        "metrics": ["advance_m", "transfer_m"],
+    }
+    began = time.monotonic()
+    study = wait_study(client, submit(client, "/sensitivities", body))
+    assert time.monotonic() - began < 20
+    assert (study["status"], study["n_points"], study["n_failed"]) == ("succeeded", 5, 0)
+    result = client.get(study["links"]["summary"]).json()
+    assert result["partial"] is False
+    tables = {m["metric"]: m for m in result["tornado"]["metrics"]}
+    assert set(tables) == {"advance_m", "transfer_m"} and tables["advance_m"]["unit"] == "m"
+    bars = tables["advance_m"]["bars"]
+    assert [abs(b["delta"]) for b in bars] == sorted((abs(b["delta"]) for b in bars), reverse=True)
+    base = tables["advance_m"]["base"]
+    for bar in bars:  # S = (Δ / base) / (2 p), p = 0.1
+        assert bar["sensitivity"] == pytest.approx(bar["delta"] / base / 0.2, rel=1e-12)
+    assert result["plot_data"]["advance_m"]["parameters"] == [b["parameter"] for b in bars]
+    assert len(csv_rows(client, study)) == 5
+
+
+def test_a_comparison_end_to_end(client: httpx.Client) -> None:
+    scenario = {k: v for k, v in TURN.items() if k != "design"}
+    began = time.monotonic()
+    study = wait_study(
+        client, submit(client, "/comparisons", {"scenario": scenario, "designs": ["fig5-myring", "remus100"]})
+    )
+    assert time.monotonic() - began < 20
+    assert study["status"] == "succeeded"
+    table = client.get(study["links"]["summary"]).json()["comparison"]
+    assert table["designs"] == ["fig5-myring", "remus100"] and table["errors"] == {}
+    rows = {r["metric"]: r for r in table["rows"]}
+    assert rows["advance_m"]["unit"] == "m" and len(rows["advance_m"]["values"]) == 2
+    assert rows["advance_m"]["values"][0] != rows["advance_m"]["values"][1]
+    plot = client.get(study["links"]["plot_data"]).json()
+    assert plot["designs"] == ["fig5-myring", "remus100"]
+    for label in plot["designs"]:
+        series = plot["plot_data"][label]["series"]
+        assert len(series["t_s"]) == len(series["x_m"]) == plot["plot_data"][label]["n_points"] <= 500
+
+
+OPTIMISATION: dict[str, Any] = {
+    "scenario": TURN,
+    "variables": [{"path": "design.fins.rudder.area_m2", "lower": 0.005, "upper": 0.014}],
+    "objective": {"metric": "advance_m", "sense": "min"},
+    # 2 rudders + 2 stern planes of 0.007 m²: the rudder may grow to 0.01 m² (its start is 0.0084)
+    "constraints": [{"kind": "fin_area", "max_m2": 0.034}],
+    "max_evaluations": 20,
+    "popsize": 5,
+    "seed": 1,
+}
+
+
+def test_an_optimisation_end_to_end(client: httpx.Client) -> None:
+    began = time.monotonic()
+    study = wait_study(client, submit(client, "/optimizations", OPTIMISATION))
+    assert time.monotonic() - began < 20
+    assert (study["status"], study["n_points"], study["n_done"]) == ("succeeded", 20, 20)
+    outcome = client.get(study["links"]["summary"]).json()
+    best, start = outcome["best"], outcome["start"]
+    assert outcome["feasible"] and best["feasible"] and len(outcome["history"]) == 20
+    assert start["values"] == {"design.fins.rudder.area_m2": 0.0084}
+    assert best["objective"] < start["objective"]  # a bigger rudder: a smaller advance
+    assert best["properties"]["fin_area_m2"] <= 0.034 + 1e-12  # within the constraint
+    assert best["design"]["fins"]["rudder"]["area_m2"] == best["values"]["design.fins.rudder.area_m2"]
+    saved = client.post(study["links"]["save_design"], json={"name": "fig5-best-rudder"})
+    assert saved.status_code == 201, saved.text
+    assert saved.headers["location"] == f"/designs/{saved.json()['id']}" and saved.headers["etag"] == '"v1"'
+    stored = client.get(saved.headers["location"]).json()["document"]
+    assert stored["name"] == "fig5-best-rudder" and stored["fins"] == best["design"]["fins"]
+
+
+def test_a_killed_optimisation_resumes_without_evaluating_its_stored_points(tmp_path: Path) -> None:
+    body = OPTIMISATION | {
+        "scenario": TURN | {"duration_s": 300.0, "dt_s": 0.005},  # 60,000 steps a point
+        "max_evaluations": 40,
+        "popsize": 5,
+        "variables": OPTIMISATION["variables"]
+        + [{"path": "design.fins.rudder.span_m", "lower": 0.06, "upper": 0.12}],  # 10 points a generation
+    }
+    settings = {"AUVSIM_WORKERS": "1", "AUVSIM_STUDY_WORKERS": "1"}
+    first = start_server(tmp_path, **settings)
+    try:
+        with first.client() as client:
+            study = submit(client, "/optimizations", body)
+            wait_for(
+                lambda: client.get(study["links"]["self"]).json()["n_done"] >= 12, 90, "a generation stored"
+            )
+    finally:
+        first.crash()
+    stored_before = len(point_rows(tmp_path, study["id"]))
+    assert 12 <= stored_before < 40
+    second = start_server(tmp_path, **settings)
+    try:
+        with second.client() as client:
+            ended = wait_study(client, study, timeout_s=120)
+            outcome = client.get(study["links"]["summary"]).json()
+    finally:
+        second.stop()
+    assert (ended["status"], ended["n_done"], ended["attempts"]) == ("succeeded", 40, 2)
+    rows = point_rows(tmp_path, study["id"])
+    assert [idx for idx, _, _ in rows] == list(range(40)) and all(n == 1 for _, n, _ in rows)
+    assert sum(1 for _, _, attempt in rows if attempt == 1) == stored_before
+    found = re.search(
+        r"(\d+) points evaluated, (\d+) stored by earlier runs \((\d+) of them reused", second.log()
+    )
+    assert found is not None, second.log()
+    assert [int(g) for g in found.groups()] == [40 - stored_before, stored_before, stored_before]
+    assert len(outcome["history"]) == 40 and outcome["feasible"]

@@ -1,0 +1,215 @@
+"""The study routes in process (no workers: every study stays queued): what a submission is refused
+for (422 naming the field and the bound), what is stored, idempotency, cancel of a queued study,
+the team bound shared with jobs, lists, and the results of a study with no point yet."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import pytest
+from fastapi.testclient import TestClient
+
+from auvsim_core import api
+from service.app import create_app
+from service.settings import Settings
+
+MAX_STEPS = 20_000
+MAX_ROWS = 100_000
+TURN: dict[str, Any] = {
+    "design": "fig5-myring",
+    "duration_s": 30.0,
+    "maneuver": {"type": "turning", "rudder_deg": 15.0, "start_s": 1.0, "hold_depth": True},
+}
+GRID = {
+    "scenario": TURN,
+    "axes": [
+        {"path": "maneuver.rudder_deg", "values": [5.0, 10.0, 15.0]},
+        {"path": "design.fins.rudder.area_m2", "start": 0.006, "stop": 0.01, "num": 3},
+    ],
+}
+
+
+@pytest.fixture(scope="module")
+def client(tmp_path_factory: pytest.TempPathFactory) -> Iterator[TestClient]:
+    settings = Settings(
+        data_dir=tmp_path_factory.mktemp("studies"),
+        workers=0,
+        max_steps_per_job=MAX_STEPS,
+        max_jobs_per_team=1000,
+        study_max_trajectory_rows=MAX_ROWS,
+        load_demo=True,
+    ).with_overrides()
+    with TestClient(create_app(settings)) as c:
+        yield c
+
+
+def problem(response: Any, status: int, field: str | None = None) -> dict[str, Any]:
+    assert response.status_code == status, response.text
+    assert response.headers["content-type"] == "application/problem+json"
+    body: dict[str, Any] = response.json()
+    if field is not None:
+        assert body["field"] == field, body
+    return body
+
+
+def test_a_sweep_is_queued_with_its_document_normalised(client: TestClient) -> None:
+    response = client.post(
+        "/sweeps", json=GRID | {"scenario": TURN | {"design_patch": {"mass": {"zg_m": 0.02}}}}
+    )
+    assert response.status_code == 202, response.text
+    sweep = response.json()
+    assert response.headers["location"] == f"/sweeps/{sweep['id']}" == sweep["links"]["self"]
+    assert (sweep["kind"], sweep["status"], sweep["n_points"], sweep["n_done"]) == ("sweep", "queued", 9, 0)
+    document = client.get(sweep["links"]["document"]).json()
+    assert document["scenario"]["design"]["name"] == "fig5-myring"  # the shipped name put inline
+    assert document["scenario"]["design"]["mass"]["zg_m"] == 0.02  # with its patch applied
+    assert "design_patch" not in document["scenario"]
+    assert [p.assignments for p in api.parse_study(document, "sweep").points()] == [
+        p.assignments for p in api.parse_study(GRID, "sweep").points()
+    ]
+
+
+def test_a_stored_design_by_design_id(client: TestClient) -> None:
+    designs = client.get("/designs?limit=200").json()["items"]
+    remus = next(d for d in designs if d["name"] == "remus100")
+    scenario = {k: v for k, v in TURN.items() if k != "design"}
+    sweep = client.post("/sweeps", json=GRID | {"scenario": scenario, "design_id": remus["id"]}).json()
+    assert (sweep["design_id"], sweep["design_version"]) == (remus["id"], 1)
+    assert client.get(sweep["links"]["document"]).json()["scenario"]["design"]["name"] == "remus100"
+    both = client.post("/sweeps", json=GRID | {"design_id": remus["id"]})
+    problem(both, 422, "scenario.design")
+    unknown = client.post("/sweeps", json=GRID | {"scenario": scenario, "design_id": "nope"})
+    assert "no design with id 'nope'" in problem(unknown, 422, "design_id")["detail"]
+    comparison = client.post(
+        "/comparisons", json={"scenario": scenario, "designs": ["fig5-myring", {"design_id": remus["id"]}]}
+    )
+    assert comparison.status_code == 202, comparison.text
+    document = client.get(comparison.json()["links"]["document"]).json()
+    assert document["labels"] == ["fig5-myring", "remus100"]
+    assert [d["name"] for d in document["designs"]] == ["fig5-myring", "remus100"]
+
+
+def test_too_many_points_names_the_bound(client: TestClient) -> None:
+    axes = [
+        {"path": "maneuver.rudder_deg", "start": 1.0, "stop": 15.0, "num": 200},
+        {"path": "speed_m_s", "start": 0.5, "stop": 2.0, "num": 101},
+    ]
+    body = problem(client.post("/sweeps", json={"scenario": TURN, "axes": axes}), 422, "axes")
+    assert body["type"] == "urn:auvsim:problem:too-many-points"
+    assert body["limit"] == api.MAX_POINTS == 10_000
+    assert "20200" in body["detail"] and "200 × 101" in body["detail"]
+
+
+def test_an_unknown_path_is_named_with_the_message(client: TestClient) -> None:
+    axes = [{"path": "design.fins.rudder.chord_m", "values": [0.1]}]
+    body = problem(client.post("/sweeps", json={"scenario": TURN, "axes": axes}), 422, "axes[0].path")
+    assert "design.fins.rudder.chord_m" in body["detail"]
+    sensitivity = {"scenario": TURN, "parameters": ["maneuver.nope"]}
+    problem(client.post("/sensitivities", json=sensitivity), 422, "parameters[0]")
+
+
+def test_the_step_limit_holds_for_each_point(client: TestClient) -> None:
+    axes = [{"path": "duration_s", "values": [30.0, 250.0]}]  # 25,000 steps at dt 0.01
+    body = problem(client.post("/sweeps", json={"scenario": TURN, "axes": axes}), 422, "scenario")
+    assert body["type"] == "urn:auvsim:problem:too-many-steps" and body["limit"] == MAX_STEPS
+    assert "25000 integration steps" in body["detail"] and "AUVSIM_MAX_STEPS_PER_JOB" in body["detail"]
+    long_base = {"scenario": TURN | {"duration_s": 300.0}, "axes": [{"path": "speed_m_s", "values": [1.0]}]}
+    problem(client.post("/sweeps", json=long_base), 422, "scenario")
+    optimisation = {
+        "scenario": TURN,
+        "variables": [{"path": "dt_s", "lower": 0.001, "upper": 0.01}],  # 30,000 steps at the lower bound
+        "objective": {"metric": "advance_m"},
+        "max_evaluations": 10,
+        "popsize": 5,
+    }
+    problem(client.post("/optimizations", json=optimisation), 422, "scenario")
+
+
+def test_kept_trajectories_are_bounded(client: TestClient) -> None:
+    sweep = GRID | {"keep_trajectories": True}  # 9 points x 3,001 rows = 27,009 rows: within the bound
+    assert client.post("/sweeps", json=sweep).status_code == 202
+    bigger = sweep | {"axes": [{"path": "maneuver.rudder_deg", "start": 1.0, "stop": 15.0, "num": 40}]}
+    body = problem(client.post("/sweeps", json=bigger), 422, "keep_trajectories")
+    assert body["type"] == "urn:auvsim:problem:too-many-trajectory-rows" and body["limit"] == MAX_ROWS
+    assert "120040 trajectory rows" in body["detail"] and "AUVSIM_STUDY_MAX_TRAJECTORY_ROWS" in body["detail"]
+    sparse = bigger | {"scenario": TURN | {"output_every": 10}}  # 40 x 301 rows
+    assert client.post("/sweeps", json=sparse).status_code == 202
+
+
+def test_a_replayed_idempotency_key(client: TestClient) -> None:
+    headers = {"Idempotency-Key": "sweep-1"}
+    first = client.post("/sweeps", json=GRID, headers=headers)
+    again = client.post("/sweeps", json=GRID, headers=headers)
+    assert first.status_code == again.status_code == 202
+    assert again.json()["id"] == first.json()["id"] and again.headers["idempotent-replayed"] == "true"
+    other = client.post("/sweeps", json=GRID | {"seed": 3}, headers=headers)
+    problem(other, 422, "header.idempotency-key")
+
+
+def test_cancel_a_queued_study_and_its_kind_is_its_path(client: TestClient) -> None:
+    sweep = client.post("/sweeps", json=GRID).json()
+    cancelled = client.post(sweep["links"]["cancel"])
+    assert cancelled.status_code == 202 and cancelled.json()["status"] == "cancelled"
+    assert problem(client.post(sweep["links"]["cancel"]), 409)["status_now"] == "cancelled"
+    problem(client.get(f"/sensitivities/{sweep['id']}"), 404)  # a sweep is not a sensitivity
+    problem(client.get("/sweeps/nope/results"), 404)
+
+
+def test_results_of_a_study_with_no_point_stored(client: TestClient) -> None:
+    sweep = client.post("/sweeps", json=GRID).json()
+    csv = client.get(sweep["links"]["results"])
+    assert csv.status_code == 200 and csv.headers["content-type"].startswith("text/csv")
+    assert csv.text == "index,maneuver.rudder_deg,design.fins.rudder.area_m2,status,error\n"
+    doc = client.get(f"/sweeps/{sweep['id']}/results?format=json").json()
+    assert (doc["n_points"], doc["n_done"], doc["rows"], doc["status"]) == (9, 0, [], "queued")
+    plot = client.get(f"/sweeps/{sweep['id']}/plot-data", params={"x": "maneuver.rudder_deg", "y": "nope"})
+    problem(plot, 422, "query.y")
+    problem(client.get(f"/sweeps/{sweep['id']}/points/0/trajectory"), 409)  # none kept
+    optimisation = {
+        "scenario": TURN,
+        "variables": [{"path": "design.fins.rudder.area_m2", "lower": 0.005, "upper": 0.012}],
+        "objective": {"metric": "advance_m"},
+        "max_evaluations": 12,
+        "popsize": 5,
+    }
+    queued = client.post("/optimizations", json=optimisation).json()
+    assert queued["n_points"] == 10  # two whole generations of five
+    problem(client.get(queued["links"]["summary"]), 409)
+    problem(client.post(queued["links"]["save_design"]), 409)
+
+
+def test_lists_are_per_kind_and_paged(client: TestClient) -> None:
+    for _ in range(3):
+        client.post("/sensitivities", json={"scenario": TURN, "parameters": ["speed_m_s"]})
+    page = client.get("/sensitivities?limit=2").json()
+    assert len(page["items"]) == 2 and page["next_cursor"]
+    rest = client.get(f"/sensitivities?limit=200&cursor={page['next_cursor']}").json()
+    assert {i["kind"] for i in page["items"] + rest["items"]} == {"sensitivity"}
+    assert len(rest["items"]) >= 1 and rest["next_cursor"] is None
+
+
+def test_a_study_counts_as_a_job_toward_the_team_bound(tmp_path: Path) -> None:
+    settings = Settings(data_dir=tmp_path, workers=0, max_jobs_per_team=2).with_overrides()
+    with TestClient(create_app(settings)) as c:
+        assert c.post("/jobs", json={"scenario": TURN}).status_code == 202
+        assert c.post("/sweeps", json=GRID).status_code == 202
+        for path, body in (("/jobs", {"scenario": TURN}), ("/sweeps", GRID)):
+            refused = problem(c.post(path, json=body), 429)
+            assert refused["limit"] == 2 and "AUVSIM_MAX_JOBS_PER_TEAM" in refused["detail"]
+        sweep_id = c.get("/sweeps").json()["items"][0]["id"]
+        c.post(f"/sweeps/{sweep_id}/cancel")
+        assert (
+            c.post(
+                "/comparisons", json={"scenario": TURN, "designs": ["fig5-myring", "remus100"]}
+            ).status_code
+            == 202
+        )
+
+
+def test_the_stored_document_is_json(client: TestClient) -> None:
+    sweep = client.post("/sweeps", json=GRID).json()
+    text = client.get(sweep["links"]["document"]).text
+    assert json.loads(text)["axes"] == GRID["axes"]
