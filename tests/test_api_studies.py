@@ -105,6 +105,14 @@ def test_a_grid_to_its_csv(client: httpx.Client) -> None:
     ).json()
     assert len(plot["series"]) == 3 and plot["units"] == {"y": "m"}
     assert plot["grid"]["axis"] == "design.fins.rudder.area_m2" and len(plot["grid"]["values"]) == 3
+    area = client.get(
+        f"{sweep['links']['self']}/plot-data", params={"x": "design.fins.rudder.area_m2", "y": "fin_area_m2"}
+    ).json()  # a design figure: 2 rudders + 2 stern planes of 0.007 m²
+    assert area["series"][0]["y"] == pytest.approx([2 * a + 0.014 for a in (0.006, 0.008, 0.01)], rel=1e-12)
+    unknown = client.get(
+        f"{sweep['links']['self']}/plot-data", params={"x": "maneuver.rudder_deg", "y": "nope"}
+    )
+    assert "advance_m" in assert_problem(unknown, 422, "query.y")["detail"]  # names the metrics there are
 
 
 def test_a_point_equals_the_job_of_its_scenario(client: httpx.Client) -> None:

@@ -22,7 +22,7 @@ from typing import Any
 from sqlalchemy import case, insert, update
 from sqlalchemy import select as sa_select
 from sqlalchemy.dialects import postgresql, sqlite
-from sqlmodel import Session, col, func, select
+from sqlmodel import Session, col, select
 
 from auvsim_core import api
 from service.db import Database
@@ -91,51 +91,49 @@ def _owned(claim: Claim) -> tuple[Any, ...]:
 
 
 def _insert_ignoring_duplicates(session: Session, rows: list[dict[str, Any]]) -> None:
-    """``INSERT … ON CONFLICT DO NOTHING`` on the point's primary key (SQLite, PostgreSQL)."""
+    """``INSERT … ON CONFLICT DO NOTHING`` on the point's primary key (SQLite, PostgreSQL; another
+    database gets a plain insert, the rows having been checked absent in the same transaction)."""
     dialect = session.get_bind().dialect.name
     if dialect == "sqlite":
         session.execute(sqlite.insert(StudyPoint).on_conflict_do_nothing(), rows)
     elif dialect == "postgresql":
         session.execute(postgresql.insert(StudyPoint).on_conflict_do_nothing(), rows)
-    else:  # no portable form: the claim check above already keeps a second writer out
-        stored = set(
-            session.exec(
-                select(StudyPoint.idx).where(
-                    StudyPoint.study_pk == rows[0]["study_pk"],
-                    col(StudyPoint.idx).in_([r["idx"] for r in rows]),
-                )
-            ).all()
-        )
-        fresh = [r for r in rows if r["idx"] not in stored]
-        if fresh:
-            session.execute(insert(StudyPoint), fresh)
-
-
-def counts(session: Session, study_pk: int) -> tuple[int, int]:
-    """(stored points, failed ones among them) of a study."""
-    done, failed = session.exec(
-        select(func.count(), func.coalesce(func.sum(case((col(StudyPoint.status) != "ok", 1), else_=0)), 0))
-        .select_from(StudyPoint)
-        .where(StudyPoint.study_pk == study_pk)
-    ).one()
-    return int(done), int(failed)
+    else:
+        session.execute(insert(StudyPoint), rows)
 
 
 def store_points(db: Database, claim: Claim, points: Sequence[StoredPoint], n_points: int) -> int | None:
-    """Store ``points`` of the run ``claim`` (an index stored before is ignored), the study's counts,
-    and its progress (stored / ``n_points``, never lower than before); returns the number of stored
-    points, or None, storing nothing, when that run no longer owns the study."""
+    """Store ``points`` of the run ``claim`` (an index stored before is ignored), add them to the
+    study's counts, and raise its progress to stored / ``n_points`` (never lower); returns the number
+    of stored points, or None, storing nothing, when that run no longer owns the study.
+
+    The work is that of the chunk, not of the study: the indices already stored are looked up among
+    the chunk's own (the primary key's index), and the counts grow by the fresh points."""
     with db.write() as session:
         held = session.exec(update(Study).where(*_owned(claim)).values(attempts=claim.attempt))
         if held.rowcount != 1:
             return None
-        if points:
-            _insert_ignoring_duplicates(session, [_row(claim, p) for p in points])
-        done, failed = counts(session, claim.pk)
+        indices = [p.index for p in points]
+        stored = set(
+            session.exec(
+                select(StudyPoint.idx).where(
+                    StudyPoint.study_pk == claim.pk, col(StudyPoint.idx).in_(indices)
+                )
+            ).all()
+        )
+        fresh = list({p.index: p for p in points if p.index not in stored}.values())
+        if fresh:
+            _insert_ignoring_duplicates(session, [_row(claim, p) for p in fresh])
+        before = session.exec(select(Study.n_done).where(Study.pk == claim.pk)).one()
+        done = before + len(fresh)
         session.exec(
             update(Study)
             .where(col(Study.pk) == claim.pk)
-            .values(n_done=done, n_failed=failed, progress=_at_least(done / max(1, n_points)))
+            .values(
+                n_done=done,
+                n_failed=col(Study.n_failed) + sum(1 for p in fresh if p.failed),
+                progress=_at_least(done / max(1, n_points)),
+            )
         )
         return done
 

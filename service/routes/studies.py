@@ -13,6 +13,7 @@ for each family, and FastAPI reads their annotations (the family's dependencies)
 """
 
 import csv
+import dataclasses
 import hashlib
 import io
 import json
@@ -782,9 +783,20 @@ def get_sweep_plot_data(
     """Metric ``y`` against axis ``x`` over the stored points: a series per value of the other axes
     (sorted by x; null where a point failed); a grid of two axes as a map too (``grid``)."""
     row = load(services, team, SWEEP, study_id)
+    assert row.pk is not None
     study = parsed(row)
+    kept: list[api.PointResult] = []  # each point with y alone of its metrics: 10,000 points are light
+    known: dict[str, None] = {}
+    for page in study_queue.pages(services.db, row.pk):
+        for p in page:
+            known |= dict.fromkeys([*p.figures, *p.properties])
+            only_y = {k: v for k, v in p.metrics.items() if k in ("maneuver", y)}
+            kept.append(dataclasses.replace(p, metrics=only_y, stability=None))
+    if y not in known:  # the core's refusal, naming every metric the points have
+        fields = dict.fromkeys(study.columns, 0.0)
+        kept = [api.PointResult(-1, fields, "ok", {"maneuver": study.maneuver, **dict.fromkeys(known)})]
     try:
-        return api.StudyResult(study, stored_points(services, row)).plot_data(x, y)
+        return api.StudyResult(study, tuple(kept)).plot_data(x, y)
     except DesignError as exc:
         raise design_problem(exc, "query.") from exc
 
