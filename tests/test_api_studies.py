@@ -8,7 +8,9 @@ from __future__ import annotations
 import csv
 import io
 import json
+import os
 import re
+import signal
 import sqlite3
 import time
 from collections.abc import Iterator
@@ -18,6 +20,7 @@ from typing import Any
 import httpx
 import pytest
 from api_support import Server, assert_problem, cli, running, start_server, wait_final, wait_for
+from test_api_restart import children, cpu_ticks
 
 from auvsim_core import api
 
@@ -181,6 +184,55 @@ def test_results_while_it_runs_then_cancel(client: httpx.Client, server: Server)
     assert len(csv_rows(client, sweep)) == ended["n_done"]  # the points done before the cancel are kept
     assert all(n == 1 for _, n, _ in point_rows(server.data_dir, sweep["id"]))
     assert_problem(client.post(sweep["links"]["cancel"]), 409)
+
+
+def test_events_follow_the_sweep_to_its_end(client: httpx.Client, server: Server) -> None:
+    body = {
+        "scenario": LONG_TURN,
+        "axes": [{"path": "maneuver.rudder_deg", "start": 3.0, "stop": 15.0, "num": 40}],
+    }
+    sweep = submit(client, "/sweeps", body)
+    events: list[tuple[str, dict[str, Any]]] = []
+    with httpx.stream("GET", f"{server.url}{sweep['links']['events']}", timeout=60) as stream:
+        kind = ""
+        for line in stream.iter_lines():
+            if line.startswith("event: "):
+                kind = line.removeprefix("event: ")
+            elif line.startswith("data: "):
+                events.append((kind, json.loads(line.removeprefix("data: "))))
+    kinds = [k for k, _ in events]
+    assert kinds[-1] == "end" and set(kinds[:-1]) == {"progress"} and len(kinds) >= 3, kinds
+    done = [e["n_done"] for _, e in events]
+    assert done == sorted(done) and done[-1] == 40 and events[-1][1]["status"] == "succeeded"
+    assert any(0 < e["progress"] < 1 for _, e in events)
+
+
+def test_a_worker_that_dies_loses_no_point(client: httpx.Client, server: Server) -> None:
+    body = {
+        "scenario": LONG_TURN,
+        "axes": [{"path": "maneuver.rudder_deg", "start": 3.0, "stop": 15.0, "num": 150}],
+    }
+    sweep = submit(client, "/sweeps", body)
+    wait_for(lambda: client.get(sweep["links"]["self"]).json()["n_done"] >= 10, 60, "points stored")
+    before = {pid: cpu_ticks(pid) for pid in children(server.process.pid)}
+    time.sleep(0.5)
+    busy = max(before, key=lambda pid: cpu_ticks(pid) - before[pid])  # a study worker evaluating a chunk
+    os.kill(busy, signal.SIGKILL)
+    ended = wait_study(client, sweep, timeout_s=120)
+    assert (ended["status"], ended["n_done"], ended["n_failed"]) == ("succeeded", 150, 0), ended
+    assert all(n == 1 for _, n, _ in point_rows(server.data_dir, sweep["id"]))
+    assert "its process died; a new worker process is started" in server.log()
+
+
+def test_a_metric_the_maneuver_has_not_fails_the_study_naming_it(client: httpx.Client) -> None:
+    sensitivity = {"scenario": TURN, "parameters": ["speed_m_s"], "metrics": ["advance_m", "nope"]}
+    failed = wait_study(client, submit(client, "/sensitivities", sensitivity))
+    assert failed["status"] == "failed" and failed["error"]["field"] == "metrics[1]", failed
+    assert "advance_m" in failed["error"]["detail"]  # the metrics there are
+    optimisation = OPTIMISATION | {"objective": {"metric": "nope"}, "max_evaluations": 10}
+    failed = wait_study(client, submit(client, "/optimizations", optimisation))
+    assert failed["status"] == "failed" and failed["error"]["field"] == "objective.metric", failed
+    assert failed["n_done"] == 5  # found after the first generation
 
 
 def test_a_killed_service_resumes_the_sweep_each_point_once(tmp_path: Path) -> None:

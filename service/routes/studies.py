@@ -755,6 +755,12 @@ def _create_links(family: Family) -> dict[int | str, dict[str, Any]]:
     operations.append(f"get_{one}_results")
     if family.summary:
         operations.append(f"get_{one}_summary")
+    if family.trajectories:
+        operations.append(f"get_{one}_point_trajectory")
+    if family.kind in ("sweep", "comparison"):
+        operations.append(f"get_{one}_plot_data")
+    if family.save_design:
+        operations.append("save_optimization_design")
     return {**problem_responses(400, 413, 429), **links(202, "study_id", *operations)}
 
 
