@@ -115,9 +115,10 @@ def test_the_step_limit_holds_for_each_point(client: TestClient) -> None:
     axes = [{"path": "duration_s", "values": [30.0, 250.0]}]  # 25,000 steps at dt 0.01
     body = problem(client.post("/sweeps", json={"scenario": TURN, "axes": axes}), 422, "scenario")
     assert body["type"] == "urn:auvsim:problem:too-many-steps" and body["limit"] == MAX_STEPS
-    assert "25000 integration steps" in body["detail"] and "AUVSIM_MAX_STEPS_PER_JOB" in body["detail"]
+    assert "point 1 (duration_s = 250) has 25000 integration steps" in body["detail"]
+    assert "AUVSIM_MAX_STEPS_PER_JOB" in body["detail"]
     long_base = {"scenario": TURN | {"duration_s": 300.0}, "axes": [{"path": "speed_m_s", "values": [1.0]}]}
-    problem(client.post("/sweeps", json=long_base), 422, "scenario")
+    assert "the base scenario has 30000" in problem(client.post("/sweeps", json=long_base), 422)["detail"]
     optimisation = {
         "scenario": TURN,
         "variables": [{"path": "dt_s", "lower": 0.001, "upper": 0.01}],  # 30,000 steps at the lower bound
@@ -125,7 +126,8 @@ def test_the_step_limit_holds_for_each_point(client: TestClient) -> None:
         "max_evaluations": 10,
         "popsize": 5,
     }
-    problem(client.post("/optimizations", json=optimisation), 422, "scenario")
+    body = problem(client.post("/optimizations", json=optimisation), 422, "scenario")
+    assert "the variables at their bounds (dt_s = 0.001) has 30000" in body["detail"]
 
 
 def test_kept_trajectories_are_bounded(client: TestClient) -> None:

@@ -258,13 +258,16 @@ def normalised(study: api.Study, doc: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
+LONGEST = {"duration_s": "upper", "dt_s": "lower", "output_every": "lower"}
+"""The fields that set a run's steps and rows, and the bound of a variable that makes it longest."""
+
+
 def planned_points(study: api.Study) -> list[dict[str, Any]]:
     """What each point sets (an optimisation: its variables at the bounds that make runs longest)."""
     if study.kind != "optimization":
         return [p.assignments for p in study.points()]
     variables = study.document.get("variables", [])
-    longest = {"duration_s": "upper", "dt_s": "lower", "output_every": "lower"}
-    return [{v["path"]: v[longest[v["path"]]] for v in variables if v["path"] in longest}]
+    return [{v["path"]: v[LONGEST[v["path"]]] for v in variables if v["path"] in LONGEST}]
 
 
 def n_points(study: api.Study) -> int:
@@ -284,24 +287,34 @@ def check_bounds(services: Services, study: api.Study) -> int:
     base = api.parse_scenario(scenario)
     steps_limit = services.settings.max_steps_per_job
     rows_limit = services.settings.study_max_trajectory_rows
-    most, rows = 0, 0
-    for assignments in planned_points(study):
+    most, rows, worst = 0, 0, 0
+    planned = planned_points(study)
+    for i, assignments in enumerate(planned):
         duration = assignments.get("duration_s", base.duration_s)
         dt = assignments.get("dt_s", base.dt_s)
         every = assignments.get("output_every", base.output_every)
         if dt <= 0 or every < 1:  # the point fails, naming the value
             continue
         steps = max(1, round(duration / dt))
-        most = max(most, steps)
+        if steps > most:
+            most, worst = steps, i
         rows += steps // int(every) + 1
     if most > steps_limit:
+        fields = ", ".join(f"{k} = {v:g}" for k, v in planned[worst].items() if k in LONGEST)
+        where = (
+            "the base scenario"
+            if not fields
+            else f"the variables at their bounds ({fields})"
+            if study.kind == "optimization"
+            else f"point {worst} ({fields})"
+        )
         raise Problem(
             422,
             "too-many-steps",
             "Too many steps",
-            f"scenario: a point of the {study.kind} has {most} integration steps (duration / dt), more "
-            f"than the limit of {steps_limit} steps per job (AUVSIM_MAX_STEPS_PER_JOB), which holds for "
-            "each point",
+            f"scenario: {where} has {most} integration steps (duration / dt), more than the limit of "
+            f"{steps_limit} steps per job (AUVSIM_MAX_STEPS_PER_JOB), which holds for each point of "
+            f"the {study.kind}",
             field="scenario",
             limit=steps_limit,
         )
