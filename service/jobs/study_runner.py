@@ -7,10 +7,11 @@
 - **Claims.** A dispatcher thread claims queued studies (:func:`study_queue.claim_next`, asking the
   ``held`` hook before each claim: a dispatcher lease) while fewer than one per slot run. Each
   claimed study gets a driver thread (:class:`StudyRun`): it parses the document, lists its points
-  (``Study.points()``), skips the indices stored by an earlier run, cuts the rest in chunks (about
-  four per slot, 1 to :data:`MAX_CHUNK` points) and hands them to the runner. An optimisation's
-  driver runs ``api.optimize``, whose ``evaluate_batch`` first looks up the generation's points
-  stored by an earlier run (same index, same values) and evaluates only the others.
+  (``Study.points()``), skips the indices stored by an earlier run, cuts the rest in chunks that
+  shrink as they go (:func:`chunks`: 50 points at most, 5 at least) and hands them to the runner.
+  An optimisation's driver runs ``api.optimize``, whose ``evaluate_batch`` first looks up the
+  generation's points stored by an earlier run (same index, same values) and evaluates only the
+  others.
 - **Slots.** Chunks wait per study and go to free slots in turn, one study after the other, so two
   running studies share the workers. A chunk's rows are stored as soon as it returns, in one
   transaction under the study's claim (:func:`study_queue.store_points`): partial results are
@@ -58,7 +59,8 @@ log = logging.getLogger("auvsim.studies")
 
 CHUNKS_PER_WORKER = 4
 MAX_CHUNK = 50
-"""Points per chunk: about four chunks per slot, at most this many points each."""
+MIN_CHUNK = 5
+"""Chunk sizes (:func:`chunks`): at most 50 points, and no fewer than 5 but for the last."""
 MONITOR_S = 0.5
 """How often progress is written and cancels are looked up [s]."""
 SHUTDOWN = "shutdown"
@@ -70,9 +72,18 @@ class WorkerDied(Exception):
     """The slot's process died while it evaluated the chunk."""
 
 
-def chunk_size(n_points: int, workers: int) -> int:
-    """Points per chunk: about :data:`CHUNKS_PER_WORKER` chunks per worker, 1 to :data:`MAX_CHUNK`."""
-    return max(1, min(MAX_CHUNK, math.ceil(n_points / (CHUNKS_PER_WORKER * max(1, workers)))))
+def chunks(points: Sequence[api.Point], workers: int) -> list[list[api.Point]]:
+    """``points`` cut in chunks that shrink as they go (guided self-scheduling, Polychronopoulos &
+    Kuck 1987): each is 1 / (:data:`CHUNKS_PER_WORKER` × workers) of the points still to cut,
+    between :data:`MIN_CHUNK` and :data:`MAX_CHUNK` points. Few large chunks first (a store and a
+    message each), small ones last, so that no worker idles long while another ends a big chunk."""
+    cut, start = [], 0
+    while start < len(points):
+        size = math.ceil((len(points) - start) / (CHUNKS_PER_WORKER * max(1, workers)))
+        size = max(MIN_CHUNK, min(MAX_CHUNK, size))
+        cut.append(list(points[start : start + size]))
+        start += size
+    return cut
 
 
 def finite_json(doc: Any) -> Any:
@@ -434,11 +445,7 @@ class StudyRun:
         """Evaluate ``points`` in chunks on the slots, storing each chunk's rows as it returns."""
         if not points or self.interrupted:
             return
-        size = chunk_size(len(points), self.runner.size)
-        pending = {
-            self.runner.submit(self, points[i : i + size]): points[i : i + size]
-            for i in range(0, len(points), size)
-        }
+        pending = {self.runner.submit(self, chunk): chunk for chunk in chunks(points, self.runner.size)}
         while pending:
             done, _ = wait(pending, return_when=FIRST_COMPLETED)
             for future in done:
