@@ -20,7 +20,23 @@ pytestmark = pytest.mark.server  # starts real `auvsim serve` processes
 
 PUBLIC = {"/health", "/openapi.json", "/docs", "/redoc"}  # no key needed: no team's data in them
 OPEN_OPERATIONS = {"get_health"}
-UNTYPED = {"get_job_trajectory"}  # a file download (auvsim-trajectory/1 in txt, csv or json)
+UNTYPED = {  # a file download (auvsim-trajectory/1 in txt, csv or json)
+    "get_job_trajectory",
+    *(f"get_{kind}_point_trajectory" for kind in ("sweep", "sensitivity", "comparison")),
+}
+STUDIES = {  # a small study of each kind, as each family's POST takes it
+    "sweeps": {"axes": [{"path": "maneuver.rudder_deg", "values": [10.0]}]},
+    "sensitivities": {"parameters": ["speed_m_s"]},
+    "comparisons": {"designs": ["fig5-myring", "remus100"]},
+    "optimizations": {
+        "variables": [{"path": "speed_m_s", "lower": 0.5, "upper": 1.5}],
+        "objective": {"metric": "mean_speed_m_s"},
+        "max_evaluations": 5,
+        "popsize": 5,
+    },
+}
+BODIES = {"save_optimization_design": {}}  # what an operation with a body is sent (else a design)
+QUERY = {"x": "maneuver.rudder_deg", "y": "advance_m"}  # a required query parameter's value
 
 
 def operations(doc: dict[str, Any]) -> Iterator[tuple[str, str, dict[str, Any]]]:
@@ -75,16 +91,27 @@ def test_another_teams_ids_are_404_on_every_route(keyed: Server) -> None:
             "/jobs", json={"scenario": {"design": "fig5-myring", "maneuver": {"type": "straight"}}}
         )
         assert job.status_code == 202, job.text
-    ids = {"design_id": design["id"], "job_id": job.json()["id"]}
+        scenario = {"design": "fig5-myring", "duration_s": 10.0, "maneuver": {"type": "straight"}}
+        studies = {}
+        for family, study in STUDIES.items():
+            made = alpha.post(f"/{family}", json={"scenario": scenario, **study})
+            assert made.status_code == 202, made.text
+            studies[family] = made.json()["id"]
+    ids = {"design_id": design["id"], "job_id": job.json()["id"], "index": "0"}
     checked = set()
     with keyed.client(KEYS["beta"]) as beta:
         for path, method, operation in operations(document()):
             if "{" not in path:
                 continue
-            url = path.format(**ids)
+            family = path.split("/")[1]
+            url = path.format(**ids, study_id=studies.get(family, ""))
             headers = {"If-Match": "*"} if method in ("put", "delete") else {}
-            body = design_doc() if "requestBody" in operation else None
-            assert_problem(beta.request(method.upper(), url, json=body, headers=headers), 404)
+            body = BODIES.get(operation["operationId"], design_doc()) if "requestBody" in operation else None
+            required = [
+                q["name"] for q in operation.get("parameters", []) if q["in"] == "query" and q["required"]
+            ]
+            params = {name: QUERY[name] for name in required}
+            assert_problem(beta.request(method.upper(), url, json=body, headers=headers, params=params), 404)
             checked.add(operation["operationId"])
         assert ids["design_id"] not in beta.get("/designs").text
         assert ids["job_id"] not in beta.get("/jobs").text
@@ -93,6 +120,12 @@ def test_another_teams_ids_are_404_on_every_route(keyed: Server) -> None:
             beta.post("/jobs", json={"design_id": ids["design_id"], "scenario": scenario}), 422, "design_id"
         )
     assert {"get_design", "delete_design", "get_job_trajectory", "stream_job_events", "cancel_job"} <= checked
+    assert {
+        "get_sweep_results",
+        "cancel_comparison",
+        "get_optimization_summary",
+        "save_optimization_design",
+    } <= checked
     with keyed.client(KEYS["alpha"]) as alpha:
         assert alpha.get(f"/designs/{ids['design_id']}").status_code == 200  # beta changed nothing
 

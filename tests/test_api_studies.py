@@ -154,6 +154,26 @@ def test_a_failed_point_does_not_fail_the_sweep(client: httpx.Client) -> None:
     assert diverged["status"] == "failed" and "diverged" in diverged["error"], diverged["error"]
 
 
+def test_kept_trajectories_are_read_as_a_jobs(client: httpx.Client) -> None:
+    body = {
+        "scenario": TURN,
+        "mode": "list",
+        "axes": [{"path": "maneuver.rudder_deg", "values": [10.0, 20.0]}],
+    }
+    sweep = wait_study(client, submit(client, "/sweeps", body | {"keep_trajectories": True}))
+    assert sweep["status"] == "succeeded" and sweep["n_failed"] == 1
+    template = sweep["links"]["trajectory"]
+    assert template == f"{sweep['links']['self']}/points/{{index}}/trajectory?format=txt"
+    csv_text = client.get(template.format(index=0).replace("txt", "csv"))
+    assert csv_text.status_code == 200, csv_text.text
+    lines = csv_text.text.splitlines()
+    assert lines[0].startswith("t_s,") and len(lines) == 1 + 3001  # 30 s at dt 0.01, every row kept
+    txt = client.get(template.format(index=0)).text
+    assert txt.startswith("#") and len([x for x in txt.splitlines() if not x.startswith("#")]) == 3001
+    assert_problem(client.get(template.format(index=1)), 409)  # the point failed: no run to keep
+    assert_problem(client.get(template.format(index=7)), 404)
+
+
 def test_results_while_it_runs_then_cancel(client: httpx.Client, server: Server) -> None:
     body = {
         "scenario": LONG_TURN,

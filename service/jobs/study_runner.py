@@ -51,6 +51,7 @@ from auvsim_core.api import DesignError, SimulationCancelled
 from service.db import Database
 from service.jobs import study_queue, study_worker
 from service.jobs.study_queue import Claim, StoredPoint
+from service.jobs.study_sizes import sizes
 from service.jobs.worker import failure
 from service.models import JobStatus
 from service.problems import design_problem
@@ -61,6 +62,9 @@ CHUNKS_PER_WORKER = 4
 MAX_CHUNK = 50
 MIN_CHUNK = 5
 """Chunk sizes (:func:`chunks`): at most 50 points, and no fewer than 5 but for the last."""
+KEPT_ROWS_PER_CHUNK = 250_000
+"""A study that keeps its trajectories has chunks of at most this many rows (a chunk's trajectories
+are in the parent's memory while it is stored: about 25 MB of compressed npz)."""
 MONITOR_S = 0.5
 """How often progress is written and cancels are looked up [s]."""
 SHUTDOWN = "shutdown"
@@ -72,15 +76,15 @@ class WorkerDied(Exception):
     """The slot's process died while it evaluated the chunk."""
 
 
-def chunks(points: Sequence[api.Point], workers: int) -> list[list[api.Point]]:
+def chunks(points: Sequence[api.Point], workers: int, most: int = MAX_CHUNK) -> list[list[api.Point]]:
     """``points`` cut in chunks that shrink as they go (guided self-scheduling, Polychronopoulos &
     Kuck 1987): each is 1 / (:data:`CHUNKS_PER_WORKER` × workers) of the points still to cut,
-    between :data:`MIN_CHUNK` and :data:`MAX_CHUNK` points. Few large chunks first (a store and a
-    message each), small ones last, so that no worker idles long while another ends a big chunk."""
+    between :data:`MIN_CHUNK` and ``most`` points. Few large chunks first (a store and a message
+    each), small ones last, so that no worker idles long while another ends a big chunk."""
     cut, start = [], 0
     while start < len(points):
         size = math.ceil((len(points) - start) / (CHUNKS_PER_WORKER * max(1, workers)))
-        size = max(MIN_CHUNK, min(MAX_CHUNK, size))
+        size = max(1, min(most, max(MIN_CHUNK, size)))
         cut.append(list(points[start : start + size]))
         start += size
     return cut
@@ -219,8 +223,13 @@ class StudyRunner:
         """Queue a chunk of ``run``'s points; its future gets their rows (raises :class:`WorkerDied`)."""
         chunk = Chunk(run, points)
         with self._lock:
-            run.waiting.append(chunk)
-        self._pump()
+            stopped = run.interrupted  # set before withdraw() takes the lock: no chunk slips past it
+            if not stopped:
+                run.waiting.append(chunk)
+        if stopped:
+            chunk.future.set_result([])
+        else:
+            self._pump()
         return chunk.future
 
     def withdraw(self, run: StudyRun) -> None:
@@ -370,6 +379,7 @@ class StudyRun:
         self.evaluated = 0
         self.reused = 0
         self._checked_metrics = False
+        self._most = MAX_CHUNK
         self.thread = threading.Thread(target=self._main, name=f"auvsim-study-{claim.id[:8]}", daemon=True)
 
     @property
@@ -392,6 +402,9 @@ class StudyRun:
         claim = self.claim
         try:
             study = api.parse_study(json.loads(claim.document), claim.kind)
+            if study.keep_trajectories:
+                rows = max((size.rows for size in sizes(study)), default=1)
+                self._most = max(1, min(MAX_CHUNK, KEPT_ROWS_PER_CHUNK // rows))
             stored = study_queue.stored_indices(self.db, claim.pk)
             self.n_done = len(stored)
             if self.n_done:
@@ -445,7 +458,8 @@ class StudyRun:
         """Evaluate ``points`` in chunks on the slots, storing each chunk's rows as it returns."""
         if not points or self.interrupted:
             return
-        pending = {self.runner.submit(self, chunk): chunk for chunk in chunks(points, self.runner.size)}
+        cut = chunks(points, self.runner.size, self._most)
+        pending = {self.runner.submit(self, chunk): chunk for chunk in cut}
         while pending:
             done, _ = wait(pending, return_when=FIRST_COMPLETED)
             for future in done:

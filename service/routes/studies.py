@@ -20,7 +20,7 @@ import json
 from collections.abc import AsyncIterator, Iterator
 from dataclasses import dataclass
 from datetime import datetime
-from typing import Annotated, Any, cast
+from typing import Annotated, Any
 
 from fastapi import APIRouter, Depends, Header, Query, Response
 from fastapi.responses import StreamingResponse
@@ -41,6 +41,7 @@ from service.jobs import queue, study_queue
 from service.jobs.blocks import InMemoryRows
 from service.jobs.feed import Subscription
 from service.jobs.study_runner import summary as outcome_of
+from service.jobs.study_sizes import n_points, sizes
 from service.limits import StrictJSONRoute
 from service.models import Design, JobStatus, Study, as_utc, utcnow
 from service.pagination import DEFAULT_PAGE, Cursor, Limit, decode, encode
@@ -258,67 +259,34 @@ def normalised(study: api.Study, doc: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-LONGEST = {"duration_s": "upper", "dt_s": "lower", "output_every": "lower"}
-"""The fields that set a run's steps and rows, and the bound of a variable that makes it longest."""
-
-
-def planned_points(study: api.Study) -> list[dict[str, Any]]:
-    """What each point sets (an optimisation: its variables at the bounds that make runs longest)."""
-    if study.kind != "optimization":
-        return [p.assignments for p in study.points()]
-    variables = study.document.get("variables", [])
-    return [{v["path"]: v[LONGEST[v["path"]]] for v in variables if v["path"] in LONGEST}]
-
-
-def n_points(study: api.Study) -> int:
-    """The points of the study; an optimisation's budget of whole generations."""
-    if study.kind != "optimization":
-        return len(study.points())
-    spec = cast(Any, study.spec)  # the core's Optimization (not a name of the facade)
-    return int(spec.max_evaluations // spec.population * spec.population)
-
-
 def check_bounds(services: Services, study: api.Study) -> int:
     """422 when a point has more steps than a job may have or the kept trajectories too many rows;
     returns the number of points."""
-    scenario = study.scenario
-    if study.kind == "comparison":
-        scenario = study.scenario_document(study.points()[0].assignments)
-    base = api.parse_scenario(scenario)
     steps_limit = services.settings.max_steps_per_job
     rows_limit = services.settings.study_max_trajectory_rows
-    most, rows, worst = 0, 0, 0
-    planned = planned_points(study)
-    for i, assignments in enumerate(planned):
-        duration = assignments.get("duration_s", base.duration_s)
-        dt = assignments.get("dt_s", base.dt_s)
-        every = assignments.get("output_every", base.output_every)
-        if dt <= 0 or every < 1:  # the point fails, naming the value
-            continue
-        steps = max(1, round(duration / dt))
-        if steps > most:
-            most, worst = steps, i
-        rows += steps // int(every) + 1
-    if most > steps_limit:
-        fields = ", ".join(f"{k} = {v:g}" for k, v in planned[worst].items() if k in LONGEST)
+    planned = sizes(study)
+    worst = max(planned, key=lambda size: size.steps, default=None)
+    if worst is not None and worst.steps > steps_limit:
+        fields = ", ".join(f"{k} = {v:g}" for k, v in worst.fields.items())
         where = (
             "the base scenario"
             if not fields
             else f"the variables at their bounds ({fields})"
             if study.kind == "optimization"
-            else f"point {worst} ({fields})"
+            else f"point {worst.index} ({fields})"
         )
         raise Problem(
             422,
             "too-many-steps",
             "Too many steps",
-            f"scenario: {where} has {most} integration steps (duration / dt), more than the limit of "
-            f"{steps_limit} steps per job (AUVSIM_MAX_STEPS_PER_JOB), which holds for each point of "
+            f"scenario: {where} has {worst.steps} integration steps (duration / dt), more than the limit "
+            f"of {steps_limit} steps per job (AUVSIM_MAX_STEPS_PER_JOB), which holds for each point of "
             f"the {study.kind}",
             field="scenario",
             limit=steps_limit,
         )
     count = n_points(study)
+    rows = sum(size.rows for size in planned)
     if study.keep_trajectories and rows > rows_limit:
         raise Problem(
             422,
@@ -646,8 +614,7 @@ def family_router(family: Family) -> APIRouter:
         methods=["GET"],
         name=f"get_{one}_results",
         response_model=StudyResults,
-        response_class=StreamingResponse,
-        responses={200: {"content": {"text/csv": {}, "application/json": {}}, "description": "the rows"}},
+        responses={200: {"content": {"text/csv": {}}, "description": "the rows (csv or json)"}},
         description="One row per stored point in index order: the point's fields, every metric (its "
         "unit in its name), the design figures, the stability verdicts when asked, status and "
         "error. Readable while it runs (the points stored so far); streamed a page at a time.",
