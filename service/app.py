@@ -124,13 +124,7 @@ def start(settings: Settings) -> Services:
             "derivative jobs of the previous run: %(requeued)d queued again, %(failed)d failed", recovered
         )
     study_runner = StudyRunner(db, settings.study_worker_count, settings.max_attempts)
-    recovered = study_runner.start()
-    if any(recovered.values()):
-        log.warning(
-            "studies of the previous run: %(requeued)d queued again (their stored points kept), "
-            "%(failed)d failed, %(cancelled)d cancelled",
-            recovered,
-        )
+    study_runner.start()
     auth = Authenticator(db, open_local=settings.is_loopback)
     feed = ChangeFeed(db, settings.max_streams, settings.max_streams_per_team)
     return Services(

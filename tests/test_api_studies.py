@@ -255,7 +255,8 @@ def test_a_metric_the_maneuver_has_not_fails_the_study_naming_it(client: httpx.C
     assert failed["n_done"] == 5  # found after the first generation
 
 
-def test_a_killed_service_resumes_the_sweep_each_point_once(tmp_path: Path) -> None:
+@pytest.mark.parametrize("how", ["stop", "crash"])
+def test_a_restarted_service_resumes_the_sweep_each_point_once(tmp_path: Path, how: str) -> None:
     body = {
         "scenario": LONG_TURN,
         "axes": [{"path": "maneuver.rudder_deg", "start": 3.0, "stop": 15.0, "num": 200}],
@@ -266,7 +267,15 @@ def test_a_killed_service_resumes_the_sweep_each_point_once(tmp_path: Path) -> N
             sweep = submit(client, "/sweeps", body)
             wait_for(lambda: client.get(sweep["links"]["self"]).json()["n_done"] >= 20, 60, "points stored")
     finally:
-        first.crash()  # SIGKILL of the service and its workers, mid-sweep
+        if how == "stop":
+            assert first.stop() == 0  # SIGTERM: the chunks running stop, their points are stored
+        else:
+            first.crash()  # SIGKILL of the service and its workers, mid-sweep
+    with sqlite3.connect(tmp_path / "auvsim.db") as db:
+        status = db.execute("SELECT status FROM study WHERE id = ?", (sweep["id"],)).fetchone()[0]
+    assert status == ("queued" if how == "stop" else "running")
+    if how == "stop":
+        assert "the service stopped during the run" in first.log() and "now queued" in first.log()
     before = point_rows(tmp_path, sweep["id"])
     assert 20 <= len(before) < 200
     second = start_server(tmp_path, **SETTINGS)
@@ -280,9 +289,9 @@ def test_a_killed_service_resumes_the_sweep_each_point_once(tmp_path: Path) -> N
     after = point_rows(tmp_path, sweep["id"])
     assert [idx for idx, _, _ in after] == list(range(200))
     assert all(n == 1 for _, n, _ in after)  # each point exactly once
-    assert after[: len(before)] == before or {i for i, _, a in after if a == 1} == {i for i, _, _ in before}
+    assert {i for i, _, a in after if a == 1} == {i for i, _, _ in before}  # run 1's points kept as they were
     assert {a for _, _, a in after} == {1, 2}
-    assert "resumes it with" in second.log(), second.log()
+    assert f"run 2 resumes it with {len(before)} of 200 points stored" in second.log(), second.log()
 
 
 def test_another_team_sees_nothing(tmp_path: Path) -> None:

@@ -67,8 +67,9 @@ KEPT_ROWS_PER_CHUNK = 250_000
 are in the parent's memory while it is stored: about 25 MB of compressed npz)."""
 MONITOR_S = 0.5
 """How often progress is written and cancels are looked up [s]."""
-SHUTDOWN = "shutdown"
-USER = "user"
+USER = "cancelled"
+"""The reason of a user's cancel; any other reason of :meth:`StudyRun.interrupt` queues the study again."""
+SHUTDOWN = "the service stopped during the run"
 WORKER_DIED = "the worker process died evaluating this point (killed, or out of memory)"
 
 
@@ -148,9 +149,21 @@ class StudyRunner:
 
     # -- life cycle -------------------------------------------------------------------------------
 
-    def start(self) -> dict[str, int]:
-        """Queue again the studies a stopped service left running; start the slots and threads."""
+    def recover(self) -> dict[str, int]:
+        """Queue again the studies left running by a stopped or killed service (or by the previous
+        holder of a dispatcher lease: call it when the lease is taken); the counts, logged."""
         recovered = study_queue.recover(self.db, self.max_attempts)
+        if any(recovered.values()):
+            log.warning(
+                "studies of the previous run: %(requeued)d queued again (their stored points kept), "
+                "%(failed)d failed, %(cancelled)d cancelled",
+                recovered,
+            )
+        return recovered
+
+    def start(self, recover: bool = True) -> dict[str, int]:
+        """Recover (unless a lease's holder does it, see :meth:`recover`); start the slots and threads."""
+        recovered = self.recover() if recover else {}
         if self.workers == 0:
             return recovered
         self._slots = [self._new_slot() for _ in range(self.workers)]
@@ -179,19 +192,25 @@ class StudyRunner:
         self._stopping.set()
         self._wake.set()
         self._threads[0].join(timeout=timeout_s)
-        with self._lock:
-            runs = list(self._runs)
-        for run in runs:
-            run.interrupt(SHUTDOWN)
-        for run in runs:
-            run.thread.join(timeout=timeout_s)
-            if run.thread.is_alive():
-                log.warning("study %s did not stop within %.0f s at shutdown", run.claim.id, timeout_s)
-                run.requeue("the service stopped during the run")
+        self.requeue_all(SHUTDOWN, timeout_s)
         self._threads[1].join(timeout=timeout_s)
         for slot in self._slots:
             slot.executor.shutdown(wait=True, cancel_futures=True)
         self._slots = []
+
+    def requeue_all(self, why: str, timeout_s: float = 10.0) -> None:
+        """Stop every running study (its finished points stored) and queue it again, logging ``why``
+        (a shutdown, a dispatcher lease lost); one still running after ``timeout_s`` is queued again
+        from here."""
+        with self._lock:
+            runs = list(self._runs)
+        for run in runs:
+            run.interrupt(why)
+        for run in runs:
+            run.thread.join(timeout=timeout_s)
+            if run.thread.is_alive():
+                log.warning("study %s did not stop within %.0f s (%s)", run.claim.id, timeout_s, why)
+                run.requeue(why)
 
     # -- requests from the routes -----------------------------------------------------------------
 
@@ -387,7 +406,8 @@ class StudyRun:
         return self.stop_reason is not None or self.lost
 
     def interrupt(self, reason: str) -> None:
-        """Stop the run (``USER``: cancelled; ``SHUTDOWN``: queued again)."""
+        """Stop the run: :data:`USER`, it ends cancelled; any other ``reason``, it is queued again
+        (``reason`` says why, in the log)."""
         if self.stop_reason is None:
             self.stop_reason = reason
         self.runner.withdraw(self)
@@ -507,8 +527,8 @@ class StudyRun:
         claim = self.claim
         if self.lost:
             return
-        if self.stop_reason == SHUTDOWN:
-            self.requeue("the service stopped during the run")
+        if self.stop_reason not in (None, USER):
+            self.requeue(self.stop_reason)
             return
         status = JobStatus.cancelled if self.stop_reason == USER else JobStatus.succeeded
         if outcome is not None and len(outcome.history) != claim.n_points:
