@@ -14,6 +14,8 @@ from fastapi.testclient import TestClient
 
 from auvsim_core import api
 from service.app import create_app
+from service.jobs import study_queue, study_runner, study_worker
+from service.models import JobStatus
 from service.settings import Settings
 
 MAX_STEPS = 20_000
@@ -215,3 +217,43 @@ def test_the_stored_document_is_json(client: TestClient) -> None:
     sweep = client.post("/sweeps", json=GRID).json()
     text = client.get(sweep["links"]["document"]).text
     assert json.loads(text)["axes"] == GRID["axes"]
+
+
+def run_chunk(client: TestClient, claim: study_queue.Claim, indices: range) -> None:
+    """Evaluate and store points of a claimed study here, as a worker and its runner would."""
+    study = api.parse_study(json.loads(claim.document), claim.kind)
+    points = [p for p in study.points() if p.index in indices]
+    rows = [study_worker.encode(r) for r in api.evaluate_points(study, points)]
+    services = client.app.state.services  # type: ignore[attr-defined]
+    assert study_queue.store_points(services.db, claim, rows, claim.n_points) is not None
+
+
+def test_a_sensitivity_summary_while_it_runs_and_at_its_end(tmp_path: Path) -> None:
+    settings = Settings(data_dir=tmp_path, workers=0).with_overrides()
+    with TestClient(create_app(settings)) as c:
+        body = {
+            "scenario": TURN,
+            "parameters": ["speed_m_s", "design.fins.rudder.area_m2"],
+            "metrics": ["advance_m"],
+        }
+        study = c.post("/sensitivities", json=body).json()
+        db = c.app.state.services.db  # type: ignore[attr-defined]
+        claim = study_queue.claim_next(db)
+        assert claim is not None and claim.id == study["id"]
+        run_chunk(c, claim, range(3))  # the base and speed_m_s low and high
+        partial = c.get(study["links"]["summary"]).json()
+        assert partial["partial"] is True
+        bars = {b["parameter"]: b for b in partial["tornado"]["metrics"][0]["bars"]}
+        assert bars["speed_m_s"]["delta"] is not None and bars["design.fins.rudder.area_m2"]["delta"] is None
+        assert c.get(study["links"]["self"]).json()["n_done"] == 3
+        run_chunk(c, claim, range(3, 5))
+        result = study_runner.summary(
+            db, claim.pk, api.parse_study(json.loads(claim.document), "sensitivity"), None
+        )
+        assert study_queue.finish(db, claim, JobStatus.succeeded, result=result)
+        final = c.get(study["links"]["summary"]).json()
+        assert final["partial"] is False and final["tornado"] == result["tornado"]  # type: ignore[index]
+        assert all(b["delta"] is not None for b in final["tornado"]["metrics"][0]["bars"])
+        rows = c.get(study["links"]["results"]).text.splitlines()
+        assert rows[0].startswith("index,parameter,value,") and len(rows) == 6
+        assert rows[1].startswith("0,base,,") and rows[2].startswith("1,speed_m_s,0.9,")
