@@ -1,13 +1,14 @@
 """``create_app(settings)``: the FastAPI app. Its lifespan opens the database, applies the
-migrations, loads the demo designs if asked, starts the job runner and the derivative-job runner,
-and asks for the dispatcher lease (taking it recovers the jobs of the previous dispatcher; on
-SQLite it is this service's from the start); at exit it stops the runners (running jobs go back to
-the queue), releases the lease and closes the engine."""
+migrations, loads the demo designs if asked, starts the job runner, the derivative-job runner and
+the study runner, and asks for the dispatcher lease (taking it recovers the jobs and studies of the
+previous dispatcher; on SQLite it is this service's from the start); at exit it stops the runners
+(running jobs and studies go back to the queue), releases the lease and closes the engine."""
 
 from __future__ import annotations
 
 import functools
 import logging
+import threading
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 from typing import Any
@@ -28,9 +29,10 @@ from service.jobs.derivative_runner import DerivativeRunner
 from service.jobs.feed import ChangeFeed
 from service.jobs.lease import Lease
 from service.jobs.runner import JobRunner
+from service.jobs.study_runner import StudyRunner
 from service.limits import BodyLimitMiddleware, NulPathMiddleware
 from service.problems import install
-from service.routes import catalog, derivative_jobs, designs, gui, health, jobs, results, stateless
+from service.routes import catalog, derivative_jobs, designs, gui, health, jobs, results, stateless, studies
 from service.settings import Settings
 
 log = logging.getLogger("auvsim.service")
@@ -61,6 +63,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             await services.feed.stop()
             await run_in_threadpool(services.runner.stop)
             await run_in_threadpool(services.derivative_runner.stop)
+            await run_in_threadpool(services.study_runner.stop)
             await run_in_threadpool(lease.stop)
             services.db.dispose()
 
@@ -76,6 +79,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     install(app)  # last: its middleware is the outermost, around the body limit too
     for module in (health, catalog, designs, jobs, results, derivative_jobs, stateless):
         app.include_router(module.router)
+    for router in studies.routers():
+        app.include_router(router)
     gui.install(app)
     app.openapi = functools.partial(contract, app)  # type: ignore[method-assign]
     return app
@@ -116,6 +121,9 @@ def start(settings: Settings) -> tuple[Services, Lease]:
             )
     runner.start()
     derivative_runner.start()
+    study_runner = StudyRunner(db, settings.study_worker_count, settings.max_attempts, held=lease.held)
+    lease.watch(acquired=study_runner.recover, changed=functools.partial(_lease_changed, lease, study_runner))
+    study_runner.start(recover=False)
     lease.start()
     auth = Authenticator(db, open_local=settings.is_loopback)
     feed = ChangeFeed(db, settings.max_streams, settings.max_streams_per_team)
@@ -127,5 +135,19 @@ def start(settings: Settings) -> tuple[Services, Lease]:
         feed=feed,
         schema_revision=revision,
         derivative_runner=derivative_runner,
+        study_runner=study_runner,
     )
     return services, lease
+
+
+def _lease_changed(lease: Lease, study_runner: StudyRunner) -> None:
+    """The lease changed hands: look for studies now, or, when this replica lost it, stop its
+    running studies (their stored points are kept; the next holder runs the rest)."""
+    study_runner.wake()
+    if not lease.held():
+        threading.Thread(
+            target=study_runner.requeue_all,
+            args=("this replica lost the dispatcher lease",),
+            name="auvsim-studies-lease-lost",
+            daemon=True,
+        ).start()

@@ -35,6 +35,8 @@ TABLES = {
     "derivative_job",
     "trajectory_block",
     "dispatcher_lease",
+    "study",
+    "study_point",
 }
 
 
