@@ -33,6 +33,7 @@ nav:
       - Hulls: hulls.md
       - Hydrodynamic derivatives: derivatives.md
       - Simulation: simulation.md
+      - Design exploration: exploration.md
       - The web service: service.md
       - The browser GUI: gui.md
       - Deployment: deployment.md

@@ -130,6 +130,21 @@ def test_two_workers_give_what_one_gives() -> None:
     ]
 
 
+def test_cancel_stops_the_workers_between_points() -> None:
+    study = grid()
+    finished: list[int] = []
+    result = api.run_study(
+        study,
+        workers=2,
+        chunk_size=1,
+        progress=lambda done, total: finished.append(done),
+        should_cancel=lambda: bool(finished),  # cancel once a first point is back
+    )
+    assert result.cancelled
+    assert 1 <= len(result.points) < 9  # the points running when cancelled finish; the rest never start
+    assert [p.index for p in result.points] == sorted(p.index for p in result.points)
+
+
 def test_point_results_are_json_with_units_and_come_back() -> None:
     axes = [{"path": "maneuver.rudder_deg", "values": [15.0]}]
     doc = {"scenario": scenario(), "axes": axes, "stability": True, "keep_trajectories": True}

@@ -159,6 +159,7 @@ class PointPool:
         """
         if self._executor is None:
             return evaluate_points(self.study, points, should_cancel, progress)
+        self._cancel.clear()
         pending: dict[Future[list[PointResult]], int] = {
             self._executor.submit(_work, chunk): len(chunk)
             for chunk in chunked(points, self.workers, self.chunk_size)
