@@ -2,13 +2,15 @@
 
 Each command takes a study document (a JSON file, or the name of a shipped study), runs it on a
 local process pool (``--workers``; 1 runs in this process), shows a progress bar on stderr when it
-is a terminal and ends with a summary line there (points, failed, wall time, points/s).
+is a terminal and ends with a summary line there (points, failed, wall time, points/s). The first
+Ctrl-C cancels the study within about a second and writes the points finished (exit code 130).
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
+import signal
 import sys
 from collections.abc import Callable
 from pathlib import Path
@@ -16,6 +18,9 @@ from typing import Any
 
 from auvsim_cli.common import CliError, dumps, read_document, write_output
 from auvsim_core import api
+
+CANCELLED = 130
+"""Exit code of a study stopped by Ctrl-C (128 + SIGINT); what finished is written."""
 
 
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -93,12 +98,30 @@ def _run(args: argparse.Namespace) -> api.StudyResult:
     if args.workers is not None and args.workers < 1:
         raise CliError(f"--workers {args.workers}: must be >= 1")
     show = not args.no_progress and sys.stderr.isatty()
-    result = api.run_study(study, workers=args.workers, progress=_progress_bar() if show else None)
+    interrupted: list[int] = []
+    previous = signal.signal(signal.SIGINT, lambda signum, frame: _interrupt(interrupted))
+    try:
+        result = api.run_study(
+            study,
+            workers=args.workers,
+            progress=_progress_bar() if show else None,
+            should_cancel=lambda: bool(interrupted),
+        )
+    finally:
+        signal.signal(signal.SIGINT, previous)
     if show:
         sys.stderr.write("\n")
     if not args.quiet:
         print(result.summary(), file=sys.stderr)
     return result
+
+
+def _interrupt(interrupted: list[int]) -> None:
+    """The first Ctrl-C cancels the study (the points finished are kept); a second one stops at once."""
+    if interrupted:
+        raise KeyboardInterrupt
+    interrupted.append(1)
+    print("\ncancelling (Ctrl-C again to stop at once)", file=sys.stderr)
 
 
 def _names(text: str | None) -> list[str] | None:
@@ -119,7 +142,7 @@ def _sweep(args: argparse.Namespace) -> int:
         write_output(result.to_csv(metrics), None)
     else:
         _write_results(result, args.out, lambda: result.to_csv(metrics))
-    return 0
+    return CANCELLED if result.cancelled else 0
 
 
 def _sensitivity(args: argparse.Namespace) -> int:
@@ -127,7 +150,7 @@ def _sensitivity(args: argparse.Namespace) -> int:
     print(result.tornado().to_text(top=args.top or None), end="")
     if args.out:
         _write_results(result, args.out, result.to_csv)
-    return 0
+    return CANCELLED if result.cancelled else 0
 
 
 def _compare(args: argparse.Namespace) -> int:
@@ -143,14 +166,14 @@ def _compare(args: argparse.Namespace) -> int:
     print(table.to_text(), end="")
     if args.out:
         _write_results(result, args.out, table.to_csv)
-    return 0
+    return CANCELLED if result.cancelled else 0
 
 
 def _optimize(args: argparse.Namespace) -> int:
     result = _run(args)
     outcome = result.optimization
-    if outcome is None:  # cancelled
-        return 1
+    if outcome is None:  # cancelled: no optimum
+        return CANCELLED
     print(_optimum_text(outcome), end="")
     if args.results:
         write_output(result.to_json(), args.results)

@@ -202,6 +202,27 @@ def test_a_derivatives_sensitivity_takes_every_derivative_the_model_uses() -> No
     assert prefix + "Nrr" in [p.path for p in split.spec.parameters]
 
 
+def test_an_explicit_derivative_parameter_takes_its_estimate_and_its_mirror() -> None:
+    prefix = "design.derivatives_override."
+    doc = {"scenario": scenario(), "parameters": [prefix + "Yrdot", prefix + "Nuudr", prefix + "Nrr"]}
+    study = api.parse_study(doc, "sensitivity")
+    spec = study.spec
+    assert isinstance(spec, Sensitivity)
+    values = api.derivatives(api.load_design(api.library.load("designs", "fig5-myring"))).values
+    yrdot, nuudr = spec.parameters
+    assert (yrdot.base_value, yrdot.linked) == (values["Yrdot"], (prefix + "Nvdot",))
+    assert nuudr.base_value == values["Nuudr"] and list(spec.skipped) == [prefix + "Nrr"]
+    assert study.points()[1].assignments == {
+        prefix + "Yrdot": values["Yrdot"] * 0.9,
+        prefix + "Nvdot": values["Yrdot"] * 0.9,
+    }
+    e = error({"scenario": scenario(), "parameters": [prefix + "Nvdot"]}, "sensitivity")
+    assert str(e) == (
+        "parameters[0] = 'design.derivatives_override.Nvdot': must be "
+        "design.derivatives_override.Yrdot (M_A is symmetric: Nvdot moves with it)"
+    )
+
+
 def test_a_comparison_has_a_point_per_design_and_unique_labels() -> None:
     doc = api.library.load("designs", "fig5-myring") | {"name": "fig5-myring"}
     study = api.parse_study(

@@ -311,7 +311,7 @@ def warm_up(study: Study) -> None:
     from auvsim_core.maneuvers.scenario import parse_scenario
 
     try:
-        scenario = parse_scenario({**study.scenario, "duration_s": 0.05, "output_every": 1})
+        scenario = parse_scenario({**study.base_document(), "duration_s": 0.05, "output_every": 1})
         key = canonical(scenario.design.document)
         _run_point(scenario, _model(key, scenario.cross_flow))
     except AuvsimError:

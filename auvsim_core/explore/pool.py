@@ -3,8 +3,9 @@
 The workers are spawned once per pool (``spawn``: no state inherited by fork), each receives the
 study once and warms the compiled kernel and the base design's model in its initializer; a task is a
 chunk of points, its answer their :class:`PointResult` list. Cancel is a shared event that the
-workers ask between points and during runs; the pool asks the caller's ``should_cancel`` every
-:data:`POLL_S` seconds while chunks are out.
+workers ask between points and during long runs; the pool asks the caller's ``should_cancel`` every
+:data:`POLL_S` seconds while chunks are out, and sets it when it closes (an exception, Ctrl-C in
+the parent: the workers ignore SIGINT and stop at their next point).
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ from __future__ import annotations
 import math
 import multiprocessing
 import os
+import signal
 from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from types import TracebackType
@@ -119,8 +121,9 @@ class PointPool:
         self.close()
 
     def close(self) -> None:
-        """Stop the workers (pending chunks are dropped)."""
+        """Stop the workers: pending chunks are dropped, running ones stop at their next point."""
         if self._executor is not None:
+            self._cancel.set()
             self._executor.shutdown(wait=True, cancel_futures=True)
             self._executor = None
 
@@ -186,6 +189,7 @@ class PointPool:
 def _start_worker(study: Study, cancel: Any) -> None:
     global _STUDY, _CANCEL
     _STUDY, _CANCEL = study, cancel
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle: it sets ``cancel``
     warm_up(study)
 
 

@@ -356,6 +356,18 @@ class Study:
             return ("design",)
         return tuple(v.path for v in spec.variables)
 
+    def base_document(self) -> dict[str, Any]:
+        """The base scenario document with a design (a comparison's: its first design).
+
+        Returns
+        -------
+        dict[str, Any]
+            A new scenario document.
+        """
+        if isinstance(self.spec, Comparison):
+            return self.scenario_document({"design": self.spec.labels[0]})
+        return copy.deepcopy(self.scenario)
+
     def points(self) -> list[Point]:
         """The study's points (sweep, sensitivity, comparison), deterministic.
 
@@ -599,6 +611,7 @@ def _sensitivity(doc: Mapping[str, Any], raw: dict[str, Any], normalised: dict[s
     parameters: list[Parameter] = []
     skipped: dict[str, str] = {}
     integrated = _integrated_terms(normalised["cross_flow"])
+    mirror, second = dict(MIRRORED), {b: a for a, b in MIRRORED}
     for i, entry in enumerate(given):
         if entry == "derivatives":
             found, why = _derivative_parameters(raw, integrated)
@@ -608,18 +621,24 @@ def _sensitivity(doc: Mapping[str, Any], raw: dict[str, Any], normalised: dict[s
         path = paths.check_path(f"parameters[{i}]", entry, raw, normalised)
         if path in {p.path for p in parameters}:
             raise DesignError(f"parameters[{i}]", path, "a path not given before")
-        if path.removeprefix(OVERRIDE_PREFIX) in integrated:
-            skipped[path] = integrated[path.removeprefix(OVERRIDE_PREFIX)]
+        name = path.removeprefix(OVERRIDE_PREFIX) if path.startswith(OVERRIDE_PREFIX) else ""
+        if name in second:
+            raise DesignError(
+                f"parameters[{i}]",
+                path,
+                f"{OVERRIDE_PREFIX}{second[name]} (M_A is symmetric: {name} moves with it)",
+            )
+        if name in integrated:
+            skipped[path] = integrated[name]
             continue
         base = _base_value(path, raw, normalised)
-        if base is None:
-            raise DesignError(
-                f"parameters[{i}]", path, "a field the base design gives (write its override there)"
-            )
+        if base is None:  # an override the design does not give: the estimated value
+            base = _derivative_values(raw)[name]
         if base == 0.0:
             skipped[path] = "zero in the base: a relative step does not move it"
             continue
-        parameters.append(Parameter(path, base))
+        linked = (OVERRIDE_PREFIX + mirror[name],) if name in mirror else ()
+        parameters.append(Parameter(path, base, linked))
     if "metrics" in doc:
         metrics = _items(doc, "metrics", 1, 100, "metric names")
         for i, m in enumerate(metrics):
@@ -641,17 +660,22 @@ def _integrated_terms(cross_flow: str) -> dict[str, str]:
     return {name: why for names in CROSS_FLOW_TERMS.values() for name in names}
 
 
-def _derivative_parameters(
-    raw: Mapping[str, Any], integrated: Mapping[str, str]
-) -> tuple[list[Parameter], dict[str, str]]:
-    """Every non-zero derivative of the base design the model uses, one parameter per reciprocal pair."""
+def _derivative_values(raw: Mapping[str, Any]) -> dict[str, float]:
+    """The base design's derivative set (overrides applied), estimated."""
     from auvsim_core.design import parse_design
     from auvsim_core.hydro.derivatives import estimate_derivatives
 
     try:
-        values = estimate_derivatives(parse_design(raw["design"])).values
+        return dict(estimate_derivatives(parse_design(raw["design"])).values)
     except DesignError as exc:
         raise DesignError(f"scenario.design.{exc.field}", exc.value, exc.allowed) from None
+
+
+def _derivative_parameters(
+    raw: Mapping[str, Any], integrated: Mapping[str, str]
+) -> tuple[list[Parameter], dict[str, str]]:
+    """Every non-zero derivative of the base design the model uses, one parameter per reciprocal pair."""
+    values = _derivative_values(raw)
     mirror = dict(MIRRORED)
     second = {b: a for a, b in MIRRORED}
     found, skipped = [], {}
