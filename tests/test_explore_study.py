@@ -235,6 +235,14 @@ def test_a_comparison_has_a_point_per_design_and_unique_labels() -> None:
     assert e.field.startswith("designs[1].")
     e = error({"scenario": scenario(), "designs": ["fig5-myring"]}, "comparison")
     assert e.field == "designs" and "a list of 2 to 20 designs" in str(e)
+    # the scenario's design_patch applies to every design; its own design is replaced
+    patched = scenario(design_patch={"mass": {"zg_m": 0.02}})
+    study = api.parse_study({"scenario": patched, "designs": ["fig5-myring", "remus100"]}, "comparison")
+    assert "design" not in study.scenario and "design_patch" not in study.scenario
+    assert [study.scenario_document(p.assignments)["design"]["mass"]["zg_m"] for p in study.points()] == [
+        0.02,
+        0.02,
+    ]
 
 
 def test_an_optimisation_needs_a_budget_of_at_least_one_generation() -> None:

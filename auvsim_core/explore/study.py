@@ -441,31 +441,31 @@ def parse_study(doc: Any, kind: str) -> Study:
             )
             raise DesignError(str(key), shown, f"a key of a {kind} study ({', '.join(KEYS[kind])})")
     name = text(doc, "name", default=kind)
-    raw, normalised = _base_scenario(doc.get("scenario"), design_given=kind != "comparison", doc=doc)
     options: dict[str, Any] = {
         "stability": _flag(doc, "stability"),
         "keep_trajectories": _flag(doc, "keep_trajectories"),
     }
     spec: Spec
+    if kind == "comparison":  # the designs replace the scenario's, its design_patch applied to each
+        scenario = _scenario_document(doc.get("scenario"))
+        scenario.pop("design", None)
+        spec = _comparison(doc, scenario.pop("design_patch", None))
+        _check_scenario({**scenario, "design": spec.designs[0]}, "scenario")
+        options["plot_points"] = PLOT_POINTS
+        return Study(kind=kind, name=name, scenario=scenario, spec=spec, document=dict(doc), **options)
+    raw, normalised = _base_scenario(doc.get("scenario"))
     if kind == "sweep":
         spec = _sweep(doc, raw, normalised)
     elif kind == "sensitivity":
         spec = _sensitivity(doc, raw, normalised)
-    elif kind == "comparison":
-        spec = _comparison(doc)
-        raw = {key: value for key, value in raw.items() if key != "design"}
-        _check_scenario({**raw, "design": spec.designs[0]}, f"scenario (with {spec.labels[0]})")
-        options["plot_points"] = PLOT_POINTS
     else:
         spec = _optimization(doc, raw, normalised)
         options["stability"] = any(c.kind == "stable" for c in spec.constraints)
     return Study(kind=kind, name=name, scenario=raw, spec=spec, document=dict(doc), **options)
 
 
-def _base_scenario(
-    value: Any, *, design_given: bool, doc: Mapping[str, Any]
-) -> tuple[dict[str, Any], dict[str, Any]]:
-    """(raw, normalised): the scenario with its design inline, and its normalised form (no design)."""
+def _scenario_document(value: Any) -> dict[str, Any]:
+    """A copy of the study's scenario document, or of the shipped scenario of that name."""
     if isinstance(value, str):
         if value not in library.names("scenarios"):
             known = ", ".join(library.names("scenarios"))
@@ -473,35 +473,34 @@ def _base_scenario(
         value = library.load("scenarios", value)
     if not isinstance(value, Mapping):
         raise DesignError("scenario", value, "a scenario object or the name of a shipped scenario")
-    raw = copy.deepcopy(dict(value))
-    if not design_given:  # a comparison's designs replace it: checked with the first of them
-        designs = doc.get("designs")
-        first = designs[0] if isinstance(designs, list) and designs else None
-        raw["design"] = _design_document(first, "designs[0]")
-    else:
-        raw["design"] = _design_document(raw.get("design"), "scenario.design")
-    patch = raw.pop("design_patch", None)
-    if patch is not None:
-        from auvsim_core.maneuvers.scenario import merge_patch
+    return copy.deepcopy(dict(value))
 
-        if not isinstance(patch, Mapping):
-            raise DesignError("scenario.design_patch", patch, "an object (a JSON merge patch of the design)")
-        raw["design"] = merge_patch(raw["design"], patch)
+
+def _base_scenario(value: Any) -> tuple[dict[str, Any], dict[str, Any]]:
+    """(raw, normalised): the scenario with its design inline, and its normalised form (no design)."""
+    raw = _scenario_document(value)
+    raw["design"] = _design_document(raw.get("design"), "scenario.design", raw.pop("design_patch", None))
     scenario = _check_scenario(raw, "scenario")
     normalised = {key: value for key, value in scenario.to_dict().items() if key != "design"}
     return raw, normalised
 
 
-def _design_document(value: Any, field_: str) -> dict[str, Any]:
-    """A design document, or the shipped design of that name."""
+def _design_document(value: Any, field_: str, patch: Any = None) -> dict[str, Any]:
+    """A design document, or the shipped design of that name, with the scenario's ``design_patch``."""
     if isinstance(value, str):
         if value not in library.names("designs"):
             known = ", ".join(library.names("designs"))
             raise DesignError(field_, value, f"a design object or a shipped design name ({known})")
-        return library.load("designs", value)
+        value = library.load("designs", value)
     if not isinstance(value, Mapping):
         raise DesignError(field_, value, "a design object or the name of a shipped design")
-    return copy.deepcopy(dict(value))
+    if patch is None:
+        return copy.deepcopy(dict(value))
+    from auvsim_core.maneuvers.scenario import merge_patch
+
+    if not isinstance(patch, Mapping):
+        raise DesignError("scenario.design_patch", patch, "an object (a JSON merge patch of the design)")
+    return copy.deepcopy(dict(merge_patch(value, patch)))
 
 
 def _check_scenario(doc: Mapping[str, Any], where: str) -> Any:
@@ -693,13 +692,13 @@ def _derivative_parameters(
     return found, skipped
 
 
-def _comparison(doc: Mapping[str, Any]) -> Comparison:
+def _comparison(doc: Mapping[str, Any], patch: Any) -> Comparison:
     from auvsim_core.design import parse_design
 
     given = _items(doc, "designs", 2, MAX_DESIGNS, "designs (documents or shipped names)")
     designs, names = [], []
     for i, value in enumerate(given):
-        design = _design_document(value, f"designs[{i}]")
+        design = _design_document(value, f"designs[{i}]", patch)
         try:
             parse_design(design)
         except DesignError as exc:
