@@ -82,6 +82,8 @@ class PointResult:
         The run's downsampled plot series, when the study draws runs.
     elapsed_s : float
         Wall time of the point [s].
+    metric_units : dict[str, str]
+        The unit of each metric, from the run's ``Metrics.units``.
     """
 
     index: int
@@ -94,6 +96,7 @@ class PointResult:
     trajectory: bytes | None = None
     plot_data: dict[str, Any] | None = None
     elapsed_s: float = 0.0
+    metric_units: dict[str, str] = field(default_factory=dict)
 
     @property
     def ok(self) -> bool:
@@ -107,10 +110,8 @@ class PointResult:
 
     @property
     def units(self) -> dict[str, str]:
-        """The unit of each metric (``Metrics.units``) and design figure."""
-        from auvsim_core.metrics.common import Metrics
-
-        return Metrics(self.metrics).units | {k: PROPERTY_UNITS[k] for k in self.properties}
+        """The unit of each metric (as the run's ``Metrics.units`` gave them) and design figure."""
+        return self.metric_units | {k: PROPERTY_UNITS[k] for k in self.properties}
 
     def value_of(self, name: str) -> Any:
         """The metric or design figure ``name`` (None when absent or undefined).
@@ -177,6 +178,7 @@ class PointResult:
             trajectory=None if blob is None else base64.b64decode(blob),
             plot_data=doc.get("plot_data"),
             elapsed_s=float(doc.get("elapsed_s") or 0.0),
+            metric_units={k: v for k, v in (doc.get("units") or {}).items() if k not in PROPERTY_UNITS},
         )
 
 
@@ -261,7 +263,7 @@ def _evaluate(study: Study, point: Point, should_cancel: Callable[[], bool] | No
         if run.stop_reason is None:
             return PointResult(
                 point.index, values, OK, run.metrics, None, stability, properties,
-                run.trajectory, run.plot_data, time.perf_counter() - began,
+                run.trajectory, run.plot_data, time.perf_counter() - began, run.units,
             )  # fmt: skip
         error = f"{run.stop_reason}, at t = {run.stop_time_s:.6g} s"
     return PointResult(
@@ -272,6 +274,7 @@ def _evaluate(study: Study, point: Point, should_cancel: Callable[[], bool] | No
 @dataclass(frozen=True)
 class _Run:
     metrics: dict[str, Any]
+    units: dict[str, str]
     stop_reason: str | None
     stop_time_s: float
     trajectory: bytes | None
@@ -293,6 +296,7 @@ def _run_point(
     traj = result.trajectory
     return _Run(
         metrics=dict(result.metrics),
+        units=result.metrics.units,
         stop_reason=result.stop_reason,
         stop_time_s=result.stop_time_s,
         trajectory=traj.to_npz_bytes() if keep_trajectory else None,
