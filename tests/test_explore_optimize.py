@@ -41,11 +41,11 @@ def test_a_toy_quadratic_is_found_within_tolerance() -> None:
     result = api.optimize(toy_study(), quadratic)
     best = result.best
     assert best is not None and result.feasible
-    # DE over 600 evaluations of a smooth bowl: within 0.05 of the optimum in each variable
-    # (the bowl's curvature makes that an objective within 1e-2 of the minimum)
-    assert best.values["maneuver.rudder_deg"] == pytest.approx(3.0, abs=0.05)
-    assert best.values["speed_m_s"] == pytest.approx(1.2, abs=0.05)
-    assert best.objective == pytest.approx(1.0, abs=1e-2)
+    # 30 generations of 20 on a smooth bowl land within 2e-4 of the optimum for seeds 1 to 5:
+    # 1e-3 in each variable leaves 5x of margin, and bounds the objective within 1 + 5e-6
+    assert best.values["maneuver.rudder_deg"] == pytest.approx(3.0, abs=1e-3)
+    assert best.values["speed_m_s"] == pytest.approx(1.2, abs=1e-3)
+    assert best.objective == pytest.approx(1.0, abs=5e-6)
     assert len(result.history) == 600 and result.generations == 29  # 30 generations of 20
     assert result.start is None  # the base rudder angle, 15 deg, is outside the bounds: no starting point
     best_so_far = result.plot_data()["best_so_far"]
@@ -68,7 +68,7 @@ def test_maximising_and_a_metric_constraint() -> None:
     best = result.best
     assert best is not None
     assert best.values["maneuver.rudder_deg"] <= 2.0
-    assert best.values["maneuver.rudder_deg"] == pytest.approx(2.0, abs=0.05)
+    assert best.values["maneuver.rudder_deg"] == pytest.approx(2.0, abs=2e-3)  # on the bound (2e-4 short)
     infeasible = [e for e in result.history if e.values["maneuver.rudder_deg"] > 2.0]
     assert infeasible and all(not e.feasible and e.energy >= INFEASIBLE for e in infeasible)
 
