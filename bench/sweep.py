@@ -8,8 +8,9 @@ held by the stern planes), through the library's ``run_study`` on a pool of ``--
 Prints one JSON line (``--json``) or a sentence: points, wall_s (the whole study: the pool's start,
 40 distinct designs' derivatives, every run and its metrics), points_per_s, workers, mode and
 rss_mb_peak, the process tree's peak resident memory (this process and its children, sampled from
-/proc every 50 ms), and cpu_s, the CPU time of this process and its workers: on a machine shared
-with other work the wall time moves with their load, the CPU time per point much less.
+/proc every 50 ms, the tree rescanned every second), and cpu_s, the CPU time of this process and
+its workers: on a machine shared with other work the wall time moves with their load, the CPU time
+per point much less.
 ``--breakdown`` adds where one point's time goes, measured in this process.
 
 One function per mode: ``library`` here; a ``service`` mode (posting the same document to a running
@@ -68,17 +69,26 @@ def study_document(output_every: int = 1) -> dict[str, Any]:
 
 
 class TreeMemory(threading.Thread):
-    """Samples the resident memory of this process and all its descendants every ``period_s``."""
+    """Samples the resident memory of this process and its descendants every ``period_s``.
 
-    def __init__(self, period_s: float = 0.05) -> None:
+    The descendants are found by a scan of /proc every ``rescan_s`` (a scan costs milliseconds;
+    reading a known process's status, microseconds), so that sampling does not load the machine
+    it measures.
+    """
+
+    def __init__(self, period_s: float = 0.05, rescan_s: float = 1.0) -> None:
         super().__init__(daemon=True)
-        self.period_s = period_s
+        self.period_s, self.rescan_s = period_s, rescan_s
         self.peak_kb = 0
         self._halt = threading.Event()
 
     def run(self) -> None:
+        pids: list[int] = []
+        scanned = -float("inf")
         while not self._halt.is_set():
-            self.peak_kb = max(self.peak_kb, sum(_rss_kb(pid) for pid in _tree(os.getpid())))
+            if time.monotonic() - scanned >= self.rescan_s:
+                pids, scanned = _tree(os.getpid()), time.monotonic()
+            self.peak_kb = max(self.peak_kb, sum(_rss_kb(pid) for pid in pids))
             self._halt.wait(self.period_s)
 
     def stop(self) -> float:
