@@ -24,6 +24,7 @@ import json
 import os
 import platform
 import resource
+import statistics
 import threading
 import time
 from collections.abc import Callable
@@ -161,7 +162,12 @@ MODES: dict[str, Callable[[argparse.Namespace], dict[str, Any]]] = {"library": l
 
 
 def breakdown(output_every: int, n: int = 50) -> dict[str, float]:
-    """Where one point's time goes, in this process, over ``n`` points of distinct designs [ms]."""
+    """Where one point's time goes, in this process, over ``n`` points of distinct designs [ms].
+
+    Each stage's median and its fastest (``_min``): on a shared machine the fastest is the closest
+    to what an idle core does. The whole point, ``evaluate_ms``, is ``api.evaluate_points`` of one
+    point whose design is already cached (its derivatives and model are computed once per design).
+    """
     import pickle
 
     from auvsim_core.design import parse_design
@@ -176,9 +182,9 @@ def breakdown(output_every: int, n: int = 50) -> dict[str, float]:
     study = api.parse_study(study_document(output_every), "sweep")
     points = study.points()[:: len(study.points()) // n][:n]
     api.evaluate_points(study, points[:1])  # the kernel loaded
-    spent = dict.fromkeys(
-        ("document_and_parse", "derivatives_and_model", "kernel", "trajectory", "metrics"), 0.0
-    )
+    spent: dict[str, list[float]] = {
+        key: [] for key in ("document_and_parse", "derivatives_and_model", "kernel", "trajectory", "metrics")
+    }
     for point in points:
         t0 = time.perf_counter()
         scenario = parse_scenario(study.scenario_document(point.assignments))
@@ -199,8 +205,17 @@ def breakdown(output_every: int, n: int = 50) -> dict[str, float]:
         compute_metrics(scenario, traj, model.length_m)
         t5 = time.perf_counter()
         for key, dt in zip(spent, (t1 - t0, t2 - t1, t3 - t2, t4 - t3, t5 - t4), strict=True):
-            spent[key] += dt
-    out = {f"{k}_ms": round(1e3 * v / len(points), 3) for k, v in spent.items()}
+            spent[key].append(dt)
+    whole = []
+    for point in points:
+        t0 = time.perf_counter()
+        api.evaluate_points(study, [point])
+        whole.append(time.perf_counter() - t0)
+    spent["evaluate"] = whole
+    out: dict[str, float] = {}
+    for key, times in spent.items():
+        out[f"{key}_ms"] = round(1e3 * statistics.median(times), 3)
+        out[f"{key}_min_ms"] = round(1e3 * min(times), 3)
     results = api.evaluate_points(study, points[:10])
     out["result_pickle_bytes"] = round(sum(len(pickle.dumps(r)) for r in results) / len(results))
     return out
