@@ -150,7 +150,10 @@ def main() -> None:
     doc = study_document(args.output_every)
     warm = {**doc, "axes": [doc["axes"][1] | {"num": 2 * args.workers}]}
     with tempfile.TemporaryDirectory() as folder:
-        settings: dict[str, Any] = {"AUVSIM_WORKERS": str(args.workers), "AUVSIM_STUDY_WORKERS": str(args.workers)}
+        settings: dict[str, Any] = {
+            "AUVSIM_WORKERS": str(args.workers),
+            "AUVSIM_STUDY_WORKERS": str(args.workers),
+        }
         server = start_server(Path(folder), **settings)
         try:
             with httpx.Client(base_url=server.url, timeout=60) as client:

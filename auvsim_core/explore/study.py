@@ -356,6 +356,18 @@ class Study:
             return ("design",)
         return tuple(v.path for v in spec.variables)
 
+    def base_document(self) -> dict[str, Any]:
+        """The base scenario document with a design (a comparison's: its first design).
+
+        Returns
+        -------
+        dict[str, Any]
+            A new scenario document.
+        """
+        if isinstance(self.spec, Comparison):
+            return self.scenario_document({"design": self.spec.labels[0]})
+        return copy.deepcopy(self.scenario)
+
     def points(self) -> list[Point]:
         """The study's points (sweep, sensitivity, comparison), deterministic.
 
@@ -429,31 +441,31 @@ def parse_study(doc: Any, kind: str) -> Study:
             )
             raise DesignError(str(key), shown, f"a key of a {kind} study ({', '.join(KEYS[kind])})")
     name = text(doc, "name", default=kind)
-    raw, normalised = _base_scenario(doc.get("scenario"), design_given=kind != "comparison", doc=doc)
     options: dict[str, Any] = {
         "stability": _flag(doc, "stability"),
         "keep_trajectories": _flag(doc, "keep_trajectories"),
     }
     spec: Spec
+    if kind == "comparison":  # the designs replace the scenario's, its design_patch applied to each
+        scenario = _scenario_document(doc.get("scenario"))
+        scenario.pop("design", None)
+        spec = _comparison(doc, scenario.pop("design_patch", None))
+        _check_scenario({**scenario, "design": spec.designs[0]}, "scenario")
+        options["plot_points"] = PLOT_POINTS
+        return Study(kind=kind, name=name, scenario=scenario, spec=spec, document=dict(doc), **options)
+    raw, normalised = _base_scenario(doc.get("scenario"))
     if kind == "sweep":
         spec = _sweep(doc, raw, normalised)
     elif kind == "sensitivity":
         spec = _sensitivity(doc, raw, normalised)
-    elif kind == "comparison":
-        spec = _comparison(doc)
-        raw = {key: value for key, value in raw.items() if key != "design"}
-        _check_scenario({**raw, "design": spec.designs[0]}, f"scenario (with {spec.labels[0]})")
-        options["plot_points"] = PLOT_POINTS
     else:
         spec = _optimization(doc, raw, normalised)
         options["stability"] = any(c.kind == "stable" for c in spec.constraints)
     return Study(kind=kind, name=name, scenario=raw, spec=spec, document=dict(doc), **options)
 
 
-def _base_scenario(
-    value: Any, *, design_given: bool, doc: Mapping[str, Any]
-) -> tuple[dict[str, Any], dict[str, Any]]:
-    """(raw, normalised): the scenario with its design inline, and its normalised form (no design)."""
+def _scenario_document(value: Any) -> dict[str, Any]:
+    """A copy of the study's scenario document, or of the shipped scenario of that name."""
     if isinstance(value, str):
         if value not in library.names("scenarios"):
             known = ", ".join(library.names("scenarios"))
@@ -461,35 +473,34 @@ def _base_scenario(
         value = library.load("scenarios", value)
     if not isinstance(value, Mapping):
         raise DesignError("scenario", value, "a scenario object or the name of a shipped scenario")
-    raw = copy.deepcopy(dict(value))
-    if not design_given:  # a comparison's designs replace it: checked with the first of them
-        designs = doc.get("designs")
-        first = designs[0] if isinstance(designs, list) and designs else None
-        raw["design"] = _design_document(first, "designs[0]")
-    else:
-        raw["design"] = _design_document(raw.get("design"), "scenario.design")
-    patch = raw.pop("design_patch", None)
-    if patch is not None:
-        from auvsim_core.maneuvers.scenario import merge_patch
+    return copy.deepcopy(dict(value))
 
-        if not isinstance(patch, Mapping):
-            raise DesignError("scenario.design_patch", patch, "an object (a JSON merge patch of the design)")
-        raw["design"] = merge_patch(raw["design"], patch)
+
+def _base_scenario(value: Any) -> tuple[dict[str, Any], dict[str, Any]]:
+    """(raw, normalised): the scenario with its design inline, and its normalised form (no design)."""
+    raw = _scenario_document(value)
+    raw["design"] = _design_document(raw.get("design"), "scenario.design", raw.pop("design_patch", None))
     scenario = _check_scenario(raw, "scenario")
     normalised = {key: value for key, value in scenario.to_dict().items() if key != "design"}
     return raw, normalised
 
 
-def _design_document(value: Any, field_: str) -> dict[str, Any]:
-    """A design document, or the shipped design of that name."""
+def _design_document(value: Any, field_: str, patch: Any = None) -> dict[str, Any]:
+    """A design document, or the shipped design of that name, with the scenario's ``design_patch``."""
     if isinstance(value, str):
         if value not in library.names("designs"):
             known = ", ".join(library.names("designs"))
             raise DesignError(field_, value, f"a design object or a shipped design name ({known})")
-        return library.load("designs", value)
+        value = library.load("designs", value)
     if not isinstance(value, Mapping):
         raise DesignError(field_, value, "a design object or the name of a shipped design")
-    return copy.deepcopy(dict(value))
+    if patch is None:
+        return copy.deepcopy(dict(value))
+    from auvsim_core.maneuvers.scenario import merge_patch
+
+    if not isinstance(patch, Mapping):
+        raise DesignError("scenario.design_patch", patch, "an object (a JSON merge patch of the design)")
+    return copy.deepcopy(dict(merge_patch(value, patch)))
 
 
 def _check_scenario(doc: Mapping[str, Any], where: str) -> Any:
@@ -599,6 +610,7 @@ def _sensitivity(doc: Mapping[str, Any], raw: dict[str, Any], normalised: dict[s
     parameters: list[Parameter] = []
     skipped: dict[str, str] = {}
     integrated = _integrated_terms(normalised["cross_flow"])
+    mirror, second = dict(MIRRORED), {b: a for a, b in MIRRORED}
     for i, entry in enumerate(given):
         if entry == "derivatives":
             found, why = _derivative_parameters(raw, integrated)
@@ -608,18 +620,24 @@ def _sensitivity(doc: Mapping[str, Any], raw: dict[str, Any], normalised: dict[s
         path = paths.check_path(f"parameters[{i}]", entry, raw, normalised)
         if path in {p.path for p in parameters}:
             raise DesignError(f"parameters[{i}]", path, "a path not given before")
-        if path.removeprefix(OVERRIDE_PREFIX) in integrated:
-            skipped[path] = integrated[path.removeprefix(OVERRIDE_PREFIX)]
+        name = path.removeprefix(OVERRIDE_PREFIX) if path.startswith(OVERRIDE_PREFIX) else ""
+        if name in second:
+            raise DesignError(
+                f"parameters[{i}]",
+                path,
+                f"{OVERRIDE_PREFIX}{second[name]} (M_A is symmetric: {name} moves with it)",
+            )
+        if name in integrated:
+            skipped[path] = integrated[name]
             continue
         base = _base_value(path, raw, normalised)
-        if base is None:
-            raise DesignError(
-                f"parameters[{i}]", path, "a field the base design gives (write its override there)"
-            )
+        if base is None:  # an override the design does not give: the estimated value
+            base = _derivative_values(raw)[name]
         if base == 0.0:
             skipped[path] = "zero in the base: a relative step does not move it"
             continue
-        parameters.append(Parameter(path, base))
+        linked = (OVERRIDE_PREFIX + mirror[name],) if name in mirror else ()
+        parameters.append(Parameter(path, base, linked))
     if "metrics" in doc:
         metrics = _items(doc, "metrics", 1, 100, "metric names")
         for i, m in enumerate(metrics):
@@ -641,17 +659,22 @@ def _integrated_terms(cross_flow: str) -> dict[str, str]:
     return {name: why for names in CROSS_FLOW_TERMS.values() for name in names}
 
 
-def _derivative_parameters(
-    raw: Mapping[str, Any], integrated: Mapping[str, str]
-) -> tuple[list[Parameter], dict[str, str]]:
-    """Every non-zero derivative of the base design the model uses, one parameter per reciprocal pair."""
+def _derivative_values(raw: Mapping[str, Any]) -> dict[str, float]:
+    """The base design's derivative set (overrides applied), estimated."""
     from auvsim_core.design import parse_design
     from auvsim_core.hydro.derivatives import estimate_derivatives
 
     try:
-        values = estimate_derivatives(parse_design(raw["design"])).values
+        return dict(estimate_derivatives(parse_design(raw["design"])).values)
     except DesignError as exc:
         raise DesignError(f"scenario.design.{exc.field}", exc.value, exc.allowed) from None
+
+
+def _derivative_parameters(
+    raw: Mapping[str, Any], integrated: Mapping[str, str]
+) -> tuple[list[Parameter], dict[str, str]]:
+    """Every non-zero derivative of the base design the model uses, one parameter per reciprocal pair."""
+    values = _derivative_values(raw)
     mirror = dict(MIRRORED)
     second = {b: a for a, b in MIRRORED}
     found, skipped = [], {}
@@ -669,13 +692,13 @@ def _derivative_parameters(
     return found, skipped
 
 
-def _comparison(doc: Mapping[str, Any]) -> Comparison:
+def _comparison(doc: Mapping[str, Any], patch: Any) -> Comparison:
     from auvsim_core.design import parse_design
 
     given = _items(doc, "designs", 2, MAX_DESIGNS, "designs (documents or shipped names)")
     designs, names = [], []
     for i, value in enumerate(given):
-        design = _design_document(value, f"designs[{i}]")
+        design = _design_document(value, f"designs[{i}]", patch)
         try:
             parse_design(design)
         except DesignError as exc:
