@@ -1,7 +1,8 @@
 """Headless Chromium (Debian's ``chromium`` package) driven by Playwright, for the GUI tests.
 
 Playwright's own browser download is not used: the system browser is launched by its path. When it
-cannot start, the tests fail with the command that installs it (``make browser``)."""
+cannot start, the tests fail with the command that installs it (``make browser``). :class:`Page` is
+a page of the GUI with its console errors recorded, for every GUI test file."""
 
 from __future__ import annotations
 
@@ -24,6 +25,7 @@ ARGS = [
 ]
 ARTIFACTS = Path(__file__).resolve().parent.parent / "test-artifacts"
 INSTALL = "apt-get update && apt-get install -y chromium   (or: make browser)"
+TIMEOUT_MS = 20_000
 
 
 @contextmanager
@@ -52,3 +54,31 @@ def screenshot(page: Any, name: str) -> Path:
     page.set_viewport_size(page.viewport_size)  # a full-page capture can leave clicks off target
     page.wait_for_timeout(100)
     return path
+
+
+class Page:
+    """A page of the GUI with its console errors and uncaught exceptions recorded."""
+
+    def __init__(self, browser: Any, url: str, width: int = 1280, height: int = 800) -> None:
+        self.context = browser.new_context(viewport={"width": width, "height": height})
+        self.page = self.context.new_page()
+        self.page.set_default_timeout(TIMEOUT_MS)
+        self.console_errors: list[str] = []
+        self.page_errors: list[str] = []
+        self.page.on("console", lambda m: m.type == "error" and self.console_errors.append(m.text))
+        self.page.on("pageerror", lambda e: self.page_errors.append(str(e)))
+        self.page.goto(url)
+        self.page.wait_for_selector('[data-path="design:hull.length_m"]')
+        self.wait_geometry()
+
+    def field(self, path: str) -> Any:
+        return self.page.locator(f'[data-path="{path}"]')
+
+    def fill(self, path: str, value: object) -> None:
+        self.field(path).fill(str(value))
+
+    def wait_geometry(self) -> None:
+        self.page.wait_for_selector("#geometry-table tr")
+
+    def close(self) -> None:
+        self.context.close()

@@ -1,6 +1,7 @@
 """The browser GUI in headless Chromium against a real ``auvsim serve``: the paper's turning
 maneuver from the form to the result panels, a family's own parameters, an error beside its field,
-saving a design, the key prompt, and a page without console errors. Screenshots go to
+saving a design, the key prompt, and a page without console errors (every tab, the Studies tab's
+four builders). The Studies tab's own tests are in ``test_gui_studies.py``. Screenshots go to
 ``test-artifacts/`` (look at them)."""
 
 from __future__ import annotations
@@ -12,13 +13,12 @@ from typing import Any
 
 import pytest
 from api_support import Server, cli, running, start_server, wait_final
-from browser_support import chromium, screenshot
+from browser_support import TIMEOUT_MS, Page, chromium, screenshot
 
 from auvsim_core import library
 
 pytestmark = pytest.mark.server  # starts real `auvsim serve` processes and a browser
 
-TIMEOUT_MS = 20_000
 RUN_TIMEOUT_MS = 120_000
 RESULT_SHOWN = "#tab-results:not([hidden]) #result-body:not([hidden])"
 
@@ -35,34 +35,6 @@ def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Server]:
 def browser() -> Iterator[Any]:
     with chromium() as b:
         yield b
-
-
-class Page:
-    """A page of the GUI with its console errors and uncaught exceptions recorded."""
-
-    def __init__(self, browser: Any, url: str, width: int = 1280, height: int = 800) -> None:
-        self.context = browser.new_context(viewport={"width": width, "height": height})
-        self.page = self.context.new_page()
-        self.page.set_default_timeout(TIMEOUT_MS)
-        self.console_errors: list[str] = []
-        self.page_errors: list[str] = []
-        self.page.on("console", lambda m: m.type == "error" and self.console_errors.append(m.text))
-        self.page.on("pageerror", lambda e: self.page_errors.append(str(e)))
-        self.page.goto(url)
-        self.page.wait_for_selector('[data-path="design:hull.length_m"]')
-        self.wait_geometry()
-
-    def field(self, path: str) -> Any:
-        return self.page.locator(f'[data-path="{path}"]')
-
-    def fill(self, path: str, value: object) -> None:
-        self.field(path).fill(str(value))
-
-    def wait_geometry(self) -> None:
-        self.page.wait_for_selector("#geometry-table tr")
-
-    def close(self) -> None:
-        self.context.close()
 
 
 @pytest.fixture
@@ -208,6 +180,14 @@ def test_the_page_has_no_console_errors_at_any_width(browser: Any, server: Serve
         assert page.page.locator("#deriv-table tbody tr").count() > 30
         page.page.click('.tab[data-tab="library"]')
         page.page.wait_for_selector("#design-list tbody tr")
+        page.page.click('.tab[data-tab="studies"]')
+        page.page.wait_for_selector("#study-list tbody tr")
+        for kind in ("sweep", "sensitivity", "comparison", "optimization"):
+            page.page.check(f"#kind-{kind}")
+            page.page.wait_for_selector(f"#{kind}-form:not([hidden]) #{kind}-run")
+            if width < 500:
+                overflow = page.page.evaluate("document.documentElement.scrollWidth - window.innerWidth")
+                assert overflow <= 1, f"the {kind} builder is {overflow} px wider than a {width} px screen"
         page.page.click('.tab[data-tab="design"]')
         if width < 500:
             screenshot(page.page, "input-page-narrow")

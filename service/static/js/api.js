@@ -17,6 +17,12 @@ export class ApiError extends Error {
 
 export class ConnectionLost extends Error {}
 
+// One line for an error: a problem's title and detail, or the message.
+export function explain(err) {
+  if (err instanceof ApiError) return `${err.problem.title || "Error"}: ${err.message}`;
+  return err.message || String(err);
+}
+
 export function on(kind, fn) {
   listeners[kind].push(fn);
 }
@@ -112,12 +118,13 @@ export const api = {
   del: (path, opts) => send("DELETE", path, opts),
 };
 
-// Follow /jobs/{id}/events: onEvent(kind, summary) for each progress and the end; resolves with the
-// final summary. A dropped stream is reconnected (the summary carries the whole state).
-export async function followJob(jobId, onEvent, signal) {
+// Follow the server-sent events of a job or a study (`/jobs/{id}/events`, `/sweeps/{id}/events`, …):
+// onEvent(kind, summary) for each progress and the end; resolves with the final summary. A dropped
+// stream is reconnected (the summary carries the whole state).
+export async function followEvents(path, onEvent, signal) {
   for (;;) {
     try {
-      const response = await fetch(`/jobs/${jobId}/events`, { headers: headers(), signal, cache: "no-store" });
+      const response = await fetch(path, { headers: headers(), signal, cache: "no-store" });
       if (!response.ok) throw new ApiError(await problemOf(response), response.status);
       const reader = response.body.pipeThrough(new TextDecoderStream()).getReader();
       let buffer = "";

@@ -98,6 +98,15 @@ const el = (tag, attrs = {}, ...children) => {
 };
 export { el };
 
+// A message paragraph: shown with ``text``, hidden without.
+export function banner(node, text) {
+  node.textContent = text || "";
+  node.hidden = !text;
+}
+
+// A number for a table: ``digits`` significant digits, "–" for none.
+export const fmt = (v, digits = 4) => (v === null || v === undefined ? "–" : typeof v === "number" ? (+v.toPrecision(digits)).toString() : String(v));
+
 let uid = 0;
 function inputId(path) {
   return `f-${path.replace(/[^a-zA-Z0-9]+/g, "-")}-${++uid}`;

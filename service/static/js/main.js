@@ -1,16 +1,19 @@
 // The page: tabs, the live preview (POST /geometry, /stability, /derivatives), RUN (POST /jobs and
-// its events), the result view (/jobs/{id}/plot-data, /metrics), the team's designs and jobs.
+// its events), the result view (/jobs/{id}/plot-data, /metrics), the team's designs and jobs; the
+// Studies tab is studies.js.
 
-import { ApiError, ConnectionLost, api, download, followJob, on, setApiKey } from "./api.js";
+import { ApiError, ConnectionLost, api, download, explain, followEvents, on, setApiKey } from "./api.js";
 import {
   FIG5_DESIGN,
   MANEUVER_DURATION,
   TURNING_SCENARIO,
+  banner,
   buildForm,
   clearErrors,
   el,
   fillDesign,
   fillScenario,
+  fmt,
   problemPath,
   readDesign,
   readScenario,
@@ -18,23 +21,15 @@ import {
 } from "./form.js";
 import { drawHull } from "./hull.js";
 import { PathView3D, drawPlan, drawTimeSeries } from "./plots.js";
+import { initStudies, studiesShown } from "./studies.js";
 
 const $ = (sel) => document.querySelector(sel);
 const form = $("#design-form");
-const state = { families: [], design: null, job: null, follow: null, charts: [], runs: [], view3d: null, derivatives: null };
+const state = { families: [], design: null, job: null, follow: null, charts: [], runs: [], runsTitle: null, view3d: null, derivatives: null };
 window.auvsim = state; // for the browser tests and the curious
 
 // ---- messages ---------------------------------------------------------------------------
 
-function banner(node, text) {
-  node.textContent = text || "";
-  node.hidden = !text;
-}
-
-function explain(err) {
-  if (err instanceof ApiError) return `${err.problem.title || "Error"}: ${err.message}`;
-  return err.message || String(err);
-}
 
 // An error from the API beside the field it names; otherwise in ``fallback``.
 function report(err, context, fallback) {
@@ -80,6 +75,7 @@ function showTab(name) {
   if (name === "library") refreshLibrary();
   if (name === "derivatives") refreshDerivatives();
   if (name === "results" && state.runs.length) drawRuns();
+  if (name === "studies") studiesShown();
 }
 for (const b of document.querySelectorAll(".tab")) b.addEventListener("click", () => showTab(b.dataset.tab));
 
@@ -146,7 +142,6 @@ async function refreshPreview() {
   if (!$("#tab-derivatives").hidden) refreshDerivatives();
 }
 
-const fmt = (v, digits = 4) => (v === null || v === undefined ? "–" : typeof v === "number" ? (+v.toPrecision(digits)).toString() : String(v));
 
 function rows(table, entries) {
   table.replaceChildren(
@@ -260,8 +255,8 @@ async function follow(jobId) {
   $("#cancel").hidden = false;
   $("#progress").hidden = false;
   try {
-    const end = await followJob(
-      jobId,
+    const end = await followEvents(
+      `/jobs/${jobId}/events`,
       (kind, s) => {
         $("#progress").value = s.progress;
         $("#run-status").textContent = `job ${jobId.slice(0, 8)}: ${s.status} ${Math.round(100 * s.progress)} %`;
@@ -311,9 +306,18 @@ async function loadRun(jobId) {
   return { id: jobId, label, job, data, metrics, scenario };
 }
 
+// Runs of another origin (a comparison study's designs) in the result view: {id, label, data,
+// metrics, scenario} each.
+function showRuns(runs, title) {
+  state.runs = runs;
+  state.runsTitle = title;
+  showTab("results");
+}
+
 async function openJob(jobId) {
   try {
     state.runs = [await loadRun(jobId)];
+    state.runsTitle = null;
     showTab("results");
   } catch (err) {
     banner($("#global-error"), explain(err));
@@ -323,6 +327,7 @@ async function openJob(jobId) {
 async function compareJobs(ids) {
   try {
     state.runs = await Promise.all(ids.map(loadRun));
+    state.runsTitle = null;
     showTab("results");
   } catch (err) {
     banner($("#global-error"), explain(err));
@@ -333,8 +338,8 @@ function drawRuns() {
   const runs = state.runs;
   $("#result-empty").hidden = runs.length > 0;
   $("#result-body").hidden = runs.length === 0;
-  $("#result-title").textContent = runs.length > 1 ? `Comparison of ${runs.length} runs` : `Results: ${runs[0].label}`;
-  for (const f of ["txt", "csv", "json"]) $(`#dl-${f}`).disabled = runs.length !== 1;
+  $("#result-title").textContent = state.runsTitle || (runs.length > 1 ? `Comparison of ${runs.length} runs` : `Results: ${runs[0].label}`);
+  for (const f of ["txt", "csv", "json"]) $(`#dl-${f}`).disabled = runs.length !== 1 || !runs[0].job;
   $("#result-summary").replaceChildren(...runs.map((r) => el("li", { text: `${r.label}: ${describe(r.scenario)}` })));
   requestAnimationFrame(() => {
     drawPlan($("#plan"), runs);
@@ -361,7 +366,7 @@ function describe(sc) {
 
 const UNITS = [
   ["_deg_s", "deg/s"], ["_m_s", "m/s"], ["_m_per_10s", "m per 10 s"], ["_L_per_10s", "L per 10 s"], ["_deg", "deg"], ["_rpm", "rpm"],
-  ["_m", "m"], ["_s", "s"], ["_L", "hull lengths"], ["_n", "N"], ["_fraction", "–"], ["_percent", "%"],
+  ["_m2", "m²"], ["_kg", "kg"], ["_m", "m"], ["_s", "s"], ["_L", "hull lengths"], ["_n", "N"], ["_fraction", "–"], ["_percent", "%"],
 ];
 function metricUnit(name) {
   for (const [suffix, unit] of UNITS) if (name.endsWith(suffix)) return [name.slice(0, -suffix.length), unit];
@@ -447,15 +452,20 @@ $("#reset-fig5").addEventListener("click", () => {
 async function openDesign(id) {
   try {
     const d = await api.get(`/designs/${id}`);
-    fillDesign(form, d.document, state.families);
-    state.design = { id: d.id, etag: d.etag, version: d.version };
-    setDesignState();
-    syncVisibility();
-    showTab("design");
-    refreshPreview();
+    showDesign(d.document, { id: d.id, etag: d.etag, version: d.version });
   } catch (err) {
     banner($("#global-error"), explain(err));
   }
+}
+
+// A design document in the form (``saved``: its stored id, etag and version; null: a new design).
+function showDesign(doc, saved) {
+  fillDesign(form, doc, state.families);
+  state.design = saved;
+  setDesignState();
+  syncVisibility();
+  showTab("design");
+  refreshPreview();
 }
 
 async function deleteDesign(summary) {
@@ -539,6 +549,17 @@ async function start() {
     buildForm(form, state.families);
     fillDesign(form, FIG5_DESIGN, state.families);
     fillScenario(form, TURNING_SCENARIO);
+    syncVisibility();
+    initStudies({
+      form,
+      readBase: () => ({ design: readDesign(form, state.families), scenario: readScenario(form) }),
+      showRuns,
+      openDesign: (doc) => showDesign(doc, null),
+      markDesignField: (field, message) => {
+        const path = problemPath(field, "job");
+        if (path) showError(form, path, message);
+      },
+    });
     form.addEventListener("input", (e) => {
       if (e.target.dataset.path?.startsWith("design:") || e.target.name === "hydro-source") schedulePreview();
       syncVisibility();

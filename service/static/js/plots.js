@@ -5,7 +5,7 @@
 import uPlot from "../vendor/uplot/uPlot.esm.js";
 
 export const COLORS = ["#1f5fa8", "#c8421b", "#2a8a3e", "#8a3fb0", "#b08a00", "#127f8a", "#555"];
-const DASH = [[], [6, 4], [2, 3], [10, 3, 2, 3]];
+export const DASH = [[], [6, 4], [2, 3], [10, 3, 2, 3]];
 
 // Each panel: title, y-axis label, series [key, label]; a second axis where the units differ.
 export const PANELS = [
@@ -15,7 +15,7 @@ export const PANELS = [
   { id: "rates", title: "Yaw and pitch rate", y: "[deg/s]", series: [["r_deg_s", "yaw rate r"], ["q_deg_s", "pitch rate q"]] },
 ];
 
-function width(el) {
+export function width(el) {
   return Math.max(260, Math.floor(el.clientWidth || el.parentElement?.clientWidth || 480) - 4);
 }
 
@@ -110,7 +110,9 @@ export function drawPlan(canvas, runs) {
   canvas.dataset.points = String(paths.reduce((n, p) => n + p.xs.length, 0));
 }
 
-function setup(canvas) {
+// A canvas sized to its parent's width (its height from ``height-css``) at the screen's pixel ratio,
+// cleared to white; its CSS size in ``dataset.w`` and ``dataset.h``.
+export function setup(canvas) {
   const dpr = window.devicePixelRatio || 1;
   const w = Math.max(260, canvas.parentElement.clientWidth - 4);
   const h = Number(canvas.getAttribute("height-css") || 320);
@@ -151,7 +153,8 @@ function bounds(paths) {
   return [x0 - px, x1 + px, y0 - py, y1 + py];
 }
 
-function ticks(a, b, n = 6) {
+// Round tick values between a and b (about n of them).
+export function ticks(a, b, n = 6) {
   const span = b - a;
   const step0 = span / n;
   const mag = 10 ** Math.floor(Math.log10(step0));

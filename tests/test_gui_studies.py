@@ -1,0 +1,295 @@
+"""The Studies tab in headless Chromium against a real ``auvsim serve``: a 3 × 3 sweep built in the
+page and run to its end (its lines, its map and its table against the results route, the CSV
+download), a sensitivity's tornado ranked as the API ranks it, a running sweep cancelled from the
+page, a comparison of two saved designs overlaid in the result view, and an optimisation's history
+and best design. Every study is small: 30 s turns at dt 0.05 s (600 steps a point)."""
+
+from __future__ import annotations
+
+import copy
+import csv
+import io
+import json
+import uuid
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import pytest
+from api_support import Server, running
+from browser_support import Page, chromium, screenshot
+
+from auvsim_core import library
+
+pytestmark = pytest.mark.server  # starts a real `auvsim serve` process and a browser
+
+STUDY_TIMEOUT_MS = 120_000  # the first study of a fresh server waits for its worker's warm-up
+AREA = "design.fins.rudder.area_m2"
+RUDDER = "maneuver.rudder_deg"
+VIRIDIS_ENDS = ((0x44, 0x01, 0x54), (0xFD, 0xE7, 0x25))  # the map's colours of its lowest and highest value
+
+
+@pytest.fixture(scope="module")
+def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Server]:
+    # one study worker; points of 200,000 steps for a sweep that runs long enough to cancel
+    data_dir = tmp_path_factory.mktemp("gui-studies")
+    with running(data_dir, AUVSIM_WORKERS="1", AUVSIM_MAX_STEPS_PER_JOB="2000000") as srv:
+        yield srv
+
+
+@pytest.fixture(scope="module")
+def browser() -> Iterator[Any]:
+    with chromium() as b:
+        yield b
+
+
+@pytest.fixture
+def gui(browser: Any, server: Server) -> Iterator[Page]:
+    page = Page(browser, server.url)
+    yield page
+    assert not page.page_errors and not page.console_errors, (page.page_errors, page.console_errors)
+    page.close()
+
+
+def short_turn(gui: Page, rudder_deg: float = 10.0) -> None:
+    """The form's turning maneuver cut to 30 s at dt 0.05 s, then the Studies tab."""
+    gui.field("scenario:maneuver.type").select_option("turning")
+    gui.fill("scenario:maneuver.turning.rudder_deg", rudder_deg)
+    gui.fill("scenario:duration_s", 30)
+    gui.fill("scenario:dt_s", 0.05)
+    gui.page.click('.tab[data-tab="studies"]')
+
+
+def run_to_end(gui: Page, kind: str) -> str:
+    """Click the kind's run button; the final status line once the study has ended."""
+    gui.page.click(f"#{kind}-run")
+    gui.page.wait_for_function(
+        f"/succeeded|failed|cancelled/.test(document.querySelector('#{kind}-status').textContent)",
+        timeout=STUDY_TIMEOUT_MS,
+    )
+    status: str = gui.page.inner_text(f"#{kind}-status")
+    return status
+
+
+def study_id(gui: Page, kind: str) -> str:
+    """The id of the study the view shows (from its results link)."""
+    href = gui.page.get_attribute(f"#{kind}-results-json", "href")
+    assert href, f"no results link in the {kind} view"
+    return href.split("/")[2]
+
+
+def axis(gui: Page, n: int) -> Any:
+    return gui.page.locator("#sweep-axes .path-row").nth(n)
+
+
+def pixel(gui: Page, canvas: str, x: float, y: float) -> tuple[int, int, int]:
+    """The colour of the canvas at CSS pixel (x, y)."""
+    rgb = gui.page.evaluate(
+        """([sel, x, y]) => {
+        const c = document.querySelector(sel);
+        const k = c.width / c.getBoundingClientRect().width;
+        const d = c.getContext('2d').getImageData(Math.round(x * k), Math.round(y * k), 1, 1).data;
+        return [d[0], d[1], d[2]]; }""",
+        [canvas, x, y],
+    )
+    return (int(rgb[0]), int(rgb[1]), int(rgb[2]))
+
+
+def test_a_3x3_sweep_built_in_the_page_draws_its_lines_map_and_table(
+    gui: Page, server: Server, tmp_path: Path
+) -> None:
+    short_turn(gui)
+    first = axis(gui, 0)
+    first.locator(".row-path").select_option(AREA)
+    first.locator(".axis-kind").select_option("values")
+    first.locator(".axis-values").fill("0.006, 0.0084, 0.011")
+    gui.page.click("#add-axis")
+    second = axis(gui, 1)
+    second.locator(".row-path").select_option(RUDDER)
+    second.locator(".axis-kind").select_option("range")
+    for cls, value in ((".axis-start", 5), (".axis-stop", 15), (".axis-num", 3)):
+        second.locator(cls).fill(str(value))
+    assert gui.page.inner_text("#sweep-count") == "9 points (3 × 3)"
+    status = run_to_end(gui, "sweep")
+    assert "succeeded: 9 points" in status, status
+    ident = study_id(gui, "sweep")
+    with server.client() as client:
+        results = client.get(f"/sweeps/{ident}/results", params={"format": "json"}).json()
+    assert [r["status"] for r in results["rows"]] == ["ok"] * 9, results["rows"]
+
+    gui.page.select_option("#sweep-metric", "advance_m")
+    gui.page.select_option("#sweep-x", RUDDER)
+    gui.page.wait_for_selector(f'#sweep-view[data-drawn="{RUDDER} advance_m"]')
+    lines = gui.page.locator("#sweep-lines")
+    assert lines.get_attribute("data-series") == "3"
+    # a line per rudder area, each through the three rudder angles: 3 uPlot series beside x
+    assert gui.page.locator("#sweep-lines .u-legend .u-series").count() == 4
+    assert lines.get_attribute("data-points") == "9"
+    legend = gui.page.locator("#sweep-lines .u-legend").inner_text()
+    for area in ("0.006", "0.0084", "0.011"):
+        assert f"= {area}" in legend, legend
+    assert gui.page.locator("#sweep-table tbody tr").count() == 9
+    table = [row.inner_text().split("\t") for row in gui.page.locator("#sweep-table tbody tr").all()]
+    by_index = {r["index"]: r for r in results["rows"]}
+    for cells in table:
+        assert float(cells[3]) == pytest.approx(by_index[int(cells[0])]["advance_m"], rel=1e-4)
+
+    # the map: a cell per point, its value the row's, coloured along the scale
+    cells = json.loads(gui.page.get_attribute("#sweep-map", "data-cells") or "[]")
+    assert len(cells) == 9
+    for cell in cells:
+        (row,) = [r for r in results["rows"] if r[RUDDER] == cell["x"] and r[AREA] == cell["y"]]
+        assert cell["value"] == pytest.approx(row["advance_m"], rel=1e-12)
+    values = [r["advance_m"] for r in results["rows"]]
+    assert len({c["left"] for c in cells}) == 3 and len({c["top"] for c in cells}) == 3
+    for target, colour in zip((min(values), max(values)), VIRIDIS_ENDS, strict=True):
+        (cell,) = [c for c in cells if c["value"] == target]
+        drawn = pixel(gui, "#sweep-map", cell["left"] + 4, cell["top"] + 4)
+        assert all(abs(a - b) <= 3 for a, b in zip(drawn, colour, strict=True)), (drawn, colour)
+    screenshot(gui.page, "sweep-page")
+
+    # the CSV link: fetched with the tab's key, saved as a file of a header and 9 rows
+    with gui.page.expect_download() as download:
+        gui.page.click("#sweep-results-csv")
+    saved = tmp_path / "sweep.csv"
+    download.value.save_as(saved)
+    rows = list(csv.DictReader(io.StringIO(saved.read_text())))
+    assert len(rows) == 9
+    assert sorted(float(r["advance_m"]) for r in rows) == pytest.approx(sorted(values), rel=1e-12)
+    href = gui.page.get_attribute("#sweep-results-csv", "href")
+    with server.client() as client:
+        assert len(client.get(str(href)).text.strip().splitlines()) == 1 + 9
+
+
+def test_a_sensitivity_tornado_ranks_its_bars_as_the_api_does(gui: Page, server: Server) -> None:
+    short_turn(gui, rudder_deg=10.0)  # ±10 % stays within the ±15° fins
+    gui.page.check("#kind-sensitivity")
+    parameters = [AREA, "design.speed_m_s", RUDDER]
+    for path in parameters:
+        gui.page.check(f'#sens-params input[value="{path}"]')
+    gui.page.fill("#sens-step", "10")
+    status = run_to_end(gui, "sensitivity")
+    assert "succeeded: 7 points" in status, status  # the base and two points per parameter
+    gui.page.select_option("#tornado-metric", "advance_m")
+    gui.page.wait_for_selector('#tornado[data-metric="advance_m"]')
+    drawn = json.loads(gui.page.get_attribute("#tornado", "data-bars") or "[]")
+    with server.client() as client:
+        out = client.get(f"/sensitivities/{study_id(gui, 'sensitivity')}/summary").json()
+    (entry,) = [m for m in out["tornado"]["metrics"] if m["metric"] == "advance_m"]
+    assert [b["parameter"] for b in drawn] == [b["parameter"] for b in entry["bars"]]
+    assert sorted(b["parameter"] for b in drawn) == sorted(parameters)
+    deltas = [abs(b["delta"]) for b in drawn]
+    assert deltas == sorted(deltas, reverse=True) and deltas[0] > deltas[-1] > 0.0, deltas
+    tops = [b["top"] for b in drawn]
+    assert tops == sorted(tops)  # the largest on top
+    ranked = gui.page.locator("#tornado-table tr[data-parameter]")
+    order = [r.get_attribute("data-parameter") for r in ranked.all()]
+    assert order == [b["parameter"] for b in entry["bars"]]
+    first = ranked.first.locator("td")
+    assert float(first.nth(3).inner_text()) == pytest.approx(entry["bars"][0]["delta"], rel=1e-4)
+    screenshot(gui.page, "tornado-page")
+
+
+def test_a_running_sweep_is_cancelled_from_the_page(gui: Page, server: Server) -> None:
+    gui.field("scenario:maneuver.type").select_option("straight")
+    gui.fill("scenario:duration_s", 2000)  # 200,000 steps a point, seconds each: time to cancel
+    gui.fill("scenario:dt_s", 0.01)
+    gui.fill("scenario:output_every", 100)
+    gui.page.click('.tab[data-tab="studies"]')
+    first = axis(gui, 0)
+    first.locator(".row-path").select_option("design.speed_m_s")
+    first.locator(".axis-kind").select_option("range")
+    for cls, value in ((".axis-start", 0.8), (".axis-stop", 1.5), (".axis-num", 8)):
+        first.locator(cls).fill(str(value))
+    gui.page.click("#sweep-run")
+    gui.page.wait_for_selector("#sweep-cancel:not([hidden])")
+    gui.page.wait_for_selector("#sweep-status:has-text('running')", timeout=STUDY_TIMEOUT_MS)
+    gui.page.click("#sweep-cancel")
+    gui.page.wait_for_function(
+        "/cancelled|succeeded|failed/.test(document.querySelector('#sweep-status').textContent)",
+        timeout=STUDY_TIMEOUT_MS,
+    )
+    status = gui.page.inner_text("#sweep-status")
+    assert "cancelled" in status, status
+    assert gui.page.locator("#sweep-cancel").is_hidden()
+    assert gui.page.locator("#sweep-run").is_enabled()
+    with server.client() as client:
+        study = client.get(f"/sweeps/{study_id(gui, 'sweep')}").json()
+    assert study["status"] == "cancelled" and study["n_done"] < study["n_points"] == 8, study
+    assert f"{study['n_done']} of 8 points done" in status
+    # the points done before the cancel are in the view's table
+    gui.page.wait_for_function(
+        f"document.querySelectorAll('#sweep-table tbody tr').length === {study['n_done']}"
+    )
+
+
+def saved_design(server: Server, name: str, rudder_area_m2: float) -> str:
+    doc = copy.deepcopy(library.load("designs", "fig5-myring"))
+    doc["name"] = name
+    doc["fins"]["rudder"]["area_m2"] = rudder_area_m2
+    with server.client() as client:
+        made = client.post("/designs", json=doc)
+    assert made.status_code == 201, made.text
+    return str(made.json()["id"])
+
+
+def test_a_comparison_of_two_saved_designs_is_overlaid_in_the_result_view(gui: Page, server: Server) -> None:
+    tag = uuid.uuid4().hex[:6]
+    names = [f"small-rudder-{tag}", f"big-rudder-{tag}"]
+    for name, area in zip(names, (0.006, 0.011), strict=True):
+        saved_design(server, name, area)
+    short_turn(gui)
+    gui.page.check("#kind-comparison")
+    for name in names:
+        gui.page.locator("#cmp-designs .radio", has_text=name).locator("input").check()
+    gui.page.click("#comparison-run")
+    shown = "#tab-results:not([hidden]) #result-title:has-text('Comparison of 2 designs')"
+    gui.page.wait_for_selector(shown, timeout=STUDY_TIMEOUT_MS)
+    gui.page.wait_for_function("document.querySelectorAll('#charts .chart[data-points]').length === 4")
+    for panel in gui.page.locator("#charts .chart").all():
+        assert int(panel.get_attribute("data-points") or 0) > 100
+    legend = gui.page.locator("#charts .chart").first.locator(".u-legend").inner_text()
+    assert all(name in legend for name in names), legend
+    gui.page.wait_for_selector("#plan[data-points]")
+    assert int(gui.page.get_attribute("#plan", "data-points") or 0) > 200  # both paths
+    header = [th.inner_text() for th in gui.page.locator("#metrics-table thead th").all()]
+    assert header[2:] == names
+    assert gui.page.locator("#dl-csv").is_disabled()  # a comparison has no single trajectory
+    gui.page.click('.tab[data-tab="studies"]')
+    with server.client() as client:
+        out = client.get(f"/comparisons/{study_id(gui, 'comparison')}/summary").json()["comparison"]
+    assert out["designs"] == names
+    (advance,) = [r for r in out["rows"] if r["metric"] == "advance_m"]
+    assert advance["values"][0] > advance["values"][1]  # the larger rudder turns tighter
+    gui.page.click("#cmp-show")
+    row = gui.page.locator('#metrics-table tr[data-metric="advance_m"] td')
+    values = [float(row.nth(i).inner_text()) for i in (1, 2)]
+    assert values == pytest.approx(advance["values"], rel=1e-4)
+    screenshot(gui.page, "comparison-page")
+
+
+def test_an_optimisation_shows_its_history_and_opens_its_best_design(gui: Page, server: Server) -> None:
+    short_turn(gui)
+    gui.page.check("#kind-optimization")
+    variable = gui.page.locator("#opt-variables .path-row").first
+    variable.locator(".row-path").select_option(AREA)
+    variable.locator(".var-lower").fill("0.006")
+    variable.locator(".var-upper").fill("0.012")
+    gui.page.fill("#opt-metric", "advance_m")
+    gui.page.select_option("#opt-sense", "min")
+    gui.page.fill("#opt-max", "10")  # two generations of five
+    gui.page.fill("#opt-pop", "5")
+    status = run_to_end(gui, "optimization")
+    assert "succeeded: 10 points" in status, status
+    gui.page.wait_for_selector('#opt-history[data-points="10"]')
+    assert gui.page.locator("#opt-history .u-legend .u-series").count() == 4
+    with server.client() as client:
+        out = client.get(f"/optimizations/{study_id(gui, 'optimization')}/summary").json()
+    best = out["best"]
+    assert out["n_evaluations"] == 10 and best is not None
+    assert out["plot_data"]["best_so_far"][-1] == pytest.approx(best["objective"])
+    gui.page.click("#opt-open")
+    gui.page.wait_for_selector("#tab-design:not([hidden])")
+    area = float(gui.field("design:fins.rudder.area_m2").input_value())
+    assert area == pytest.approx(best["values"][AREA], rel=1e-9)
+    assert 0.006 <= area <= 0.012
