@@ -293,3 +293,22 @@ def test_an_optimisation_shows_its_history_and_opens_its_best_design(gui: Page, 
     area = float(gui.field("design:fins.rudder.area_m2").input_value())
     assert area == pytest.approx(best["values"][AREA], rel=1e-9)
     assert 0.006 <= area <= 0.012
+
+
+def test_a_bad_axis_value_is_shown_beside_its_input(gui: Page) -> None:
+    short_turn(gui)
+    first = axis(gui, 0)
+    first.locator(".axis-kind").select_option("values")
+    first.locator(".axis-values").fill("5, ten")
+    gui.page.click("#sweep-run")
+    error = first.locator(".field.values .field-error")
+    error.wait_for(state="visible")
+    assert "axes[0].values[1]" in error.inner_text() and "must be a number" in error.inner_text()
+    assert first.locator(".axis-values").get_attribute("aria-invalid") == "true"
+    assert "axes[0].values[1]" in gui.page.inner_text("#study-error")
+    first.locator(".axis-values").fill("5, 10")
+    status = run_to_end(gui, "sweep")  # the error goes with the next submission
+    assert "succeeded: 2 points" in status, status
+    assert error.is_hidden() and gui.page.locator("#study-error").is_hidden()
+    # the browser logs the 422 answer itself; nothing else may reach the console
+    gui.console_errors[:] = [e for e in gui.console_errors if "status of 422" not in e]
