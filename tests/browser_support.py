@@ -46,11 +46,15 @@ def chromium() -> Iterator[Any]:
             browser.close()
 
 
-def screenshot(page: Any, name: str) -> Path:
+def screenshot(page: Any, name: str, selector: str | None = None) -> Path:
+    """The whole page (or the element of ``selector``) as ``test-artifacts/NAME.png``."""
     ARTIFACTS.mkdir(exist_ok=True)
     path = ARTIFACTS / f"{name}.png"
     page.evaluate("window.scrollTo(0, 0)")
-    page.screenshot(path=str(path), full_page=True)
+    if selector:
+        page.locator(selector).screenshot(path=str(path))
+    else:
+        page.screenshot(path=str(path), full_page=True)
     page.set_viewport_size(page.viewport_size)  # a full-page capture can leave clicks off target
     page.wait_for_timeout(100)
     return path
@@ -65,11 +69,15 @@ class Page:
         self.page.set_default_timeout(TIMEOUT_MS)
         self.console_errors: list[str] = []
         self.page_errors: list[str] = []
-        self.page.on("console", lambda m: m.type == "error" and self.console_errors.append(m.text))
+        self.page.on("console", self._console)
         self.page.on("pageerror", lambda e: self.page_errors.append(str(e)))
         self.page.goto(url)
         self.page.wait_for_selector('[data-path="design:hull.length_m"]')
         self.wait_geometry()
+
+    def _console(self, message: Any) -> None:
+        if message.type == "error":
+            self.console_errors.append(message.text)
 
     def field(self, path: str) -> Any:
         return self.page.locator(f'[data-path="{path}"]')

@@ -147,6 +147,7 @@ def test_a_3x3_sweep_built_in_the_page_draws_its_lines_map_and_table(
         drawn = pixel(gui, "#sweep-map", cell["left"] + 4, cell["top"] + 4)
         assert all(abs(a - b) <= 3 for a, b in zip(drawn, colour, strict=True)), (drawn, colour)
     screenshot(gui.page, "sweep-page")
+    screenshot(gui.page, "sweep-views", "#sweep-view")  # docs/gui-sweep.png
 
     # the CSV link: fetched with the tab's key, saved as a file of a header and 9 rows
     with gui.page.expect_download() as download:
