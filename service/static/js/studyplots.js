@@ -7,6 +7,7 @@ import uPlot from "../vendor/uplot/uPlot.esm.js";
 import { COLORS, DASH, setup, ticks, width } from "./plots.js";
 
 const short = (v) => (v === null || v === undefined ? "–" : String(+Number(v).toPrecision(4)));
+const tickValues = (u, splits) => splits.map((v) => (v === null ? "" : String(+v.toPrecision(6)))); // 0.0075, not 0.008
 
 // ---- metric against an axis ---------------------------------------------------------------------
 
@@ -42,8 +43,8 @@ export function drawSweepLines(box, plot, names, yLabel, chart) {
       height: 300,
       series,
       axes: [
-        { label: names[plot.x] || plot.x, stroke: "#333", grid: { stroke: "#e3e6ea" } },
-        { label: yLabel, stroke: "#333", grid: { stroke: "#e3e6ea" }, size: 60 },
+        { label: names[plot.x] || plot.x, stroke: "#333", grid: { stroke: "#e3e6ea" }, values: tickValues },
+        { label: yLabel, stroke: "#333", grid: { stroke: "#e3e6ea" }, size: 60, values: tickValues },
       ],
       scales: { x: { time: false } },
       legend: { live: true },
@@ -254,7 +255,7 @@ export function drawHistory(box, plot, yLabel, chart) {
       ],
       axes: [
         { label: "evaluation", stroke: "#333", grid: { stroke: "#e3e6ea" } },
-        { label: yLabel, stroke: "#333", grid: { stroke: "#e3e6ea" }, size: 60 },
+        { label: yLabel, stroke: "#333", grid: { stroke: "#e3e6ea" }, size: 60, values: tickValues },
       ],
       scales: { x: { time: false } },
       legend: { live: true },
