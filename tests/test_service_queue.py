@@ -104,18 +104,24 @@ def test_an_interrupted_run_that_was_asked_to_cancel_is_not_run_again(db: Databa
     assert queue.claim_next(db) is None
 
 
-@pytest.mark.parametrize("writers_queue", [True, False], ids=["writers-queue", "bare-update"])
-def test_racing_dispatchers_claim_every_job_exactly_once(
-    db: Database, writers_queue: bool, monkeypatch: pytest.MonkeyPatch
+def test_racing_dispatchers_claim_every_job_exactly_once(db: Database) -> None:
+    """8 threads claim from one queue of 120 jobs at once: each job is taken by one of them, once."""
+    race(db, writers_queue=True)
+
+
+@pytest.mark.parametrize("backend", ["postgresql"])  # SQLite: a deferred transaction cannot turn
+def test_racing_bare_updates_claim_every_job_exactly_once(  # into a writer while another writes
+    db: Database, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    """8 threads claim from one queue of 120 jobs at once: each job is taken by one of them, once.
-    ``bare-update``: the claims run outside the writers' queue, in plain transactions, so only the
-    conditional UPDATE keeps them apart (on PostgreSQL at READ COMMITTED, the second updater of a
-    row waits for the first and re-checks ``status = 'queued'`` on the row it committed)."""
-    if not writers_queue:
-        if db.is_sqlite:
-            pytest.skip("SQLite: a deferred transaction cannot turn into a writer while another writes")
-        monkeypatch.setattr(db, "_write_engine", db.engine)
+    """The race outside the writers' queue, in plain transactions: only the conditional UPDATE
+    keeps the claims apart (at READ COMMITTED the second updater of a row waits for the first and
+    re-checks ``status = 'queued'`` on the row it committed)."""
+    monkeypatch.setattr(db, "_write_engine", db.engine)
+    race(db, writers_queue=False)
+
+
+def race(db: Database, writers_queue: bool) -> None:
+    """8 dispatcher threads drain a queue of 120 jobs; every job claimed once, at attempt 1."""
     lost: list[int] = []  # claims whose UPDATE found the row taken by another meanwhile
 
     @event.listens_for(db.engine, "after_cursor_execute")
