@@ -51,3 +51,14 @@ def test_bad_values_name_the_variable_and_the_range(name: str, value: str) -> No
 )
 def test_loopback(host: str, loopback: bool) -> None:
     assert Settings(host=host).is_loopback is loopback
+
+
+def test_study_settings_default_to_the_job_workers() -> None:
+    assert Settings.from_env({"AUVSIM_WORKERS": "3"}).study_worker_count == 3
+    assert Settings.from_env({"AUVSIM_WORKERS": "0"}).study_worker_count == 0  # paused, studies too
+    both = Settings.from_env({"AUVSIM_WORKERS": "2", "AUVSIM_STUDY_WORKERS": "1"})
+    assert (both.workers, both.study_worker_count, both.study_max_trajectory_rows) == (2, 1, 5_000_000)
+    rows = Settings.from_env({"AUVSIM_STUDY_MAX_TRAJECTORY_ROWS": "1000"})
+    assert rows.study_max_trajectory_rows == 1000
+    with pytest.raises(SettingsError, match=r"AUVSIM_STUDY_WORKERS = -1: must be an integer in \[0, 256\]"):
+        Settings.from_env({"AUVSIM_STUDY_WORKERS": "-1"})
