@@ -110,8 +110,12 @@ class PointResult:
 
     @property
     def units(self) -> dict[str, str]:
-        """The unit of each metric (as the run's ``Metrics.units`` gave them) and design figure."""
-        return self.metric_units | {k: PROPERTY_UNITS[k] for k in self.properties}
+        """The unit of each metric and design figure: the run's ``Metrics.units``, or, for a point
+        read back from storage without them, the metrics' own naming rules (``Metrics.units``)."""
+        from auvsim_core.metrics.common import Metrics
+
+        metric_units = self.metric_units or Metrics(self.metrics).units
+        return metric_units | {k: PROPERTY_UNITS[k] for k in self.properties}
 
     def value_of(self, name: str) -> Any:
         """The metric or design figure ``name`` (None when absent or undefined).
