@@ -22,6 +22,7 @@ from service.db import Database
 from service.demo import load_demo_designs
 from service.deps import Services
 from service.documents import MAX_DEPTH, audit_stored
+from service.jobs.cluster import Cluster
 from service.jobs.derivative_runner import DerivativeRunner
 from service.jobs.feed import ChangeFeed
 from service.jobs.runner import JobRunner
@@ -60,6 +61,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             await run_in_threadpool(services.runner.stop)
             await run_in_threadpool(services.derivative_runner.stop)
             await run_in_threadpool(services.study_runner.stop)
+            if services.dask is not None:
+                await run_in_threadpool(services.dask.close)
             services.db.dispose()
 
     app = FastAPI(
@@ -96,7 +99,10 @@ def start(settings: Settings) -> Services:
     """Open and migrate the database, recover jobs, load demo designs, start the runner."""
     db = Database(settings.database_url)
     revision = migrations.upgrade(db.engine)
-    runner = JobRunner(db, settings.workers, settings.max_attempts)
+    dask = Cluster(settings.dask_scheduler) if settings.dask_scheduler else None
+    if dask is not None:
+        log.info("simulations, studies and derivative jobs run on the dask cluster %s", dask.address)
+    runner = JobRunner(db, settings.workers, settings.max_attempts, dask)
     if settings.load_demo:
         added = load_demo_designs(db)
         if added:
@@ -117,13 +123,13 @@ def start(settings: Settings) -> Services:
             "jobs of the previous run: %(requeued)d queued again, %(failed)d failed, %(cancelled)d cancelled",
             recovered,
         )
-    derivative_runner = DerivativeRunner(db, settings.workers > 0, settings.max_attempts)
+    derivative_runner = DerivativeRunner(db, settings.workers > 0, settings.max_attempts, dask)
     recovered = derivative_runner.start()
     if any(recovered.values()):
         log.warning(
             "derivative jobs of the previous run: %(requeued)d queued again, %(failed)d failed", recovered
         )
-    study_runner = StudyRunner(db, settings.study_worker_count, settings.max_attempts)
+    study_runner = StudyRunner(db, settings.study_worker_count, settings.max_attempts, dask=dask)
     recovered = study_runner.start()
     if any(recovered.values()):
         log.warning(
@@ -142,4 +148,5 @@ def start(settings: Settings) -> Services:
         schema_revision=revision,
         derivative_runner=derivative_runner,
         study_runner=study_runner,
+        dask=dask,
     )

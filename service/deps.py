@@ -10,6 +10,7 @@ from starlette.concurrency import run_in_threadpool
 
 from service.auth import Authenticator, TeamRef
 from service.db import Database
+from service.jobs.cluster import Cluster
 from service.jobs.derivative_runner import DerivativeRunner
 from service.jobs.feed import ChangeFeed
 from service.jobs.runner import JobRunner
@@ -29,6 +30,7 @@ class Services:
     schema_revision: str
     derivative_runner: DerivativeRunner
     study_runner: StudyRunner
+    dask: Cluster | None = None
 
 
 def get_services(request: Request) -> Services:

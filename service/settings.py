@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import ipaddress
 import os
+import re
 from collections.abc import Mapping
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -35,6 +36,9 @@ class Settings:
         ``workers`` (``AUVSIM_STUDY_WORKERS``)
     study_max_trajectory_rows : int — most trajectory rows a study may keep, over all its points
         (``AUVSIM_STUDY_MAX_TRAJECTORY_ROWS``)
+    dask_scheduler : str — a Dask scheduler's address (``tcp://host:8786``): simulations, study chunks
+        and derivative jobs run on its workers, ``workers`` / ``study_workers`` / one task at a time,
+        instead of local processes; empty: the local processes (``AUVSIM_DASK_SCHEDULER``)
     """
 
     host: str = "127.0.0.1"
@@ -51,6 +55,7 @@ class Settings:
     load_demo: bool = False
     study_workers: int | None = None
     study_max_trajectory_rows: int = 5_000_000
+    dask_scheduler: str = ""
 
     @classmethod
     def from_env(cls, env: Mapping[str, str] | None = None) -> Settings:
@@ -78,6 +83,7 @@ class Settings:
             study_max_trajectory_rows=_integer(
                 env, "AUVSIM_STUDY_MAX_TRAJECTORY_ROWS", base.study_max_trajectory_rows, 0, 10**10
             ),
+            dask_scheduler=_scheduler(env.get("AUVSIM_DASK_SCHEDULER", "")),
         )
 
     def with_overrides(self, **changes: object) -> Settings:
@@ -107,6 +113,15 @@ class Settings:
         """The address to print (IPv6 in brackets)."""
         host = f"[{self.host}]" if ":" in self.host else self.host
         return f"http://{host}:{self.port}"
+
+
+def _scheduler(address: str) -> str:
+    """A Dask scheduler's address (``tcp://`` or ``tls://``, a host and a port), or empty."""
+    if address and not re.fullmatch(r"(tcp|tls)://[^/:\s]+:\d{1,5}", address):
+        raise SettingsError(
+            f"AUVSIM_DASK_SCHEDULER = {address!r}: must be tcp://host:port or tls://host:port"
+        )
+    return address
 
 
 def _integer(env: Mapping[str, str], name: str, default: int, low: int, high: int) -> int:

@@ -24,7 +24,7 @@ from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 
 from service.db import Database
-from service.jobs import derivative_queue, derivative_worker
+from service.jobs import cluster, derivative_queue, derivative_worker
 from service.jobs.worker import failure
 from service.models import JobStatus
 
@@ -32,15 +32,19 @@ log = logging.getLogger("auvsim.jobs")
 
 
 class DerivativeRunner:
-    """Runs the queued derivative jobs of ``db`` on one worker process (none when ``enabled`` is False)."""
+    """Runs the queued derivative jobs of ``db`` on one worker process (none when ``enabled`` is
+    False), or one at a time on ``dask``, a :class:`~service.jobs.cluster.Cluster`."""
 
-    def __init__(self, db: Database, enabled: bool, max_attempts: int) -> None:
+    def __init__(
+        self, db: Database, enabled: bool, max_attempts: int, dask: cluster.Cluster | None = None
+    ) -> None:
         self.db = db
+        self.dask = dask
         self.enabled = enabled
         self.max_attempts = max_attempts
         self._wake = threading.Event()
         self._stopping = threading.Event()
-        self._pool: ProcessPoolExecutor | None = None
+        self._pool: ProcessPoolExecutor | cluster.Slot | None = None
         self._thread: threading.Thread | None = None
         self._current: derivative_queue.Claim | None = None
 
@@ -54,7 +58,9 @@ class DerivativeRunner:
         self._thread.start()
         return recovered
 
-    def _new_pool(self) -> ProcessPoolExecutor:
+    def _new_pool(self) -> ProcessPoolExecutor | cluster.Slot:
+        if self.dask is not None:
+            return self.dask.slot()
         pool = ProcessPoolExecutor(
             max_workers=1,
             mp_context=multiprocessing.get_context("spawn"),

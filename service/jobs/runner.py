@@ -30,7 +30,7 @@ from multiprocessing.managers import SyncManager
 from typing import Any
 
 from service.db import Database
-from service.jobs import lifeline, queue, worker
+from service.jobs import cluster, lifeline, queue, worker
 from service.models import JobStatus
 
 log = logging.getLogger("auvsim.jobs")
@@ -39,18 +39,22 @@ USER = "user"
 
 
 class JobRunner:
-    """Runs the queued jobs of ``db`` on ``workers`` processes."""
+    """Runs the queued jobs of ``db`` on ``workers`` processes (or as many tasks at a time on
+    ``dask``, a :class:`~service.jobs.cluster.Cluster`)."""
 
-    def __init__(self, db: Database, workers: int, max_attempts: int) -> None:
+    def __init__(
+        self, db: Database, workers: int, max_attempts: int, dask: cluster.Cluster | None = None
+    ) -> None:
         self.db = db
         self.workers = workers
         self.max_attempts = max_attempts
+        self.dask = dask
         self._wake = threading.Event()
         self._stopping = threading.Event()
         self._lock = threading.Lock()
         self._inflight: dict[str, tuple[queue.Claim, Future[queue.Outcome]]] = {}
         self._threads: list[threading.Thread] = []
-        self._slots: list[ProcessPoolExecutor] = []
+        self._slots: list[ProcessPoolExecutor | cluster.Slot] = []
         self._running: dict[int, str] = {}  # slot -> id of the job it runs
         self._dead: set[int] = set()  # slots whose worker died, to be replaced by the dispatcher
         self._manager: Any = None
@@ -64,10 +68,14 @@ class JobRunner:
         recovered = queue.recover(self.db, self.max_attempts)
         if self.workers == 0:
             return recovered
-        self._manager = SyncManager(ctx=multiprocessing.get_context("spawn"))
-        self._manager.start(initializer=lifeline.adopt, initargs=(os.getpid(),))
-        self._progress = self._manager.Queue()
-        self._cancels = self._manager.dict()
+        if self.dask is not None:
+            self._progress = cluster.ProgressQueue(self.dask.name("progress"))
+            self._cancels = cluster.Cancels(self.dask.name("jobs"))
+        else:
+            self._manager = SyncManager(ctx=multiprocessing.get_context("spawn"))
+            self._manager.start(initializer=lifeline.adopt, initargs=(os.getpid(),))
+            self._progress = self._manager.Queue()
+            self._cancels = self._manager.dict()
         self._slots = [self._new_worker() for _ in range(self.workers)]
         for target, name in ((self._dispatch, "auvsim-dispatch"), (self._store_progress, "auvsim-progress")):
             thread = threading.Thread(target=target, name=name, daemon=True)
@@ -75,8 +83,11 @@ class JobRunner:
             self._threads.append(thread)
         return recovered
 
-    def _new_worker(self) -> ProcessPoolExecutor:
-        """One worker process, spawned and warmed now (the no-op task makes the executor start it)."""
+    def _new_worker(self) -> ProcessPoolExecutor | cluster.Slot:
+        """One worker process, spawned and warmed now (the no-op task makes the executor start it),
+        or a slot on the cluster (its workers are warm)."""
+        if self.dask is not None:
+            return self.dask.slot()
         slot = ProcessPoolExecutor(
             max_workers=1,
             mp_context=multiprocessing.get_context("spawn"),
@@ -105,7 +116,8 @@ class JobRunner:
         self._threads[1].join(timeout=timeout_s)
         for slot in self._slots:
             slot.shutdown(wait=True, cancel_futures=True)
-        self._manager.shutdown()
+        if self._manager is not None:
+            self._manager.shutdown()
         self._slots = []
 
     # -- requests from the routes -----------------------------------------------------------------

@@ -49,7 +49,7 @@ from typing import Any
 from auvsim_core import api
 from auvsim_core.api import DesignError, SimulationCancelled
 from service.db import Database
-from service.jobs import study_queue, study_worker
+from service.jobs import cluster, study_queue, study_worker
 from service.jobs.study_queue import Claim, StoredPoint
 from service.jobs.worker import failure
 from service.models import JobStatus
@@ -104,7 +104,7 @@ class Chunk:
 class Slot:
     """One worker process (a one-process pool), its cancel event and progress counter."""
 
-    executor: ProcessPoolExecutor
+    executor: ProcessPoolExecutor | cluster.Slot
     cancel: Any
     done: Any
     chunk: Chunk | None = None
@@ -124,12 +124,20 @@ class StudyRunner:
         Runs of a study interrupted by restarts before it is failed.
     held : Callable[[], bool]
         Asked before each claim: False takes no study (another dispatcher holds the lease).
+    dask : Cluster or None
+        Evaluate the chunks on this Dask cluster, ``workers`` at a time (:mod:`cluster`).
     """
 
     def __init__(
-        self, db: Database, workers: int, max_attempts: int, held: Callable[[], bool] = lambda: True
+        self,
+        db: Database,
+        workers: int,
+        max_attempts: int,
+        held: Callable[[], bool] = lambda: True,
+        dask: cluster.Cluster | None = None,
     ) -> None:
         self.db = db
+        self.dask = dask
         self.workers = workers
         self.max_attempts = max_attempts
         self.held = held
@@ -157,6 +165,10 @@ class StudyRunner:
         return recovered
 
     def _new_slot(self, old: Slot | None = None) -> Slot:
+        if self.dask is not None:  # the same shared values, on the scheduler
+            flag = cluster.Flag(self.dask.name("cancel"))
+            counter = cluster.Counter(self.dask.name("done"))
+            return Slot(self.dask.slot(study_worker.use_slot, (flag, counter)), flag, counter)
         cancel = old.cancel if old else self._context.Event()
         done = old.done if old else self._context.Value("i", 0, lock=False)
         executor = ProcessPoolExecutor(

@@ -45,6 +45,14 @@ def init_worker(parent_pid: int, cancel: Any, done: Any) -> None:
         logging.getLogger("auvsim.studies").exception("study worker warm-up failed")
 
 
+def use_slot(cancel: Any, done: Any) -> None:
+    """Before each chunk on a Dask worker: the slot's cancel flag and counter
+    (:class:`~service.jobs.cluster.Flag`, :class:`~service.jobs.cluster.Counter`); the worker was
+    warmed by the service's plugin. One chunk at a time per worker process (``--nthreads 1``)."""
+    global _cancel, _done
+    _cancel, _done = cancel, done
+
+
 def ready() -> None:
     """A no-op task: submitting one at start makes the pool spawn (and warm) its worker."""
 

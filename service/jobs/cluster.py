@@ -1,0 +1,271 @@
+"""Work on a Dask cluster instead of local processes (``AUVSIM_DASK_SCHEDULER=tcp://host:8786``).
+
+The runners (:mod:`runner`, :mod:`study_runner`, :mod:`derivative_runner`) hand their units of work
+(a job, a chunk of a study's points, a derivative estimate) to *slots*: one-process pools, each with
+``submit(fn, *args) -> concurrent.futures.Future`` and ``shutdown``. :meth:`Cluster.slot` is a slot
+whose tasks run on the cluster (``client.submit(fn, *args, pure=False, key=…)``); the runners keep
+their claims, stores, requeues and logs, and the service stays the only writer of the database (a
+task returns its rows; the workers never see the database).
+
+- **Progress and cancel across machines** are Dask's own primitives on the scheduler, about a
+  millisecond a round trip on a loopback cluster: a job's progress goes on a ``distributed.Queue``
+  (:class:`ProgressQueue`, a put every 0.2 s at most, as the local Manager queue); a cancel is a
+  ``distributed.Event`` (:class:`Flag`) that the worker reads at most every :data:`CHECK_EVERY_S`
+  (``should_cancel`` is asked about every 1 % of a run and between points: unthrottled that would be
+  a round trip each time); a study slot's points done is scheduler metadata (:class:`Counter`),
+  written at most every :data:`CHECK_EVERY_S`. A chunk not yet started never left the service (the
+  study runner holds the waiting chunks and submits one per slot), so a cancel drops it there.
+- **A dead worker.** The scheduler runs a task whose worker died again elsewhere (up to its
+  ``distributed.scheduler.allowed-failures``, 3 by default); past that, or when the cluster is
+  lost, the slot's future fails with :class:`~concurrent.futures.process.BrokenProcessPool`, as a
+  local slot whose process died: the job is queued again (its attempts counted), the chunk
+  evaluated again one point per chunk. A point stored twice is stored once (``study_point``'s
+  primary key, under the run's claim).
+- **Warm workers.** :class:`~service.jobs.cluster_plugin.WarmUp`, a worker plugin registered at
+  connect, loads the compiled kernel (numba's on-disk cache; :func:`auvsim_core.api.warm_up`) once
+  per worker process, and again in a worker that a nanny restarts, never per task.
+
+``distributed`` is the ``cluster`` extra (``pip install .[cluster]``); it is imported only when the
+setting is given.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+import uuid
+from collections.abc import Callable
+from concurrent.futures import CancelledError, Future
+from concurrent.futures.process import BrokenProcessPool
+from typing import Any
+
+log = logging.getLogger("auvsim.cluster")
+
+CONNECT_TIMEOUT_S = 30.0
+CHECK_EVERY_S = 0.2
+"""Least time between two reads of a cancel flag, or two writes of a counter, by a task [s]."""
+
+
+class Cluster:
+    """The service's connection to a Dask scheduler at ``address`` (its client and warm-up plugin)."""
+
+    def __init__(self, address: str) -> None:
+        from distributed import Client
+
+        from service.jobs.cluster_plugin import WarmUp
+
+        self.address = address
+        self.client = Client(address, timeout=CONNECT_TIMEOUT_S)  # the default: the primitives find it
+        # the plugin's setup on every worker is awaited: in a thread, so the service starts meanwhile
+        # (a task that a cold worker runs first loads the kernel itself)
+        threading.Thread(target=self._warm, args=(WarmUp(),), name="auvsim-dask-warm-up", daemon=True).start()
+        self.prefix = f"auvsim-{uuid.uuid4().hex[:12]}"  # this service's names on the scheduler
+
+    def _warm(self, plugin: Any) -> None:
+        try:
+            self.client.register_plugin(plugin, name=plugin.name)
+        except Exception:
+            log.exception("the dask workers' warm-up plugin could not be registered")
+
+    def slot(self, initializer: Callable[..., None] | None = None, initargs: tuple[Any, ...] = ()) -> Slot:
+        """A slot on the cluster; ``initializer(*initargs)`` runs in the worker before each task (as
+        a process pool's initializer before the first)."""
+        return Slot(self.client, initializer, initargs)
+
+    def name(self, what: str) -> str:
+        """A fresh name for a primitive of this service on the scheduler."""
+        return f"{self.prefix}-{what}-{uuid.uuid4().hex[:8]}"
+
+    def close(self) -> None:
+        self.client.close()
+
+
+class Slot:
+    """A one-process pool's interface (submit, shutdown) whose tasks run on the cluster."""
+
+    def __init__(self, client: Any, initializer: Callable[..., None] | None, initargs: tuple[Any, ...]):
+        self.client = client
+        self.initializer = initializer
+        self.initargs = initargs
+        self._tasks: set[Any] = set()
+
+    def submit(self, fn: Callable[..., Any], *args: Any) -> Future[Any]:
+        """Run ``fn(*args)`` on a worker; a worker lost (past the scheduler's retries) or a cluster
+        lost fails the future with ``BrokenProcessPool``, as a local slot whose process died."""
+        result: Future[Any] = Future()
+        result.set_running_or_notify_cancel()
+        task = self.client.submit(
+            _run, self.initializer, self.initargs, fn, *args, pure=False, key=f"{fn.__name__}-{uuid.uuid4()}"
+        )
+        self._tasks.add(task)
+
+        def done(task: Any) -> None:
+            self._tasks.discard(task)
+            try:
+                result.set_result(task.result())
+            except (CancelledError, OSError) as exc:  # the scheduler or our connection to it is gone
+                result.set_exception(BrokenProcessPool(f"the dask cluster is lost: {exc!r}"))
+            except Exception as exc:
+                lost = type(exc).__name__ == "KilledWorker"  # distributed.KilledWorker
+                result.set_exception(BrokenProcessPool(str(exc)) if lost else exc)
+
+        task.add_done_callback(done)
+        return result
+
+    def shutdown(self, wait: bool = True, cancel_futures: bool = False) -> None:
+        """Cancel the slot's tasks when asked (a running task ends on its own: tell it by its flag)."""
+        if cancel_futures and self._tasks:
+            self.client.cancel(list(self._tasks))
+
+
+def _run(
+    initializer: Callable[..., None] | None, initargs: tuple[Any, ...], fn: Callable[..., Any], *args: Any
+) -> Any:
+    """In the worker: the slot's initializer, then the task."""
+    if initializer is not None:
+        initializer(*initargs)
+    return fn(*args)
+
+
+class Flag:
+    """An event by name on the scheduler (``distributed.Event``), as ``multiprocessing.Event``:
+    ``set`` / ``clear`` / ``is_set``. Pickled by name; in a task, ``is_set`` asks the scheduler at
+    most every :data:`CHECK_EVERY_S` and answers the last value meanwhile."""
+
+    def __init__(self, name: str) -> None:
+        self.name = name
+        self._asked = -CHECK_EVERY_S
+        self._value = False
+
+    def __getstate__(self) -> str:
+        return self.name
+
+    def __setstate__(self, name: str) -> None:
+        self.__init__(name)  # type: ignore[misc]
+
+    def _event(self) -> Any:
+        from distributed import Event
+
+        return Event(self.name)
+
+    def set(self) -> None:
+        self._event().set()
+
+    def clear(self) -> None:
+        self._event().clear()  # the scheduler forgets a cleared event
+
+    def is_set(self) -> bool:
+        now = time.monotonic()
+        if now - self._asked >= CHECK_EVERY_S:
+            self._asked = now
+            self._value = bool(self._event().is_set())
+        return self._value
+
+
+class Cancels:
+    """The job runner's cancel mapping (job id → reason), as its Manager dict: ``cancels[id] = why``
+    sets the job's :class:`Flag`, ``pop`` clears it; in the task, ``id in cancels`` reads it."""
+
+    def __init__(self, prefix: str) -> None:
+        self.prefix = prefix
+        self._reasons: dict[str, str] = {}
+        self._flags: dict[str, Flag] = {}  # in the task: one per job id, read at most every 0.2 s
+
+    def __getstate__(self) -> str:
+        return self.prefix
+
+    def __setstate__(self, prefix: str) -> None:
+        self.__init__(prefix)  # type: ignore[misc]
+
+    def _flag(self, job_id: str) -> Flag:
+        return Flag(f"{self.prefix}-cancel-{job_id}")
+
+    def __setitem__(self, job_id: str, reason: str) -> None:
+        self._reasons[job_id] = reason
+        self._flag(job_id).set()
+
+    def pop(self, job_id: str, default: str | None = None) -> str | None:
+        self._flag(job_id).clear()
+        return self._reasons.pop(job_id, default)
+
+    def __contains__(self, job_id: object) -> bool:
+        ident = str(job_id)
+        if ident not in self._flags:
+            self._flags[ident] = self._flag(ident)
+        return self._flags[ident].is_set()
+
+
+class Counter:
+    """A shared integer by name (the scheduler's metadata), as ``multiprocessing.Value``'s
+    ``value``; a task's writes reach the scheduler at most every :data:`CHECK_EVERY_S`."""
+
+    def __init__(self, name: str) -> None:
+        self.name = name
+        self._written = -CHECK_EVERY_S
+
+    def __getstate__(self) -> str:
+        return self.name
+
+    def __setstate__(self, name: str) -> None:
+        self.__init__(name)  # type: ignore[misc]
+
+    @property
+    def value(self) -> int:
+        from distributed import get_client
+
+        return int(get_client().get_metadata(["auvsim", self.name], default=0))
+
+    @value.setter
+    def value(self, count: int) -> None:
+        now = time.monotonic()
+        if count == 0 or now - self._written >= CHECK_EVERY_S:
+            from distributed import get_client
+
+            self._written = now
+            get_client().set_metadata(["auvsim", self.name], count)
+
+
+class ProgressQueue:
+    """The job runner's progress queue, as its Manager queue: ``put`` in the task, ``get(timeout)``
+    and ``get_nowait`` (raising ``queue.Empty``) in the service; a ``distributed.Queue`` by name."""
+
+    def __init__(self, name: str) -> None:
+        self.name = name
+        self._queue: Any = None
+        self._buffer: list[Any] = []
+
+    def __getstate__(self) -> str:
+        return self.name
+
+    def __setstate__(self, name: str) -> None:
+        self.__init__(name)  # type: ignore[misc]
+
+    def _q(self) -> Any:
+        if self._queue is None:
+            from distributed import Queue
+
+            self._queue = Queue(self.name)
+        return self._queue
+
+    def put(self, item: tuple[str, float]) -> None:
+        self._q().put(item)
+
+    def get(self, timeout: float) -> Any:
+        import queue as stdlib_queue
+
+        if not self._buffer:
+            try:
+                self._buffer = [self._q().get(timeout=timeout)]
+            except TimeoutError:
+                raise stdlib_queue.Empty from None
+        return self._buffer.pop(0)
+
+    def get_nowait(self) -> Any:
+        import queue as stdlib_queue
+
+        if not self._buffer:
+            self._buffer = list(self._q().get(batch=True))
+        if not self._buffer:
+            raise stdlib_queue.Empty
+        return self._buffer.pop(0)

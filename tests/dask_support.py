@@ -1,0 +1,123 @@
+"""A real Dask cluster for the tests: ``dask scheduler`` and two ``dask worker`` processes (one worker
+process, one thread each) on loopback, started once per test session (per xdist worker), stopped
+at exit. The workers import this checkout's code (``PYTHONPATH``), as the service does."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from contextlib import suppress
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+from api_support import free_port
+
+ROOT = Path(__file__).resolve().parents[1]
+DASK = Path(sys.executable).with_name("dask")
+START_TIMEOUT_S = 60.0
+
+
+@dataclass
+class DaskCluster:
+    """A running scheduler (``address``) and its worker processes (each a nanny and its worker)."""
+
+    address: str
+    processes: list[subprocess.Popen[bytes]]
+    log_dir: Path
+
+    def worker_pids(self) -> dict[str, int]:
+        """The worker processes (not their nannies) by address."""
+        from distributed import Client
+
+        with Client(self.address, timeout=30, set_as_default=False) as client:
+            return dict(client.run(os.getpid))
+
+    def busy_worker_pid(self, key_prefix: str) -> int | None:
+        """A worker process running a task whose key starts with ``key_prefix`` now, if any."""
+        from distributed import Client
+
+        with Client(self.address, timeout=30, set_as_default=False) as client:
+            pids = dict(client.run(os.getpid))
+            for address, keys in client.processing().items():
+                if any(str(k).startswith(key_prefix) for k in keys) and address in pids:
+                    return int(pids[address])
+        return None
+
+    def log(self) -> str:
+        return "\n".join(p.read_text() for p in sorted(self.log_dir.glob("*.log")))
+
+
+def env() -> dict[str, str]:
+    return {k: v for k, v in os.environ.items() if not k.startswith("AUVSIM_")} | {
+        "PYTHONPATH": str(ROOT),
+    }
+
+
+def start_cluster(log_dir: Path, workers: int = 2) -> DaskCluster:
+    port = free_port()
+    address = f"tcp://127.0.0.1:{port}"
+    processes: list[subprocess.Popen[bytes]] = []
+
+    def launch(name: str, *args: str) -> None:
+        log = (log_dir / f"{name}.log").open("wb")
+        processes.append(
+            subprocess.Popen(
+                [str(DASK), *args], env=env(), stdout=log, stderr=subprocess.STDOUT, start_new_session=True
+            )
+        )
+
+    launch("scheduler", "scheduler", "--host", "127.0.0.1", "--port", str(port), "--dashboard-address", ":0")
+    for i in range(workers):
+        launch(
+            f"worker-{i}",
+            "worker",
+            address,
+            "--nworkers",
+            "1",
+            "--nthreads",
+            "1",
+            "--host",
+            "127.0.0.1",
+            "--dashboard-address",
+            ":0",
+        )
+    cluster = DaskCluster(address, processes, log_dir)
+    deadline = time.monotonic() + START_TIMEOUT_S
+    while True:
+        try:
+            if len(cluster.worker_pids()) == workers:
+                return cluster
+        except OSError:
+            pass
+        if time.monotonic() > deadline or any(p.poll() is not None for p in processes):
+            stop_cluster(cluster)
+            raise RuntimeError(f"the dask cluster did not start:\n{cluster.log()}")
+        time.sleep(0.3)
+
+
+def stop_cluster(cluster: DaskCluster) -> None:
+    for process in reversed(cluster.processes):  # workers (and their nannies' children) first
+        with suppress(ProcessLookupError):
+            os.killpg(process.pid, signal.SIGTERM)
+    for process in cluster.processes:
+        try:
+            process.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            with suppress(ProcessLookupError):
+                os.killpg(process.pid, signal.SIGKILL)
+            process.wait(timeout=10)
+
+
+@pytest.fixture(scope="session")
+def dask_cluster(tmp_path_factory: pytest.TempPathFactory) -> Iterator[DaskCluster]:
+    pytest.importorskip("distributed", reason="the cluster extra (pip install .[cluster])")
+    cluster = start_cluster(tmp_path_factory.mktemp("dask"))
+    try:
+        yield cluster
+    finally:
+        stop_cluster(cluster)
