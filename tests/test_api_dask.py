@@ -21,7 +21,7 @@ from test_api_studies import GRID, LONG_TURN, TURN, csv_rows, point_rows, submit
 pytestmark = pytest.mark.server  # starts real `auvsim serve` and dask processes
 
 __all__ = ["dask_cluster"]  # the session's cluster, a fixture
-SETTINGS = {"AUVSIM_WORKERS": "2", "AUVSIM_STUDY_WORKERS": "2"}
+SETTINGS = {"AUVSIM_WORKERS": "2", "AUVSIM_STUDY_WORKERS": "2", "AUVSIM_MAX_STEPS_PER_JOB": "1000000"}
 
 
 @pytest.fixture(scope="module")
@@ -99,6 +99,22 @@ def test_a_dask_worker_killed_mid_sweep_costs_its_chunk_only(
     rows = point_rows(on_dask.data_dir, sweep["id"])
     assert [idx for idx, _, _ in rows] == list(range(60))
     assert all(n == 1 for _, n, _ in rows)  # each point once
+    wait_for(lambda: len(dask_cluster.worker_pids()) == 2, 60, "the nanny's new worker")
+
+
+def test_a_job_whose_dask_worker_dies_is_queued_again(
+    client: httpx.Client, on_dask: Server, dask_cluster: DaskCluster
+) -> None:
+    long_run = TURN | {"duration_s": 10_000.0, "output_every": 100}  # 10⁶ steps, seconds
+    job = client.post("/jobs", json={"scenario": long_run})
+    assert job.status_code == 202, job.text
+    progress = f"/jobs/{job.json()['id']}"
+    wait_for(lambda: client.get(progress).json()["progress"] > 0.05, 30, "the job to run")  # in a worker
+    victim = wait_for(lambda: dask_cluster.busy_worker_pid("run_job-"), 30, "a worker running the job")
+    os.kill(victim, signal.SIGKILL)
+    done = wait_final(client, job.json()["id"])
+    assert (done["status"], done["attempts"]) == ("succeeded", 2), done  # run again, the attempt counted
+    assert "the worker process running the job died (worker" in on_dask.log()
     wait_for(lambda: len(dask_cluster.worker_pids()) == 2, 60, "the nanny's new worker")
 
 

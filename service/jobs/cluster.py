@@ -15,12 +15,14 @@ task returns its rows; the workers never see the database).
   a round trip each time); a study slot's points done is scheduler metadata (:class:`Counter`),
   written at most every :data:`CHECK_EVERY_S`. A chunk not yet started never left the service (the
   study runner holds the waiting chunks and submits one per slot), so a cancel drops it there.
-- **A dead worker.** The scheduler runs a task whose worker died again elsewhere (up to its
-  ``distributed.scheduler.allowed-failures``, 3 by default); past that, or when the cluster is
-  lost, the slot's future fails with :class:`~concurrent.futures.process.BrokenProcessPool`, as a
-  local slot whose process died: the job is queued again (its attempts counted), the chunk
-  evaluated again one point per chunk. A point stored twice is stored once (``study_point``'s
-  primary key, under the run's claim).
+- **A dead worker.** The scheduler runs a task whose worker died again elsewhere. A study's chunk
+  may run again (``rerun``; its points are stored once: ``study_point``'s primary key, under the
+  run's claim), up to the scheduler's ``distributed.scheduler.allowed-failures`` (3 by default). A
+  job's or a derivative estimate's second run refuses to start (a flag on the scheduler says it
+  started): the slot's future fails with :class:`~concurrent.futures.process.BrokenProcessPool`,
+  as a local slot's whose process died, and the runner queues the job again, counting the attempt
+  (the claim token). So does a chunk past the allowed failures (evaluated again one point per
+  chunk) and any task when the cluster is lost.
 - **Warm workers.** :class:`~service.jobs.cluster_plugin.WarmUp`, a worker plugin registered at
   connect, loads the compiled kernel (numba's on-disk cache; :func:`auvsim_core.api.warm_up`) once
   per worker process, and again in a worker that a nanny restarts, never per task.
@@ -31,6 +33,7 @@ setting is given.
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import threading
 import time
@@ -68,10 +71,19 @@ class Cluster:
         except Exception:
             log.exception("the dask workers' warm-up plugin could not be registered")
 
-    def slot(self, initializer: Callable[..., None] | None = None, initargs: tuple[Any, ...] = ()) -> Slot:
+    def slot(
+        self,
+        initializer: Callable[..., None] | None = None,
+        initargs: tuple[Any, ...] = (),
+        *,
+        rerun: bool = False,
+    ) -> Slot:
         """A slot on the cluster; ``initializer(*initargs)`` runs in the worker before each task (as
-        a process pool's initializer before the first)."""
-        return Slot(self.client, initializer, initargs)
+        a process pool's initializer before the first). ``rerun``: a task whose worker died may run
+        again on another worker (a study's chunk: its points are stored once); else the slot's
+        future fails with ``BrokenProcessPool`` instead, as a local slot's, and the runner queues
+        the job again, counting the attempt."""
+        return Slot(self.client, initializer, initargs, rerun)
 
     def name(self, what: str) -> str:
         """A fresh name for a primitive of this service on the scheduler."""
@@ -81,22 +93,32 @@ class Cluster:
         self.client.close()
 
 
+class WorkerLost(Exception):
+    """A task started again after its worker died, in a slot that does not run tasks twice."""
+
+
 class Slot:
     """A one-process pool's interface (submit, shutdown) whose tasks run on the cluster."""
 
-    def __init__(self, client: Any, initializer: Callable[..., None] | None, initargs: tuple[Any, ...]):
+    def __init__(
+        self, client: Any, initializer: Callable[..., None] | None, initargs: tuple[Any, ...], rerun: bool
+    ) -> None:
         self.client = client
         self.initializer = initializer
         self.initargs = initargs
+        self.rerun = rerun
         self._tasks: set[Any] = set()
 
     def submit(self, fn: Callable[..., Any], *args: Any) -> Future[Any]:
-        """Run ``fn(*args)`` on a worker; a worker lost (past the scheduler's retries) or a cluster
-        lost fails the future with ``BrokenProcessPool``, as a local slot whose process died."""
+        """Run ``fn(*args)`` on a worker; a worker lost (past the scheduler's retries, or at all
+        without ``rerun``) or a cluster lost fails the future with ``BrokenProcessPool``, as a local
+        slot's whose process died."""
         result: Future[Any] = Future()
         result.set_running_or_notify_cancel()
+        key = f"{fn.__name__}-{uuid.uuid4()}"
+        started = None if self.rerun else Flag(f"auvsim-started-{key}")
         task = self.client.submit(
-            _run, self.initializer, self.initargs, fn, *args, pure=False, key=f"{fn.__name__}-{uuid.uuid4()}"
+            _run, started, self.initializer, self.initargs, fn, *args, pure=False, key=key
         )
         self._tasks.add(task)
 
@@ -107,8 +129,12 @@ class Slot:
             except (CancelledError, OSError) as exc:  # the scheduler or our connection to it is gone
                 result.set_exception(BrokenProcessPool(f"the dask cluster is lost: {exc!r}"))
             except Exception as exc:
-                lost = type(exc).__name__ == "KilledWorker"  # distributed.KilledWorker
+                lost = isinstance(exc, WorkerLost) or type(exc).__name__ == "KilledWorker"
                 result.set_exception(BrokenProcessPool(str(exc)) if lost else exc)
+            finally:
+                if started is not None:
+                    with contextlib.suppress(Exception):
+                        started.clear()  # the scheduler forgets it
 
         task.add_done_callback(done)
         return result
@@ -120,9 +146,18 @@ class Slot:
 
 
 def _run(
-    initializer: Callable[..., None] | None, initargs: tuple[Any, ...], fn: Callable[..., Any], *args: Any
+    started: Flag | None,
+    initializer: Callable[..., None] | None,
+    initargs: tuple[Any, ...],
+    fn: Callable[..., Any],
+    *args: Any,
 ) -> Any:
-    """In the worker: the slot's initializer, then the task."""
+    """In the worker: refuse a second run (``started`` was set by a worker that died), the slot's
+    initializer, then the task."""
+    if started is not None:
+        if started.is_set():
+            raise WorkerLost(f"the dask worker running {fn.__name__} died")
+        started.set()
     if initializer is not None:
         initializer(*initargs)
     return fn(*args)

@@ -168,7 +168,7 @@ class StudyRunner:
         if self.dask is not None:  # the same shared values, on the scheduler
             flag = cluster.Flag(self.dask.name("cancel"))
             counter = cluster.Counter(self.dask.name("done"))
-            return Slot(self.dask.slot(study_worker.use_slot, (flag, counter)), flag, counter)
+            return Slot(self.dask.slot(study_worker.use_slot, (flag, counter), rerun=True), flag, counter)
         cancel = old.cancel if old else self._context.Event()
         done = old.done if old else self._context.Value("i", 0, lock=False)
         executor = ProcessPoolExecutor(
