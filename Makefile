@@ -8,7 +8,7 @@ STAMP := $(VENV)/.installed
 
 LOCK := --quiet --generate-hashes --strip-extras --allow-unsafe --no-emit-index-url --no-emit-find-links
 
-# The locked versions (requirements/test.txt: the package's, test and bem extras, with hashes), then
+# The locked versions (requirements/test.txt: the package's, test, bem and cluster extras, with hashes), then
 # the project itself on top, editable and without resolving anything again.
 $(STAMP): pyproject.toml requirements/test.txt
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
@@ -47,11 +47,12 @@ browser:
 test: install lint typecheck browser
 	$(BIN)/python -m pytest -n 2 --dist loadfile
 
-# Lock files from pyproject.toml's ranges (pip-tools): base (the image) and test (make, CI).
+# Lock files from pyproject.toml's ranges (pip-tools): base (the image: the service and its Dask
+# scheduler and workers) and test (make, CI).
 lock: install
 	$(BIN)/python -m pip install --quiet pip-tools==7.7.0
-	$(BIN)/pip-compile $(LOCK) -o requirements/base.txt pyproject.toml
-	$(BIN)/pip-compile $(LOCK) --extra test --extra bem -o requirements/test.txt pyproject.toml
+	$(BIN)/pip-compile $(LOCK) --extra cluster -o requirements/base.txt pyproject.toml
+	$(BIN)/pip-compile $(LOCK) --extra test --extra bem --extra cluster -o requirements/test.txt pyproject.toml
 
 # The documentation site (MkDocs, docs/ and the API reference from the docstrings) into build/site.
 docs: install
