@@ -36,6 +36,7 @@ nav:
       - The web service: service.md
       - The browser GUI: gui.md
       - Deployment: deployment.md
+      - "Dask: the work on a cluster": cluster-dask.md
   - Physics and validation:
       - The models and their switches: physics.md
       - Stability of the straight run: stability.md

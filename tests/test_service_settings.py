@@ -51,3 +51,12 @@ def test_bad_values_name_the_variable_and_the_range(name: str, value: str) -> No
 )
 def test_loopback(host: str, loopback: bool) -> None:
     assert Settings(host=host).is_loopback is loopback
+
+
+def test_the_dask_scheduler_is_an_address_or_nothing() -> None:
+    assert Settings.from_env({}).dask_scheduler == ""  # the local processes
+    address = "tcp://10.0.0.5:8786"
+    assert Settings.from_env({"AUVSIM_DASK_SCHEDULER": address}).dask_scheduler == address
+    for bad in ("10.0.0.5:8786", "tcp://10.0.0.5", "http://scheduler:8786"):
+        with pytest.raises(SettingsError, match=r"AUVSIM_DASK_SCHEDULER = .*tcp://host:port"):
+            Settings.from_env({"AUVSIM_DASK_SCHEDULER": bad})
