@@ -53,11 +53,13 @@ def _serve(args: argparse.Namespace) -> int:
             "AUVSIM_DATABASE_URL), or bind to 127.0.0.1."
         )
     print(f"AUVSIM service on {settings.url}  (GUI {settings.url}/, docs {settings.url}/docs)", flush=True)
-    print(
-        f"  database {_redacted(settings.database_url)}, {settings.workers} worker processes, "
-        f"{settings.study_worker_count} study worker processes",
-        flush=True,
+    where = (
+        f"jobs and chunks on the dask cluster {settings.dask_scheduler}, {settings.workers} and "
+        f"{settings.study_worker_count} at a time"
+        if settings.dask_scheduler
+        else f"{settings.workers} worker processes, {settings.study_worker_count} study worker processes"
     )
+    print(f"  database {_redacted(settings.database_url)}, {where}", flush=True)
     if keys:
         print(
             "  API keys required: Authorization: Bearer <key> on every route but /health and the API "
