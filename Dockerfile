@@ -23,7 +23,7 @@ RUN pip install --quiet --require-hashes -r /tmp/build/requirements.txt \
  && find /opt/venv/lib/python3.11/site-packages -depth -type d -name tests \
         -path '*/site-packages/*/tests' -exec rm -rf {} + \
  && python3 -c "import numpy, scipy.integrate, scipy.interpolate, scipy.optimize, numba, matplotlib.pyplot, \
-fastapi, sqlmodel, alembic, uvicorn"
+fastapi, sqlmodel, alembic, uvicorn, distributed"
 
 # Then the project itself (a regular, non-editable install; package data included).
 COPY . /tmp/build/src
