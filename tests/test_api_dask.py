@@ -102,6 +102,16 @@ def test_a_dask_worker_killed_mid_sweep_costs_its_chunk_only(
     wait_for(lambda: len(dask_cluster.worker_pids()) == 2, 60, "the nanny's new worker")
 
 
+def test_cancel_a_running_job_on_dask(client: httpx.Client) -> None:
+    job = client.post("/jobs", json={"scenario": TURN | {"duration_s": 10_000.0, "output_every": 100}}).json()
+    wait_for(lambda: client.get(f"/jobs/{job['id']}").json()["progress"] > 0.02, 30, "the job to run")
+    asked = time.monotonic()
+    assert client.post(f"/jobs/{job['id']}/cancel").status_code == 202
+    done = wait_final(client, job["id"], timeout_s=10)
+    assert (done["status"], done["attempts"]) == ("cancelled", 1), done
+    assert time.monotonic() - asked < 3.0  # the flag is read every 0.2 s, within about 1 % of the run
+
+
 def test_a_job_whose_dask_worker_dies_is_queued_again(
     client: httpx.Client, on_dask: Server, dask_cluster: DaskCluster
 ) -> None:
