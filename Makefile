@@ -8,7 +8,8 @@ STAMP := $(VENV)/.installed
 
 LOCK := --quiet --generate-hashes --strip-extras --allow-unsafe --no-emit-index-url --no-emit-find-links
 
-# The locked versions (requirements/test.txt: the package's, test, bem and postgres extras, with hashes), then
+# The locked versions (requirements/test.txt: the package's, test, bem, postgres and cluster extras, with
+# hashes), then
 # the project itself on top, editable and without resolving anything again.
 $(STAMP): pyproject.toml requirements/test.txt
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
@@ -58,12 +59,12 @@ postgres:
 test: install lint typecheck browser postgres
 	$(BIN)/python -m pytest -n 2 --dist loadfile
 
-# Lock files from pyproject.toml's ranges (pip-tools): base (the image: the package and PostgreSQL's
-# driver) and test (make, CI).
+# Lock files from pyproject.toml's ranges (pip-tools): base (the image: the service with PostgreSQL's
+# driver, and its Dask scheduler and workers) and test (make, CI).
 lock: install
 	$(BIN)/python -m pip install --quiet pip-tools==7.7.0
-	$(BIN)/pip-compile $(LOCK) --extra postgres -o requirements/base.txt pyproject.toml
-	$(BIN)/pip-compile $(LOCK) --extra test --extra bem --extra postgres -o requirements/test.txt pyproject.toml
+	$(BIN)/pip-compile $(LOCK) --extra postgres --extra cluster -o requirements/base.txt pyproject.toml
+	$(BIN)/pip-compile $(LOCK) --extra test --extra bem --extra postgres --extra cluster -o requirements/test.txt pyproject.toml
 
 # The documentation site (MkDocs, docs/ and the API reference from the docstrings) into build/site.
 docs: install

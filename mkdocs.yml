@@ -39,6 +39,7 @@ nav:
       - The browser GUI: gui.md
       - Deployment: deployment.md
       - Running a cluster: cluster.md
+      - "Dask: the work on a cluster": cluster-dask.md
   - Physics and validation:
       - The models and their switches: physics.md
       - Stability of the straight run: stability.md

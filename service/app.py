@@ -25,6 +25,7 @@ from service.demo import load_demo_designs
 from service.deps import Services
 from service.documents import MAX_DEPTH, audit_stored
 from service.jobs import lease as leases
+from service.jobs.cluster import Cluster
 from service.jobs.derivative_runner import DerivativeRunner
 from service.jobs.feed import ChangeFeed
 from service.jobs.lease import Lease
@@ -65,6 +66,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             await run_in_threadpool(services.derivative_runner.stop)
             await run_in_threadpool(services.study_runner.stop)
             await run_in_threadpool(lease.stop)
+            if services.dask is not None:
+                await run_in_threadpool(services.dask.close)
             services.db.dispose()
 
     app = FastAPI(
@@ -103,8 +106,11 @@ def start(settings: Settings) -> tuple[Services, Lease]:
     db = Database(settings.database_url)
     revision = migrations.upgrade(db.engine)
     lease = leases.for_service(db, settings.lease_s, dispatches=settings.workers > 0)
-    runner = JobRunner(db, settings.workers, settings.max_attempts, lease)
-    derivative_runner = DerivativeRunner(db, settings.workers > 0, settings.max_attempts, lease)
+    dask = Cluster(settings.dask_scheduler) if settings.dask_scheduler else None
+    if dask is not None:
+        log.info("simulations, studies and derivative jobs run on the dask cluster %s", dask.address)
+    runner = JobRunner(db, settings.workers, settings.max_attempts, lease, dask)
+    derivative_runner = DerivativeRunner(db, settings.workers > 0, settings.max_attempts, lease, dask)
     if settings.load_demo:
         added = load_demo_designs(db)
         if added:
@@ -121,7 +127,9 @@ def start(settings: Settings) -> tuple[Services, Lease]:
             )
     runner.start()
     derivative_runner.start()
-    study_runner = StudyRunner(db, settings.study_worker_count, settings.max_attempts, held=lease.held)
+    study_runner = StudyRunner(
+        db, settings.study_worker_count, settings.max_attempts, held=lease.held, dask=dask
+    )
     lease.watch(acquired=study_runner.recover, changed=functools.partial(_lease_changed, lease, study_runner))
     study_runner.start(recover=False)
     lease.start()
@@ -136,6 +144,7 @@ def start(settings: Settings) -> tuple[Services, Lease]:
         schema_revision=revision,
         derivative_runner=derivative_runner,
         study_runner=study_runner,
+        dask=dask,
     )
     return services, lease
 

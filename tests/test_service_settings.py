@@ -65,3 +65,12 @@ def test_study_settings_default_to_the_job_workers() -> None:
     assert rows.study_max_trajectory_rows == 1000
     with pytest.raises(SettingsError, match=r"AUVSIM_STUDY_WORKERS = -1: must be an integer in \[0, 256\]"):
         Settings.from_env({"AUVSIM_STUDY_WORKERS": "-1"})
+
+
+def test_the_dask_scheduler_is_an_address_or_nothing() -> None:
+    assert Settings.from_env({}).dask_scheduler == ""  # the local processes
+    address = "tcp://10.0.0.5:8786"
+    assert Settings.from_env({"AUVSIM_DASK_SCHEDULER": address}).dask_scheduler == address
+    for bad in ("10.0.0.5:8786", "tcp://10.0.0.5", "http://scheduler:8786"):
+        with pytest.raises(SettingsError, match=r"AUVSIM_DASK_SCHEDULER = .*tcp://host:port"):
+            Settings.from_env({"AUVSIM_DASK_SCHEDULER": bad})
