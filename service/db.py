@@ -30,6 +30,7 @@ from sqlalchemy.engine import make_url
 from sqlmodel import Session, create_engine
 
 BUSY_TIMEOUT_MS = 10_000
+STALLED_WRITER_MS = BUSY_TIMEOUT_MS // 2  # PostgreSQL: this long idle in a write transaction ends it
 WRITE_LOCK_KEY = 0x41555653  # "AUVS": PostgreSQL's advisory lock of the writers' queue
 _WRITE = "auvsim_write"
 
@@ -105,4 +106,7 @@ def _configure_postgresql(engine: Engine) -> None:
     def _on_begin(connection: Any) -> None:
         if connection.get_execution_options().get(_WRITE, False):
             connection.exec_driver_sql(f"SET LOCAL lock_timeout = {BUSY_TIMEOUT_MS}")
+            # a writer that stalls inside its transaction (a paused VM, SIGSTOP, a network cut) is
+            # ended by the server, its lock released, rather than holding every replica's writes
+            connection.exec_driver_sql(f"SET LOCAL idle_in_transaction_session_timeout = {STALLED_WRITER_MS}")
             connection.exec_driver_sql(f"SELECT pg_advisory_xact_lock({WRITE_LOCK_KEY})")

@@ -177,3 +177,38 @@ def test_a_read_then_write_sees_every_writer_before_it(db: Database) -> None:
     assert not errors
     with db.read() as session:
         assert queue.active_count(session, team.pk) == 5
+
+
+@pytest.mark.parametrize("backend", ["postgresql"])
+def test_a_writer_stalled_in_its_transaction_loses_it_and_the_lock(
+    db: Database, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A replica paused inside a write transaction (SIGSTOP, a paused VM) would hold the writers'
+    lock of every replica: the server ends its session after STALLED_WRITER_MS idle, the others go on."""
+    import time
+
+    from service import db as db_module
+
+    monkeypatch.setattr(db_module, "STALLED_WRITER_MS", 300)
+    ensure_team(db, "local")
+    stalled_error: list[BaseException] = []
+    inside = threading.Event()
+
+    def stalled() -> None:
+        try:
+            with db.write() as session:
+                session.exec(text("UPDATE team SET name = name"))  # type: ignore[call-overload]
+                inside.set()
+                time.sleep(2.0)  # idle in the transaction, holding the lock, as a paused process
+        except BaseException as exc:
+            stalled_error.append(exc)
+
+    thread = threading.Thread(target=stalled)
+    thread.start()
+    assert inside.wait(10)
+    began = time.monotonic()
+    ensure_team(db, "other")  # another writer: waits for the lock, then gets it
+    waited = time.monotonic() - began
+    thread.join(10)
+    assert waited < 1.5, waited  # the 0.3 s timeout, not the stall's 2 s nor the 10 s lock timeout
+    assert stalled_error, "the stalled transaction must not commit after the server ended it"
