@@ -5,10 +5,12 @@ from __future__ import annotations
 
 import json
 from collections.abc import Callable, Coroutine
-from typing import Any
+from typing import Any, TypeVar
 
 from fastapi import Request, Response
 from fastapi.routing import APIRoute
+from sqlalchemy.exc import IntegrityError
+from sqlmodel import SQLModel
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from service.documents import check_document, too_deep
@@ -101,3 +103,37 @@ class StrictJSONRoute(APIRoute):
             return await handler(StrictJSONRequest(request.scope, request.receive))
 
         return strict
+
+
+Row = TypeVar("Row", bound=SQLModel)
+
+
+def add_within_team_bound(
+    db: Any, limit: int, team_pk: int, row: Row, replay: Callable[[], Row | None]
+) -> Row | None:
+    """Add ``row`` (a job or a study) unless the team already has ``limit`` queued or running ones
+    (429), counted and added in one write transaction; a study counts as one job.
+
+    Returns None when it was added; the stored row when the same idempotency key was added at
+    the same moment by another request (``replay()`` reads it).
+    """
+    from service.jobs import queue
+
+    try:
+        with db.write() as session:
+            if queue.active_count(session, team_pk) >= limit:
+                raise Problem(
+                    429,
+                    "too-many-jobs",
+                    "Too many jobs",
+                    f"the team has {limit} queued or running jobs and studies, the limit "
+                    "(AUVSIM_MAX_JOBS_PER_TEAM; a study counts as one job); wait for some to finish",
+                    limit=limit,
+                    headers={"Retry-After": "10"},
+                )
+            session.add(row)
+    except IntegrityError:  # the same key, submitted at the same moment
+        replayed = replay()
+        assert replayed is not None
+        return replayed
+    return None

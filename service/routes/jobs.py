@@ -10,7 +10,6 @@ from typing import Annotated, Any
 
 from fastapi import APIRouter, Depends, Header, Response
 from fastapi.sse import EventSourceResponse, ServerSentEvent
-from sqlalchemy.exc import IntegrityError
 from sqlmodel import Session, col, select
 from starlette.concurrency import run_in_threadpool
 
@@ -21,7 +20,7 @@ from service.deps import Services, ServicesDep, TeamDep
 from service.documents import check_document, check_name, check_size
 from service.jobs import queue
 from service.jobs.feed import Subscription
-from service.limits import StrictJSONRoute
+from service.limits import StrictJSONRoute, add_within_team_bound
 from service.models import Design, Job, JobStatus, as_utc, utcnow
 from service.pagination import DEFAULT_PAGE, Cursor, Limit, decode, encode
 from service.problems import Problem, design_problem, links, not_found, problem_responses
@@ -207,24 +206,15 @@ def create_job(
             idempotency_key=idempotency_key,
             request_hash=request_hash,
         )
-        try:
-            with services.db.write() as session:  # counted and added in one (immediate) transaction
-                limit = services.settings.max_jobs_per_team
-                if queue.active_count(session, team.pk) >= limit:
-                    raise Problem(
-                        429,
-                        "too-many-jobs",
-                        "Too many jobs",
-                        f"the team has {limit} queued or running jobs, the limit "
-                        "(AUVSIM_MAX_JOBS_PER_TEAM); wait for some to finish",
-                        limit=limit,
-                        headers={"Retry-After": "10"},
-                    )
-                session.add(row)
-        except IntegrityError:  # the same key, submitted at the same moment
-            assert idempotency_key is not None
-            replayed = _replay(services, team, idempotency_key, request_hash)
-            assert replayed is not None
+        assert team.pk is not None
+        replayed = add_within_team_bound(
+            services.db,
+            services.settings.max_jobs_per_team,
+            team.pk,
+            row,
+            lambda: _replay(services, team, idempotency_key or "", request_hash),
+        )
+        if replayed is not None:
             row = replayed
         else:
             services.runner.wake()
