@@ -32,32 +32,12 @@ import httpx
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
+sys.path.insert(0, str(ROOT / "bench"))
 
 from api_support import start_server  # noqa: E402  (the tests' harness, not a package)
+from sweep import study_document  # noqa: E402  (the same grid as the library's bench)
 
-RUDDER_AREAS = 40
-RUDDER_ANGLES = 25
-
-
-def study_document(output_every: int = 1) -> dict[str, Any]:
-    """The benchmark's sweep document (40 × 25 points), as ``bench/sweep.py`` has it."""
-    return {
-        "name": "bench-sweep",
-        "scenario": {
-            "design": "fig5-myring",
-            "speed_m_s": 1.0,
-            "initial_depth_m": 5.0,
-            "duration_s": 100.0,
-            "dt_s": 0.01,
-            "output_every": output_every,
-            "maneuver": {"type": "turning", "rudder_deg": 15.0, "start_s": 5.0, "hold_depth": True},
-        },
-        "axes": [
-            {"path": "design.fins.rudder.area_m2", "start": 0.004, "stop": 0.016, "num": RUDDER_AREAS},
-            {"path": "maneuver.rudder_deg", "start": 3.0, "stop": 15.0, "num": RUDDER_ANGLES},
-        ],
-        "mode": "grid",
-    }
+__all__ = ["run_sweep", "study_document"]
 
 
 def _rss_mb(pid: int) -> float:
