@@ -14,8 +14,9 @@ committed, whatever the number of processes:
   what was committed before. Reads take no lock (MVCC). Waiting longer than the busy timeout for
   the queue fails the transaction, as SQLite's "database is locked" does.
 
-A conditional ``UPDATE … WHERE`` (a claim, a lease) is atomic on its own on both, and may run
-outside the queue, in a transaction of ``Database.engine`` itself.
+A conditional ``UPDATE … WHERE`` (the dispatcher lease) is atomic on its own on both, and may run
+outside the queue, in a :meth:`Database.atomic` transaction: no turn in the queue, but the same
+timeouts, so that a replica paused inside it cannot hold the row it locked for ever.
 """
 
 from __future__ import annotations
@@ -25,7 +26,7 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
-from sqlalchemy import Engine, event
+from sqlalchemy import Connection, Engine, event
 from sqlalchemy.engine import make_url
 from sqlmodel import Session, create_engine
 
@@ -33,6 +34,7 @@ BUSY_TIMEOUT_MS = 10_000
 STALLED_WRITER_MS = BUSY_TIMEOUT_MS // 2  # PostgreSQL: this long idle in a write transaction ends it
 WRITE_LOCK_KEY = 0x41555653  # "AUVS": PostgreSQL's advisory lock of the writers' queue
 _WRITE = "auvsim_write"
+_ATOMIC = "auvsim_atomic"
 
 
 class Database:
@@ -60,6 +62,7 @@ class Database:
             )
             _configure_postgresql(self.engine)
         self._write_engine = self.engine.execution_options(**{_WRITE: True})
+        self._atomic_engine = self.engine.execution_options(**{_ATOMIC: True})
 
     @property
     def backend(self) -> str:
@@ -78,6 +81,14 @@ class Database:
         (``BEGIN IMMEDIATE`` on SQLite, the advisory lock on PostgreSQL), committed at exit."""
         with Session(self._write_engine, expire_on_commit=False) as session, session.begin():
             yield session
+
+    @contextmanager
+    def atomic(self) -> Iterator[Connection]:
+        """A transaction outside the writers' queue, for one conditional statement, committed at
+        exit; a lock waited for past the busy timeout fails it, and on PostgreSQL a stall inside it
+        (idle past ``STALLED_WRITER_MS``) ends it, as for a writer."""
+        with self._atomic_engine.begin() as connection:
+            yield connection
 
     def dispose(self) -> None:
         self.engine.dispose()
@@ -104,9 +115,12 @@ def _configure_sqlite(engine: Engine) -> None:
 def _configure_postgresql(engine: Engine) -> None:
     @event.listens_for(engine, "begin")
     def _on_begin(connection: Any) -> None:
-        if connection.get_execution_options().get(_WRITE, False):
+        options = connection.get_execution_options()
+        writes = options.get(_WRITE, False)
+        if writes or options.get(_ATOMIC, False):
             connection.exec_driver_sql(f"SET LOCAL lock_timeout = {BUSY_TIMEOUT_MS}")
             # a writer that stalls inside its transaction (a paused VM, SIGSTOP, a network cut) is
-            # ended by the server, its lock released, rather than holding every replica's writes
+            # ended by the server, its locks released, rather than holding every replica's writes
             connection.exec_driver_sql(f"SET LOCAL idle_in_transaction_session_timeout = {STALLED_WRITER_MS}")
+        if writes:
             connection.exec_driver_sql(f"SELECT pg_advisory_xact_lock({WRITE_LOCK_KEY})")

@@ -109,15 +109,19 @@ def submit(server: Server, scenario: dict[str, Any], **headers: str) -> dict[str
 
 
 def wait_running(server: Server, job_id: str, attempts: int = 1) -> dict[str, Any]:
+    """The job once its run ``attempts`` started (running, or already ended: a short run can end
+    between two polls); the timeout names the last state seen."""
+    seen: dict[str, Any] = {}
     with server.client() as client:
 
-        def running() -> dict[str, Any] | None:
-            job: dict[str, Any] = client.get(f"/jobs/{job_id}").json()
-            return job if job["status"] == "running" and job["attempts"] == attempts else None
+        def started() -> dict[str, Any] | None:
+            seen.update(client.get(f"/jobs/{job_id}").json())
+            return dict(seen) if seen["attempts"] >= attempts and seen["status"] != "queued" else None
 
-        found: dict[str, Any] = wait_for(
-            running, 60, f"job {job_id} to run (attempt {attempts})", every_s=0.02
-        )
+        try:
+            found: dict[str, Any] = wait_for(started, 60, f"run {attempts} of job {job_id}", every_s=0.02)
+        except AssertionError as exc:
+            raise AssertionError(f"{exc}; last seen: {seen}") from None
         return found
 
 

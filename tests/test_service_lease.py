@@ -5,6 +5,7 @@ PostgreSQL; a SQLite service is the sole dispatcher of its file)."""
 
 from __future__ import annotations
 
+import threading
 import time
 from collections.abc import Iterator
 
@@ -107,6 +108,44 @@ def test_a_holder_that_cannot_renew_holds_until_its_lease_ends(
     a.attempt()  # that starts with a recovery (the runs a stopped may be left "running")
     assert a.held()
     assert events == ["a recovers", "a holds", "a lost", "a recovers", "a holds"]
+
+
+@pytest.mark.parametrize("backend", ["postgresql"])
+def test_a_holder_paused_inside_its_renewal_does_not_hold_the_row(
+    db: Database, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """SIGSTOP of the holder between its renewal's UPDATE and the commit (a paused VM) would keep the
+    lease row locked, and the other replica's attempt waiting, for as long as the pause: the server
+    ends the paused transaction after STALLED_WRITER_MS idle, and the other replica takes over."""
+    from service import db as db_module
+
+    monkeypatch.setattr(db_module, "STALLED_WRITER_MS", 300)
+    events: list[str] = []
+    a, b = replica(db, "a", events), replica(db, "b", events)
+    a.attempt()
+    with db.engine.begin() as connection:  # a's lease ran out (as it would during a long pause)
+        connection.execute(text("UPDATE dispatcher_lease SET expires_at = now() - interval '1 second'"))
+    inside, paused_error = threading.Event(), []
+
+    def paused() -> None:
+        try:
+            with db.atomic() as connection:
+                connection.execute(text("UPDATE dispatcher_lease SET expires_at = expires_at"))
+                inside.set()
+                time.sleep(2.5)  # idle inside its transaction, the row locked
+        except Exception as exc:
+            paused_error.append(exc)
+
+    thread = threading.Thread(target=paused)
+    thread.start()
+    assert inside.wait(10)
+    began = time.monotonic()
+    b.attempt()  # waits for the row until the server ends a's transaction
+    waited = time.monotonic() - began
+    assert b.held() and events == ["a recovers", "a holds", "b recovers", "b holds"]
+    thread.join(10)
+    assert waited < 1.5, waited  # ended at 0.3 s idle, not after the 2.5 s pause nor the 10 s lock timeout
+    assert paused_error, "the paused renewal must not commit after the server ended it"
 
 
 def test_a_failed_recovery_is_tried_again_before_any_claim(db: Database) -> None:

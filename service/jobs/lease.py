@@ -220,7 +220,7 @@ class DatabaseLease(Lease):
         """One conditional UPDATE (an INSERT if the row is missing), outside the writers' queue;
         (taken, seconds left of another holder's lease)."""
         now, until = self._clock()
-        with self.db.engine.begin() as connection:
+        with self.db.atomic() as connection:
             renewed = connection.execute(
                 update(DispatcherLease)
                 .where(
@@ -252,7 +252,7 @@ class DatabaseLease(Lease):
 
     def release(self) -> None:
         """Mark the lease free (if this replica holds it), for the next replica to take at once."""
-        with self.db.engine.begin() as connection:
+        with self.db.atomic() as connection:
             connection.execute(
                 update(DispatcherLease)
                 .where(col(DispatcherLease.name) == self.name, col(DispatcherLease.holder) == self.holder)

@@ -249,6 +249,8 @@ class JobRunner:
                 self._requeue(claim, index, INTERRUPTED[reason])
             elif not queue.finish(self.db, claim, outcome):
                 log.warning("job %s: run %d no longer owns the job; result dropped", claim.id, claim.attempt)
+            elif outcome.error is not None and outcome.error.get("status") == 500:  # a bug, not the input
+                log.error("job %s failed: %s", claim.id, outcome.error.get("detail"))
         except Exception:
             log.exception("job %s: could not store its outcome", claim.id)
         finally:
