@@ -6,6 +6,7 @@ previous dispatcher; on SQLite it is this service's from the start); at exit it 
 
 from __future__ import annotations
 
+import asyncio
 import functools
 import logging
 import threading
@@ -62,9 +63,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             yield
         finally:
             await services.feed.stop()
-            await run_in_threadpool(services.runner.stop)
-            await run_in_threadpool(services.derivative_runner.stop)
-            await run_in_threadpool(services.study_runner.stop)
+            runners = (services.runner, services.derivative_runner, services.study_runner)
+            await asyncio.gather(*(run_in_threadpool(runner.stop) for runner in runners))  # side by side
             await run_in_threadpool(lease.stop)
             if services.dask is not None:
                 await run_in_threadpool(services.dask.close)

@@ -32,10 +32,18 @@ def free_port() -> int:
         return int(sock.getsockname()[1])
 
 
+# A test's server runs one worker process of each kind (the study workers follow AUVSIM_WORKERS)
+# unless the test asks for more: the suite runs on two processes of a 2-core machine, and each warm
+# worker costs its start (about a second of CPU).
+TEST_WORKERS = {"AUVSIM_WORKERS": "1"}
+
+
 def service_env(data_dir: Path, **settings: str) -> dict[str, str]:
-    """The environment of a server or CLI call on ``data_dir`` (``AUVSIM_*`` of the caller removed)."""
+    """The environment of a server or CLI call on ``data_dir`` (``AUVSIM_*`` of the caller removed;
+    ``TEST_WORKERS`` unless ``settings`` say otherwise)."""
     env = {k: v for k, v in os.environ.items() if not k.startswith("AUVSIM_")}
     env["AUVSIM_DATA_DIR"] = str(data_dir)
+    env.update(TEST_WORKERS)
     env.update(settings)
     return env
 

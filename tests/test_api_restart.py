@@ -21,8 +21,9 @@ SHORT = {
     "maneuver": {"type": "turning", "rudder_deg": 15.0, "start_s": 1.0, "hold_depth": True},
     "duration_s": 5.0,
 }
-# 3,000,000 steps (seconds of work), every 1000th kept: long enough to be caught running
-LONG = SHORT | {"duration_s": 30_000.0, "output_every": 1000}
+# 1,000,000 steps (about 2 s of work), every 1000th kept: caught running (its progress reported
+# after 1 %), then stopped, crashed or its worker killed with most of the run ahead
+LONG = SHORT | {"duration_s": 10_000.0, "output_every": 1000}
 CLEAN_EXIT = 0  # SIGTERM: a graceful shutdown and a clean exit
 SETTINGS = {"AUVSIM_WORKERS": "1", "AUVSIM_MAX_STEPS_PER_JOB": "6000000"}
 

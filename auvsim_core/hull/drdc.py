@@ -7,7 +7,6 @@ from dataclasses import dataclass, field
 from typing import ClassVar
 
 import numpy as np
-from scipy.optimize import brentq
 
 from auvsim_core.errors import DesignError
 from auvsim_core.hull.base import FloatArray, Hull
@@ -27,7 +26,16 @@ def _nose_slope(s: float) -> float:
 # The published nose peaks at x/D = 1.749 with R/D = 0.49997 and falls to 0.49937 at x = 2D
 # (slope −0.0037 there): it is held at its peak from there to 2D and scaled by 1.00007 to reach
 # D/2, so that r and r' are continuous at the join with the cylinder.
-NOSE_PEAK = float(brentq(_nose_slope, 1.0, 2.0))
+def _nose_peak() -> float:
+    """The root of ``_nose_slope`` in 1 < s < 2: with t = √s, t · slope is the quintic
+    0.015258 t⁵ + 0.013022 t³ − 0.3978 t + 0.43425 (numpy's roots; scipy's solvers cost a third of a
+    second to import in every process)."""
+    t = np.roots([3 * 0.005086, 0.0, 2 * 0.006511, 0.0, -0.3978, 0.8685 / 2.0])
+    (root,) = [r.real for r in t if abs(r.imag) < 1e-12 and 1.0 < r.real**2 < 2.0]
+    return float(root**2)
+
+
+NOSE_PEAK = _nose_peak()
 NOSE_SCALE = 0.5 / float(_nose_over_d(NOSE_PEAK))
 
 

@@ -8,7 +8,6 @@ from dataclasses import dataclass, field
 from typing import Any, ClassVar, Self
 
 import numpy as np
-from scipy.interpolate import PchipInterpolator
 
 from auvsim_core.errors import DesignError
 from auvsim_core.hull.base import FloatArray, Hull
@@ -100,6 +99,9 @@ class OffsetsHull(Hull):
 
     def _radius(self, x: FloatArray) -> FloatArray:
         # Fritsch–Carlson monotone cubic (PCHIP): between two offsets r stays within their range.
+        # Imported here: scipy.interpolate costs every process (each worker) a third of a second.
+        from scipy.interpolate import PchipInterpolator
+
         interpolant = PchipInterpolator(np.asarray(self.x_m), np.asarray(self.r_m), extrapolate=False)
         return np.nan_to_num(np.asarray(interpolant(x), dtype=float))
 

@@ -1,4 +1,5 @@
-"""The derivative-job runner: one worker process (its own pool), fed by one dispatcher thread.
+"""The derivative-job runner: one worker process (its own pool, started with the first job and
+kept), fed by one dispatcher thread.
 
 - The dispatcher claims the oldest queued derivative job (:func:`derivative_queue.claim_next`)
   while this replica holds the dispatcher lease (:mod:`service.jobs.lease`), hands its design
@@ -72,10 +73,11 @@ class DerivativeRunner:
         return recovered
 
     def start(self) -> None:
-        """Start the worker (it waits, warm, until this replica holds the lease)."""
+        """Start the dispatcher. Its worker process starts with the first job and then stays: BEM
+        jobs are rare and long, and its import of the solver (about a second of CPU) is not paid by
+        every start of the service."""
         if not self.enabled:
             return
-        self._pool = self._new_pool()
         self._thread = threading.Thread(target=self._dispatch, name="auvsim-derivatives", daemon=True)
         self._thread.start()
 
@@ -93,7 +95,7 @@ class DerivativeRunner:
 
     def stop(self, timeout_s: float = 10.0) -> None:
         """Stop taking jobs; let the run in progress end within ``timeout_s`` (else queue it again)."""
-        if self._thread is None or self._pool is None:
+        if self._thread is None:
             return
         self._stopping.set()
         self._wake.set()
@@ -104,7 +106,8 @@ class DerivativeRunner:
             self._requeue(claim, "the service stopped during the run")
         # an idle pool is shut down and waited for: a pool left running at interpreter exit can
         # race concurrent.futures' exit hook (EBADF on its wake-up pipe, a traceback in the log)
-        self._pool.shutdown(wait=not solving, cancel_futures=True)
+        if self._pool is not None:
+            self._pool.shutdown(wait=not solving, cancel_futures=True)
         self._thread = None
 
     def wake(self) -> None:
@@ -146,7 +149,8 @@ class DerivativeRunner:
 
     def _estimate(self, claim: derivative_queue.Claim) -> derivative_queue.Outcome | None:
         """The worker's outcome; None when its process died (it is replaced)."""
-        assert self._pool is not None
+        if self._pool is None:
+            self._pool = self._new_pool()
         try:
             return self._pool.submit(derivative_worker.estimate, claim.document).result()
         except BrokenProcessPool:

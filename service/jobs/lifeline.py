@@ -22,6 +22,9 @@ import os
 import signal
 import threading
 import time
+from collections.abc import Iterable
+from concurrent.futures import ThreadPoolExecutor
+from typing import Protocol
 
 WATCH_EVERY_S = 0.2
 
@@ -43,3 +46,20 @@ def watch_parent(parent_pid: int) -> None:
         os._exit(70)  # EX_SOFTWARE: nothing to flush; the parent that would read a result is gone
 
     threading.Thread(target=watch, name="auvsim-lifeline", daemon=True).start()
+
+
+class Pool(Protocol):
+    def shutdown(self, wait: bool = True, *, cancel_futures: bool = False) -> None: ...
+
+
+def shut_down(pools: Iterable[Pool]) -> None:
+    """Shut ``pools`` (one-process executors) down side by side, each waited for: their processes
+    exit at once, not one after the other (a worker with the compiled kernel loaded takes a few
+    tenths of a second to exit). Waited for, because a pool left running at interpreter exit can race
+    concurrent.futures' exit hook (EBADF on its wake-up pipe, a traceback in the log)."""
+    pools = list(pools)
+    if len(pools) == 1:
+        pools[0].shutdown(wait=True, cancel_futures=True)
+    elif pools:
+        with ThreadPoolExecutor(len(pools), thread_name_prefix="auvsim-shutdown") as threads:
+            list(threads.map(lambda pool: pool.shutdown(wait=True, cancel_futures=True), pools))

@@ -138,9 +138,8 @@ class JobRunner:
                 future.result(timeout=timeout_s)
             except Exception:
                 log.warning("a job did not stop within %.0f s at shutdown", timeout_s)
+        lifeline.shut_down(self._slots)  # meanwhile the progress thread sees the stop (within 0.5 s)
         self._threads[1].join(timeout=timeout_s)
-        for slot in self._slots:
-            slot.shutdown(wait=True, cancel_futures=True)
         if self._manager is not None:
             self._manager.shutdown()
         self._slots = []

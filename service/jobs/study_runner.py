@@ -49,7 +49,7 @@ from typing import Any
 from auvsim_core import api
 from auvsim_core.api import DesignError, SimulationCancelled
 from service.db import Database
-from service.jobs import cluster, study_queue, study_worker
+from service.jobs import cluster, lifeline, study_queue, study_worker
 from service.jobs.study_queue import Claim, StoredPoint
 from service.jobs.study_sizes import sizes
 from service.jobs.worker import failure
@@ -206,8 +206,7 @@ class StudyRunner:
         self._threads[0].join(timeout=timeout_s)
         self.requeue_all(SHUTDOWN, timeout_s)
         self._threads[1].join(timeout=timeout_s)
-        for slot in self._slots:
-            slot.executor.shutdown(wait=True, cancel_futures=True)
+        lifeline.shut_down(slot.executor for slot in self._slots)
         self._slots = []
 
     def requeue_all(self, why: str, timeout_s: float = 10.0) -> None:
