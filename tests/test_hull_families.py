@@ -179,6 +179,19 @@ def test_geometry_coefficients_are_consistent() -> None:
     assert 0.4 * 1.6 < g.cb_from_nose_m < 0.5 * 1.6
 
 
+def test_the_drdc_nose_is_held_at_its_peak_and_meets_the_cylinder_smoothly() -> None:
+    from scipy.optimize import brentq
+
+    from auvsim_core.hull import drdc
+
+    # the published nose (paper Table 4) peaks at x/D = 1.749 (the module's note); brentq as a check
+    assert drdc.NOSE_PEAK == pytest.approx(brentq(drdc._nose_slope, 1.0, 2.0), abs=1e-12)
+    assert drdc.NOSE_PEAK == pytest.approx(1.749, abs=5e-4)
+    hull, d = HULLS["drdc"], 0.19
+    x = np.array([drdc.NOSE_PEAK * d, 1.9 * d, 2.0 * d, 2.1 * d])
+    assert hull.radius(x) == pytest.approx([d / 2] * 4, abs=1e-12)  # flat from the peak into the cylinder
+
+
 def test_hull_document_defaults_match_the_catalog() -> None:
     hull = hull_from_document({"family": "myring", "length_m": 1.6, "diameter_m": 0.19})
     assert isinstance(hull, MyringHull)
