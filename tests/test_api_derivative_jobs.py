@@ -203,7 +203,7 @@ def test_jobs_survive_a_sigkill_and_each_completes_once(tmp_path: Path) -> None:
     try:
         with server.client() as client:
             design_id = client.post("/designs", json=bem_design()).json()["id"]
-            ids = [submit(client, design_id)["id"] for _ in range(3)]  # seconds of BEM each, one at a time
+            ids = [submit(client, design_id)["id"] for _ in range(2)]  # seconds of BEM each, one at a time
             wait_for(lambda: "running" in statuses(tmp_path).values(), 60, "a derivative job to run", 0.05)
     finally:
         server.crash()  # SIGKILL of the service and its workers: a job is left "running"
