@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from dask_support import dask_cluster  # noqa: F401  (the session's Dask cluster, a fixture for every module)
 from pg_support import Cluster, start_cluster
 
 from auvsim_core import library
@@ -74,6 +75,15 @@ def db_url(backend: str, request: pytest.FixtureRequest, tmp_path: Path) -> Iter
     """The URL of a fresh database of ``backend``, dropped after the test."""
     with database_url(backend, request, tmp_path) as url:
         yield url
+
+
+def stack_settings(db_url: str, request: pytest.FixtureRequest) -> dict[str, str]:
+    """A server's settings on ``db_url`` in one of the two stacks the service runs on: SQLite with
+    its local process pools, or PostgreSQL with the session's Dask cluster (``dask_cluster``)."""
+    settings = {"AUVSIM_DATABASE_URL": db_url}
+    if not db_url.startswith("sqlite"):
+        settings["AUVSIM_DASK_SCHEDULER"] = request.getfixturevalue("dask_cluster").address
+    return settings
 
 
 # A test of a module on both backends that reads or writes nothing the database could change (a

@@ -14,13 +14,12 @@ from typing import Any
 import httpx
 import pytest
 from api_support import Server, running, wait_final, wait_for
-from dask_support import DaskCluster, dask_cluster
+from dask_support import DaskCluster
 from test_api_derivative_jobs import BEM_YVDOT_KG, bem_design
 from test_api_studies import GRID, LONG_TURN, TURN, csv_rows, point_rows, submit, wait_study
 
 pytestmark = pytest.mark.server  # starts real `auvsim serve` and dask processes
 
-__all__ = ["dask_cluster"]  # the session's cluster, a fixture
 SETTINGS = {"AUVSIM_WORKERS": "2", "AUVSIM_STUDY_WORKERS": "2", "AUVSIM_MAX_STEPS_PER_JOB": "1000000"}
 
 
@@ -80,7 +79,7 @@ def test_cancel_a_running_sweep_on_dask(client: httpx.Client, on_dask: Server) -
     assert ended["status"] == "cancelled" and ended["n_done"] < 200, ended
     assert stopped_s < 3.0, f"stopped {stopped_s:.2f} s after the cancel"  # flags read every 0.2 s
     assert len(csv_rows(client, sweep)) == ended["n_done"]
-    assert all(n == 1 for _, n, _ in point_rows(on_dask.data_dir, sweep["id"]))
+    assert all(n == 1 for _, n, _ in point_rows(on_dask, sweep["id"]))
 
 
 def test_a_dask_worker_killed_mid_sweep_costs_its_chunk_only(
@@ -96,7 +95,7 @@ def test_a_dask_worker_killed_mid_sweep_costs_its_chunk_only(
     os.kill(victim, signal.SIGKILL)  # its nanny starts a new worker process; the scheduler reruns the chunk
     ended = wait_study(client, sweep, timeout_s=120)
     assert (ended["status"], ended["n_done"], ended["n_failed"], ended["attempts"]) == ("succeeded", 60, 0, 1)
-    rows = point_rows(on_dask.data_dir, sweep["id"])
+    rows = point_rows(on_dask, sweep["id"])
     assert [idx for idx, _, _ in rows] == list(range(60))
     assert all(n == 1 for _, n, _ in rows)  # each point once
     wait_for(lambda: len(dask_cluster.worker_pids()) == 2, 60, "the nanny's new worker")

@@ -17,7 +17,7 @@ import httpx
 import numpy as np
 import pytest
 from api_support import Server, assert_problem, running, wait_final, wait_for
-from conftest import SQLITE_ONLY, design_doc
+from conftest import SQLITE_ONLY, design_doc, stack_settings
 
 from auvsim_core import library
 from service.problems import TYPE_PREFIX
@@ -35,12 +35,14 @@ def turning(duration_s: float = 10.0, **extra: Any) -> dict[str, Any]:
 
 
 @pytest.fixture(scope="module")
-def server(tmp_path_factory: pytest.TempPathFactory, module_db_url: str) -> Iterator[Server]:
-    """The module's server, on SQLite and on PostgreSQL in turn."""
+def server(
+    tmp_path_factory: pytest.TempPathFactory, module_db_url: str, request: pytest.FixtureRequest
+) -> Iterator[Server]:
+    """The module's server, on SQLite with its local pool and on PostgreSQL with Dask in turn."""
     settings = {
         "AUVSIM_WORKERS": "2",
         "AUVSIM_MAX_STEPS_PER_JOB": str(MAX_STEPS),
-        "AUVSIM_DATABASE_URL": module_db_url,
+        **stack_settings(module_db_url, request),
     }
     with running(tmp_path_factory.mktemp("jobs"), "--demo", **settings) as srv:
         yield srv

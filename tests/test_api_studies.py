@@ -20,6 +20,7 @@ from typing import Any
 import httpx
 import pytest
 from api_support import Server, assert_problem, cli, running, start_server, wait_final, wait_for
+from conftest import SQLITE_ONLY, stack_settings
 from test_api_restart import children, cpu_ticks
 
 from auvsim_core import api
@@ -45,8 +46,12 @@ SETTINGS = {"AUVSIM_WORKERS": "1", "AUVSIM_STUDY_WORKERS": "2"}
 
 
 @pytest.fixture(scope="module")
-def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Server]:
-    with running(tmp_path_factory.mktemp("studies"), **SETTINGS) as srv:
+def server(
+    tmp_path_factory: pytest.TempPathFactory, module_db_url: str, request: pytest.FixtureRequest
+) -> Iterator[Server]:
+    """The module's server, on SQLite with its local pools and on PostgreSQL with Dask in turn."""
+    settings = SETTINGS | stack_settings(module_db_url, request)
+    with running(tmp_path_factory.mktemp("studies"), **settings) as srv:
         yield srv
 
 
@@ -78,14 +83,15 @@ def csv_rows(client: httpx.Client, study: dict[str, Any]) -> list[dict[str, str]
     return list(csv.DictReader(io.StringIO(response.text)))
 
 
-def point_rows(data_dir: Path, study_id: str) -> list[tuple[int, int, int]]:
-    """(idx, how many rows of it, the attempt that stored it) of every stored point."""
-    with sqlite3.connect(data_dir / "auvsim.db") as db:
-        return db.execute(
-            "SELECT idx, count(*), min(attempt) FROM study_point "
-            "JOIN study ON study.pk = study_point.study_pk WHERE study.id = ? GROUP BY idx ORDER BY idx",
-            (study_id,),
-        ).fetchall()
+def point_rows(server: Server, study_id: str) -> list[tuple[int, int, int]]:
+    """(idx, how many rows of it, the attempt that stored it) of every stored point, read from the
+    database of ``server`` (running or not)."""
+    rows = server.sql(
+        "SELECT idx, count(*), min(attempt) FROM study_point "
+        "JOIN study ON study.pk = study_point.study_pk WHERE study.id = :study GROUP BY idx ORDER BY idx",
+        study=study_id,
+    )
+    return [(int(idx), int(n), int(attempt)) for idx, n, attempt in rows]
 
 
 def test_a_grid_to_its_csv(client: httpx.Client) -> None:
@@ -202,7 +208,7 @@ def test_results_while_it_runs_then_cancel(client: httpx.Client, server: Server)
     )  # about a second, on a loaded machine
     assert ended["n_done"] < 400
     assert len(csv_rows(client, sweep)) == ended["n_done"]  # the points done before the cancel are kept
-    assert all(n == 1 for _, n, _ in point_rows(server.data_dir, sweep["id"]))
+    assert all(n == 1 for _, n, _ in point_rows(server, sweep["id"]))
     assert_problem(client.post(sweep["links"]["cancel"]), 409)
 
 
@@ -227,6 +233,7 @@ def test_events_follow_the_sweep_to_its_end(client: httpx.Client, server: Server
     assert any(0 < e["progress"] < 1 for _, e in events)
 
 
+@SQLITE_ONLY  # a local worker process is killed (on Dask: tests/test_api_dask.py)
 def test_a_worker_that_dies_loses_no_point(client: httpx.Client, server: Server) -> None:
     body = {
         "scenario": LONG_TURN,
@@ -240,7 +247,7 @@ def test_a_worker_that_dies_loses_no_point(client: httpx.Client, server: Server)
     os.kill(busy, signal.SIGKILL)
     ended = wait_study(client, sweep, timeout_s=120)
     assert (ended["status"], ended["n_done"], ended["n_failed"]) == ("succeeded", 150, 0), ended
-    assert all(n == 1 for _, n, _ in point_rows(server.data_dir, sweep["id"]))
+    assert all(n == 1 for _, n, _ in point_rows(server, sweep["id"]))
     assert "its process died; a new worker process is started" in server.log()
 
 
@@ -276,7 +283,7 @@ def test_a_restarted_service_resumes_the_sweep_each_point_once(tmp_path: Path, h
     assert status == ("queued" if how == "stop" else "running")
     if how == "stop":
         assert "the service stopped during the run" in first.log() and "now queued" in first.log()
-    before = point_rows(tmp_path, sweep["id"])
+    before = point_rows(first, sweep["id"])
     assert 20 <= len(before) < 200
     second = start_server(tmp_path, **SETTINGS)
     try:
@@ -286,7 +293,7 @@ def test_a_restarted_service_resumes_the_sweep_each_point_once(tmp_path: Path, h
             assert len(csv_rows(client, sweep)) == 200
     finally:
         second.stop()
-    after = point_rows(tmp_path, sweep["id"])
+    after = point_rows(second, sweep["id"])
     assert [idx for idx, _, _ in after] == list(range(200))
     assert all(n == 1 for _, n, _ in after)  # each point exactly once
     assert {i for i, _, a in after if a == 1} == {i for i, _, _ in before}  # run 1's points kept as they were
@@ -419,7 +426,7 @@ def test_a_killed_optimisation_resumes_without_evaluating_its_stored_points(tmp_
             )
     finally:
         first.crash()
-    stored_before = len(point_rows(tmp_path, study["id"]))
+    stored_before = len(point_rows(first, study["id"]))
     assert 12 <= stored_before < 40
     second = start_server(tmp_path, **settings)
     try:
@@ -429,7 +436,7 @@ def test_a_killed_optimisation_resumes_without_evaluating_its_stored_points(tmp_
     finally:
         second.stop()
     assert (ended["status"], ended["n_done"], ended["attempts"]) == ("succeeded", 40, 2)
-    rows = point_rows(tmp_path, study["id"])
+    rows = point_rows(second, study["id"])
     assert [idx for idx, _, _ in rows] == list(range(40)) and all(n == 1 for _, n, _ in rows)
     assert sum(1 for _, _, attempt in rows if attempt == 1) == stored_before
     found = re.search(

@@ -185,8 +185,8 @@ def test_the_drdc_nose_is_held_at_its_peak_and_meets_the_cylinder_smoothly() -> 
     from auvsim_core.hull import drdc
 
     # the published nose (paper Table 4) peaks at x/D = 1.749 (the module's note); brentq as a check
-    assert drdc.NOSE_PEAK == pytest.approx(brentq(drdc._nose_slope, 1.0, 2.0), abs=1e-12)
-    assert drdc.NOSE_PEAK == pytest.approx(1.749, abs=5e-4)
+    assert pytest.approx(brentq(drdc._nose_slope, 1.0, 2.0), abs=1e-12) == drdc.NOSE_PEAK
+    assert pytest.approx(1.749, abs=5e-4) == drdc.NOSE_PEAK
     hull, d = HULLS["drdc"], 0.19
     x = np.array([drdc.NOSE_PEAK * d, 1.9 * d, 2.0 * d, 2.1 * d])
     assert hull.radius(x) == pytest.approx([d / 2] * 4, abs=1e-12)  # flat from the peak into the cylinder
