@@ -11,10 +11,12 @@ name: auvsim
 x-image: &image
   image: localhost/auvsim:latest
   build: .
+  restart: unless-stopped  # a worker ends with its scheduler: both come back (docs/cluster-dask.md)
 
 services:
   postgres:
     image: postgres:15
+    restart: unless-stopped
     environment:
       POSTGRES_USER: auvsim
       POSTGRES_DB: auvsim

@@ -58,13 +58,14 @@ def env() -> dict[str, str]:
     }
 
 
-def start_cluster(log_dir: Path, workers: int = 2) -> DaskCluster:
-    port = free_port()
+def start_cluster(log_dir: Path, workers: int = 2, port: int | None = None) -> DaskCluster:
+    """A scheduler on ``port`` (a free one by default) and ``workers`` one-thread worker processes."""
+    port = port or free_port()
     address = f"tcp://127.0.0.1:{port}"
     processes: list[subprocess.Popen[bytes]] = []
 
     def launch(name: str, *args: str) -> None:
-        log = (log_dir / f"{name}.log").open("wb")
+        log = (log_dir / f"{name}.log").open("ab")
         processes.append(
             subprocess.Popen(
                 [str(DASK), *args], env=env(), stdout=log, stderr=subprocess.STDOUT, start_new_session=True
@@ -98,6 +99,19 @@ def start_cluster(log_dir: Path, workers: int = 2) -> DaskCluster:
             stop_cluster(cluster)
             raise RuntimeError(f"the dask cluster did not start:\n{cluster.log()}")
         time.sleep(0.3)
+
+
+def kill_scheduler(cluster: DaskCluster) -> None:
+    """SIGKILL of the scheduler; its workers end with it (they are stopped here if not yet)."""
+    os.killpg(cluster.processes[0].pid, signal.SIGKILL)
+    stop_cluster(cluster)
+
+
+def restart_cluster(cluster: DaskCluster) -> DaskCluster:
+    """A new scheduler on the address of ``cluster`` (killed) and as many workers, as a supervisor
+    (systemd, compose's restart policy) would start them again."""
+    port = int(cluster.address.rsplit(":", 1)[1])
+    return start_cluster(cluster.log_dir, workers=len(cluster.processes) - 1, port=port)
 
 
 def stop_cluster(cluster: DaskCluster) -> None:

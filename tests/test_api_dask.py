@@ -9,12 +9,13 @@ import os
 import signal
 import time
 from collections.abc import Iterator
+from pathlib import Path
 from typing import Any
 
 import httpx
 import pytest
 from api_support import Server, running, wait_final, wait_for
-from dask_support import DaskCluster
+from dask_support import DaskCluster, kill_scheduler, restart_cluster, start_cluster, stop_cluster
 from test_api_derivative_jobs import BEM_YVDOT_KG, bem_design
 from test_api_studies import GRID, LONG_TURN, TURN, csv_rows, point_rows, submit, wait_study
 
@@ -125,6 +126,41 @@ def test_a_job_whose_dask_worker_dies_is_queued_again(
     assert (done["status"], done["attempts"]) == ("succeeded", 2), done  # run again, the attempt counted
     assert "the worker process running the job died (worker" in on_dask.log()
     wait_for(lambda: len(dask_cluster.worker_pids()) == 2, 60, "the nanny's new worker")
+
+
+def test_a_restarted_scheduler_costs_only_the_runs_in_flight(tmp_path: Path) -> None:
+    """SIGKILL of the scheduler mid-job, its workers ending with it, then both started again on the
+    same address (a supervisor's restart): a job submitted meanwhile waits in the queue, the
+    service's client reconnects, the run that was in flight runs again (the attempt counted), and
+    progress and cancel work on the new scheduler."""
+    long_run = TURN | {"duration_s": 10_000.0, "output_every": 100}  # 10⁶ steps, seconds
+    cluster = start_cluster(tmp_path, workers=1)
+    try:
+        settings = {"AUVSIM_DASK_SCHEDULER": cluster.address, "AUVSIM_MAX_STEPS_PER_JOB": "1000000"}
+        with running(tmp_path / "service", **settings) as server, server.client() as client:
+
+            def runs(job_id: str) -> bool:  # its progress reported while it runs
+                job = client.get(f"/jobs/{job_id}").json()
+                return bool(job["status"] == "running" and job["progress"] > 0.05)
+
+            first = client.post("/jobs", json={"scenario": long_run}).json()["id"]
+            wait_for(lambda: runs(first), 30, "the job to run")
+            kill_scheduler(cluster)
+            meanwhile = client.post("/jobs", json={"scenario": TURN}).json()["id"]
+            time.sleep(1.5)  # the dispatcher's passes (one a second) claim nothing while it is away
+            assert client.get(f"/jobs/{meanwhile}").json()["status"] == "queued"
+            cluster = restart_cluster(cluster)
+            done = wait_final(client, first)
+            assert (done["status"], done["attempts"]) == ("succeeded", 2), done
+            later = wait_final(client, meanwhile)
+            assert (later["status"], later["attempts"]) == ("succeeded", 1), later
+            assert f"job {first}: the worker process running the job died" in server.log()
+            second = client.post("/jobs", json={"scenario": long_run}).json()["id"]
+            wait_for(lambda: runs(second), 30, "progress from the new scheduler")
+            assert client.post(f"/jobs/{second}/cancel").status_code == 202
+            assert wait_final(client, second)["status"] == "cancelled"
+    finally:
+        stop_cluster(cluster)
 
 
 def test_a_bem_derivative_job_on_dask(client: httpx.Client) -> None:

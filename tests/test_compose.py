@@ -10,7 +10,18 @@ from typing import Any
 import yaml
 
 COMPOSE = Path(__file__).resolve().parents[1] / "compose.yaml"
-KEYS = {"image", "build", "command", "environment", "volumes", "depends_on", "deploy", "ports", "healthcheck"}
+KEYS = {
+    "image",
+    "build",
+    "command",
+    "environment",
+    "volumes",
+    "depends_on",
+    "deploy",
+    "ports",
+    "healthcheck",
+    "restart",
+}
 
 
 def compose() -> dict[str, Any]:
@@ -33,6 +44,10 @@ def test_the_services_their_images_and_commands() -> None:
     assert worker[worker.index("--nthreads") + 1] == "1"  # one chunk at a time per worker process
     assert project["service"]["command"] == ["auvsim", "serve"]
     assert (project["worker"]["deploy"]["replicas"], project["service"]["deploy"]["replicas"]) == (2, 2)
+    # a dask worker ends with its scheduler: every container comes back after a crash
+    assert {name: s.get("restart") for name, s in services.items()} == dict.fromkeys(
+        services, "unless-stopped"
+    )
 
 
 def test_the_services_environment_and_dependencies() -> None:

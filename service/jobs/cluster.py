@@ -46,6 +46,8 @@ from typing import Any
 log = logging.getLogger("auvsim.cluster")
 
 CONNECT_TIMEOUT_S = 30.0
+RECONNECT_EVERY_S = 5.0
+"""Least time between two tries at a new client once the old one gave up reconnecting [s]."""
 CHECK_EVERY_S = 0.2
 """Least time between two reads of a cancel flag, or two writes of a counter, by a task [s]."""
 
@@ -56,14 +58,42 @@ class Cluster:
     def __init__(self, address: str) -> None:
         from distributed import Client
 
-        from service.jobs.cluster_plugin import WarmUp
-
         self.address = address
         self.client = Client(address, timeout=CONNECT_TIMEOUT_S)  # the default: the primitives find it
+        self._warm_up()
+        self.prefix = f"auvsim-{uuid.uuid4().hex[:12]}"  # this service's names on the scheduler
+        self._lock = threading.Lock()
+        self._tried = 0.0  # monotonic: the last try at a new client
+
+    def _warm_up(self) -> None:
+        from service.jobs.cluster_plugin import WarmUp
+
         # the plugin's setup on every worker is awaited: in a thread, so the service starts meanwhile
         # (a task that a cold worker runs first loads the kernel itself)
         threading.Thread(target=self._warm, args=(WarmUp(),), name="auvsim-dask-warm-up", daemon=True).start()
-        self.prefix = f"auvsim-{uuid.uuid4().hex[:12]}"  # this service's names on the scheduler
+
+    def available(self) -> bool:
+        """True while the client is connected: the runners claim work only then, so that during an
+        outage of the scheduler jobs and studies wait in the queue (neither handed to a lost
+        cluster nor failed). The client reconnects by itself for ``CONNECT_TIMEOUT_S``; a client
+        that gave up is replaced by a new one, tried at most every ``RECONNECT_EVERY_S``."""
+        from distributed import Client
+
+        if self.client.status == "running":
+            return True
+        with self._lock:
+            gave_up = self.client.status in ("closing", "closed")
+            if not gave_up or time.monotonic() - self._tried < RECONNECT_EVERY_S:
+                return False
+            self._tried = time.monotonic()
+            try:
+                self.client = Client(self.address, timeout=RECONNECT_EVERY_S)
+            except (OSError, TimeoutError) as exc:
+                log.warning("the dask scheduler %s is still unreachable (%s)", self.address, exc)
+                return False
+        log.warning("connected again to the dask scheduler %s (a new client)", self.address)
+        self._warm_up()
+        return True
 
     def _warm(self, plugin: Any) -> None:
         try:
@@ -83,7 +113,7 @@ class Cluster:
         again on another worker (a study's chunk: its points are stored once); else the slot's
         future fails with ``BrokenProcessPool`` instead, as a local slot's, and the runner queues
         the job again, counting the attempt."""
-        return Slot(self.client, initializer, initargs, rerun)
+        return Slot(self, initializer, initargs, rerun)
 
     def name(self, what: str) -> str:
         """A fresh name for a primitive of this service on the scheduler."""
@@ -101,9 +131,13 @@ class Slot:
     """A one-process pool's interface (submit, shutdown) whose tasks run on the cluster."""
 
     def __init__(
-        self, client: Any, initializer: Callable[..., None] | None, initargs: tuple[Any, ...], rerun: bool
+        self,
+        cluster: Cluster,
+        initializer: Callable[..., None] | None,
+        initargs: tuple[Any, ...],
+        rerun: bool,
     ) -> None:
-        self.client = client
+        self.cluster = cluster
         self.initializer = initializer
         self.initargs = initargs
         self.rerun = rerun
@@ -117,7 +151,7 @@ class Slot:
         result.set_running_or_notify_cancel()
         key = f"{fn.__name__}-{uuid.uuid4()}"
         started = None if self.rerun else Flag(f"auvsim-started-{key}")
-        task = self.client.submit(
+        task = self.cluster.client.submit(
             _run, started, self.initializer, self.initargs, fn, *args, pure=False, key=key
         )
         self._tasks.add(task)
@@ -142,7 +176,7 @@ class Slot:
     def shutdown(self, wait: bool = True, cancel_futures: bool = False) -> None:
         """Cancel the slot's tasks when asked (a running task ends on its own: tell it by its flag)."""
         if cancel_futures and self._tasks:
-            self.client.cancel(list(self._tasks))
+            self.cluster.client.cancel(list(self._tasks))
 
 
 def _run(
@@ -294,13 +328,28 @@ class ProgressQueue:
                 self._buffer = [self._q().get(timeout=timeout)]
             except TimeoutError:
                 raise stdlib_queue.Empty from None
+            except (OSError, KeyError) as exc:
+                self._lost(exc, timeout)
+                raise stdlib_queue.Empty from None
         return self._buffer.pop(0)
 
     def get_nowait(self) -> Any:
         import queue as stdlib_queue
 
         if not self._buffer:
-            self._buffer = list(self._q().get(batch=True))
+            try:
+                self._buffer = list(self._q().get(batch=True))
+            except (OSError, KeyError) as exc:
+                self._lost(exc, 0.0)
         if not self._buffer:
             raise stdlib_queue.Empty
         return self._buffer.pop(0)
+
+    def _lost(self, exc: BaseException, wait_s: float) -> None:
+        """The scheduler went away (OSError: the connection; KeyError: a new scheduler, without the
+        queue): made again by name at the next call, once the client has reconnected (the progress
+        of the runs meanwhile is lost; a task's next report creates the queue on the new one too)."""
+        if self._queue is not None:
+            log.warning("the progress queue %s is lost with the scheduler (%r); made again", self.name, exc)
+        self._queue = None
+        time.sleep(wait_s)

@@ -126,7 +126,7 @@ class DerivativeRunner:
 
     def _run_next(self) -> bool:
         """Run the oldest queued job to its end; False when none is queued or the lease is not held."""
-        if not self.lease.held():
+        if not self.lease.held() or (self.dask is not None and not self.dask.available()):
             return False
         derivative_queue.fail_orphans(self.db)
         claim = derivative_queue.claim_next(self.db)

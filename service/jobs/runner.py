@@ -186,6 +186,8 @@ class JobRunner:
             self._interrupt(LEASE_LOST)
             return
         self._forward_cancels()
+        if self.dask is not None and not self.dask.available():  # the jobs wait for the scheduler
+            return
         while not self._stopping.is_set() and self.lease.held():
             with self._lock:
                 free = [i for i in range(len(self._slots)) if i not in self._running and i not in self._dead]
@@ -197,10 +199,14 @@ class JobRunner:
             index = free[0]
             with self._lock:
                 try:
-                    future = self._submit(index, claim)
-                except BrokenProcessPool:  # its idle worker died: replace it and run the job there
-                    self._replace(index)
-                    future = self._submit(index, claim)
+                    try:
+                        future = self._submit(index, claim)
+                    except BrokenProcessPool:  # its idle worker died: replace it and run the job there
+                        self._replace(index)
+                        future = self._submit(index, claim)
+                except Exception:  # not handed over (the cluster is gone): back in the queue at once
+                    self._requeue(claim, index, "the job could not be handed to a worker")
+                    raise
                 self._inflight[claim.id] = (claim, future)
                 self._running[index] = claim.id
             future.add_done_callback(functools.partial(self._finished, claim, index))

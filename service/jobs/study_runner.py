@@ -355,7 +355,7 @@ class StudyRunner:
             with self._lock:
                 if len(self._runs) >= len(self._slots):
                     return
-            if not self.held():
+            if not self.held() or (self.dask is not None and not self.dask.available()):
                 return
             claim = study_queue.claim_next(self.db)
             if claim is None:
