@@ -9,7 +9,6 @@ next request (Starlette's own last-resort handler re-raises, and the server then
 
 from __future__ import annotations
 
-import json
 import logging
 from typing import Any
 
@@ -24,9 +23,9 @@ from starlette.status import HTTP_422_UNPROCESSABLE_CONTENT
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from auvsim_core.api import DesignError
+from service.problem_documents import TYPE_PREFIX, design_problem_document, problem_document
 
 PROBLEM_MEDIA_TYPE = "application/problem+json"
-TYPE_PREFIX = "urn:auvsim:problem:"  # the one place it is written: every problem ``type`` is this + a slug
 METHODS = ("DELETE", "GET", "HEAD", "PATCH", "POST", "PUT")
 log = logging.getLogger("auvsim.service")
 
@@ -76,11 +75,6 @@ class Problem(StarletteHTTPException):
         return problem_document(self.status_code, self.slug, self.title, self.detail, **extra)
 
 
-def problem_document(status: int, slug: str, title: str, detail: str, **extra: Any) -> dict[str, Any]:
-    """A problem document as a dict: what a response sends, and what a failed job stores in ``error``."""
-    return {"type": TYPE_PREFIX + slug, "title": title, "status": status, "detail": detail, **extra}
-
-
 def not_found(kind: str, ident: str) -> Problem:
     """The one 404 for a row that does not exist or belongs to another team (they look the same)."""
     return Problem(404, "not-found", "Not found", f"no {kind} with id {ident!r}")
@@ -88,14 +82,14 @@ def not_found(kind: str, ident: str) -> Problem:
 
 def design_problem(exc: DesignError, prefix: str = "") -> Problem:
     """422 naming the field of a :class:`DesignError` (under ``prefix``, e.g. ``scenario.``)."""
-    field = f"{prefix}{exc.field}"
+    doc = design_problem_document(exc, prefix)
     return Problem(
         HTTP_422_UNPROCESSABLE_CONTENT,
         "invalid-field",
-        "Invalid field",
-        f"{field} = {_short(exc.value)}: must be {exc.allowed}",
-        field=field,
-        allowed=exc.allowed,
+        doc["title"],
+        doc["detail"],
+        field=doc["field"],
+        allowed=doc["allowed"],
     )
 
 
@@ -107,11 +101,6 @@ def problem_response(problem: Problem, request: Request | None = None) -> JSONRe
         media_type=PROBLEM_MEDIA_TYPE,
         headers=problem.headers,
     )
-
-
-def _short(value: Any) -> str:
-    text = json.dumps(value, allow_nan=True, default=str) if not isinstance(value, str) else repr(value)
-    return text if len(text) <= 80 else text[:77] + "..."
 
 
 def _http_problem(status: int, detail: str) -> Problem:

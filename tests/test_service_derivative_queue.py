@@ -14,6 +14,7 @@ from service import migrations
 from service.auth import ensure_team
 from service.db import Database
 from service.jobs import derivative_queue as dq
+from service.jobs.outcomes import TableOutcome
 from service.models import DerivativeJob, Design, DesignDerivatives, JobStatus
 from service.problems import TYPE_PREFIX
 
@@ -66,7 +67,7 @@ def test_only_the_last_claim_stores_the_table_once(db: Database) -> None:
     assert job(db, job_id).status == "queued"
     new = dq.claim_next(db)
     assert new is not None and new.attempt == 2
-    done = dq.Outcome(JobStatus.succeeded, tables=TABLES)
+    done = TableOutcome(JobStatus.succeeded, tables=TABLES)
     assert dq.finish(db, old, done) is False  # the interrupted run is stale
     assert stored_tables(db) == 0
     assert dq.finish(db, new, done) is True
@@ -91,7 +92,7 @@ def test_a_second_job_of_the_same_version_keeps_the_stored_table(db: Database) -
     for _ in range(3):
         claim = dq.claim_next(db)
         assert claim is not None
-        assert dq.finish(db, claim, dq.Outcome(JobStatus.succeeded, tables=TABLES)) is True
+        assert dq.finish(db, claim, TableOutcome(JobStatus.succeeded, tables=TABLES)) is True
     assert stored_tables(db) == 1
 
 

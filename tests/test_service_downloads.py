@@ -19,7 +19,8 @@ from service import migrations
 from service.db import Database
 from service.downloads import WRITERS
 from service.jobs import blocks
-from service.jobs.blocks import BLOCK_ROWS, InMemoryRows, StoredRows
+from service.jobs.blocks import BLOCK_ROWS, InMemoryRows
+from service.jobs.stored_rows import StoredRows
 from service.models import Job, Team, TrajectoryBlock
 
 

@@ -21,12 +21,9 @@ from typing import Any, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
-from sqlmodel import col, select
 
 from auvsim_core import api
 from auvsim_core.api import Trajectory
-from service.db import Database
-from service.models import TrajectoryBlock
 
 BLOCK_ROWS = 4096
 FloatArray = NDArray[np.float64]
@@ -121,33 +118,6 @@ class Rows(Protocol):
     def rows(self) -> Iterator[FloatArray]:
         """Row blocks (at most :data:`BLOCK_ROWS` × columns), first to last."""
         ...
-
-
-class StoredRows:
-    """The blocks of job ``job_pk`` in the database: one short read per block (range)."""
-
-    def __init__(self, db: Database, job_pk: int, head: Head) -> None:
-        self.head = head
-        self.db = db
-        self.job_pk = job_pk
-
-    def _read(self, block: int, column: int | None = None) -> list[bytes]:
-        query = select(TrajectoryBlock.data).where(
-            TrajectoryBlock.job_pk == self.job_pk, TrajectoryBlock.block == block
-        )
-        if column is not None:
-            query = query.where(TrajectoryBlock.column == column)
-        with self.db.read() as session:
-            return list(session.exec(query.order_by(col(TrajectoryBlock.column))).all())
-
-    def column(self, index: int) -> Iterator[FloatArray]:
-        for block in range(self.head.n_blocks):
-            (data,) = self._read(block, index)
-            yield decode(data)
-
-    def rows(self) -> Iterator[FloatArray]:
-        for block in range(self.head.n_blocks):
-            yield np.column_stack([decode(data) for data in self._read(block)])
 
 
 class InMemoryRows:

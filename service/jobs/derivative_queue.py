@@ -19,9 +19,10 @@ from sqlalchemy.exc import IntegrityError
 from sqlmodel import Session, col, func, select
 
 from service.db import Database
+from service.jobs.outcomes import TableOutcome
 from service.jobs.queue import cancel_if_queued, claim_oldest, interrupted_problem
 from service.models import DerivativeJob, Design, DesignDerivatives, JobStatus, utcnow
-from service.problems import problem_document
+from service.problem_documents import problem_document
 
 ACTIVE = (JobStatus.queued.value, JobStatus.running.value)
 
@@ -34,16 +35,6 @@ class Claim:
     id: str
     document: str
     attempt: int
-
-
-@dataclass(frozen=True)
-class Outcome:
-    """How a run ended: ``succeeded`` with the three texts of the table, or ``failed`` with a
-    problem document."""
-
-    kind: JobStatus
-    error: dict[str, Any] | None = None
-    tables: dict[str, str] | None = None  # format (json, txt, csv) -> text
 
 
 def claim_next(db: Database) -> Claim | None:
@@ -60,7 +51,7 @@ def _owned(claim: Claim) -> tuple[Any, ...]:
     )
 
 
-def finish(db: Database, claim: Claim, outcome: Outcome) -> bool:
+def finish(db: Database, claim: Claim, outcome: TableOutcome) -> bool:
     """Store ``outcome`` of the run ``claim`` (and, on success, the design version's table, unless
     it is stored already or the design was deleted); False when that run no longer owns the job."""
     values: dict[str, Any] = {"status": outcome.kind.value, "finished_at": utcnow()}
@@ -105,7 +96,7 @@ def requeue(db: Database, claim: Claim, reason: str, max_attempts: int) -> JobSt
     """Put an interrupted run back in the queue; fail it after ``max_attempts`` runs. Returns the
     new status (None: the run no longer owned the job)."""
     if claim.attempt >= max_attempts:
-        failed = Outcome(JobStatus.failed, interrupted_problem(reason, claim.attempt))
+        failed = TableOutcome(JobStatus.failed, interrupted_problem(reason, claim.attempt))
         return JobStatus.failed if finish(db, claim, failed) else None
     with db.write() as session:
         done = session.exec(

@@ -31,6 +31,7 @@ from concurrent.futures.process import BrokenProcessPool
 from service.db import Database
 from service.jobs import cluster, derivative_queue, derivative_worker
 from service.jobs.lease import Lease
+from service.jobs.outcomes import TableOutcome
 from service.jobs.worker import failure
 from service.models import JobStatus
 
@@ -147,7 +148,7 @@ class DerivativeRunner:
             self._current = None
         return True
 
-    def _estimate(self, claim: derivative_queue.Claim) -> derivative_queue.Outcome | None:
+    def _estimate(self, claim: derivative_queue.Claim) -> TableOutcome | None:
         """The worker's outcome; None when its process died (it is replaced)."""
         if self._pool is None:
             self._pool = self._new_pool()
@@ -160,7 +161,7 @@ class DerivativeRunner:
             return None
         except Exception as exc:  # the outcome could not come back (pickling, …): fail, naming it
             problem = failure("internal-error", "Job error", repr(exc), 500)
-            return derivative_queue.Outcome(JobStatus.failed, problem)
+            return TableOutcome(JobStatus.failed, problem)
 
     def _requeue(self, claim: derivative_queue.Claim, why: str) -> None:
         status = derivative_queue.requeue(self.db, claim, why, self.max_attempts)

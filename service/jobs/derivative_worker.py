@@ -1,7 +1,7 @@
 """What runs in the derivative worker process: one design document in, its derivative table out.
 
 Like :mod:`service.jobs.worker`, it never touches the database; the parent stores the
-:class:`~service.jobs.derivative_queue.Outcome`. A design that fails validation, an estimate the
+:class:`~service.jobs.outcomes.TableOutcome`. A design that fails validation, an estimate the
 core refuses, a BEM solver that is missing or raises: each ends the job ``failed`` with a problem
 document, never the worker.
 """
@@ -15,10 +15,10 @@ import signal
 from auvsim_core import api
 from auvsim_core.api import BemUnavailableError, DesignError
 from service.jobs import lifeline
-from service.jobs.derivative_queue import Outcome
+from service.jobs.outcomes import TableOutcome
 from service.jobs.worker import failure
-from service.models import JobStatus
-from service.problems import design_problem
+from service.problem_documents import design_problem_document
+from service.status import JobStatus
 
 FORMATS = ("json", "txt", "csv")
 
@@ -38,19 +38,21 @@ def ready() -> None:
     """A no-op task: submitting it at start makes the pool spawn (and warm) its worker."""
 
 
-def estimate(document: str) -> Outcome:
+def estimate(document: str) -> TableOutcome:
     """The derivative table of the design ``document`` (JSON text) in every format."""
     try:
         result = api.derivatives(api.load_design(json.loads(document)))
-        return Outcome(
+        return TableOutcome(
             JobStatus.succeeded, tables={fmt: api.derivatives_table(result, fmt) for fmt in FORMATS}
         )
     except DesignError as exc:
-        return Outcome(JobStatus.failed, design_problem(exc, "design.").document())
+        return TableOutcome(JobStatus.failed, design_problem_document(exc, "design."))
     except BemUnavailableError as exc:
-        return Outcome(JobStatus.failed, failure("bem-unavailable", "BEM solver unavailable", str(exc), 503))
+        return TableOutcome(
+            JobStatus.failed, failure("bem-unavailable", "BEM solver unavailable", str(exc), 503)
+        )
     except Exception as exc:  # a failing solver or a bug of the core must fail the job, not the worker
         detail = f"{type(exc).__name__}: {exc}"
-        return Outcome(
+        return TableOutcome(
             JobStatus.failed, failure("derivatives-failed", "Derivative estimation failed", detail, 500)
         )

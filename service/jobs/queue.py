@@ -18,8 +18,9 @@ from sqlalchemy import insert, update
 from sqlmodel import Session, col, func, select
 
 from service.db import Database
+from service.jobs.outcomes import Outcome
 from service.models import Job, JobResult, JobStatus, Study, TrajectoryBlock, utcnow
-from service.problems import problem_document
+from service.problem_documents import problem_document
 
 
 @dataclass(frozen=True)
@@ -30,20 +31,6 @@ class Claim:
     id: str
     scenario: dict[str, Any]
     attempt: int
-
-
-@dataclass(frozen=True)
-class Outcome:
-    """How a run ended. ``kind`` is a final status; ``error`` a problem document when failed; a
-    succeeded run's trajectory is its head (JSON) and ``(column, block, data)`` blocks."""
-
-    kind: JobStatus
-    error: dict[str, Any] | None = None
-    trajectory_head: str = ""
-    blocks: tuple[tuple[int, int, bytes], ...] = ()
-    rows: int = 0
-    metrics: str = "{}"
-    plot_data: bytes = b""
 
 
 def claim_oldest(db: Database, table: Any, payload: Any, **values: Any) -> tuple[int, str, Any, int] | None:

@@ -26,6 +26,7 @@ from sqlmodel import Session, col, select
 
 from auvsim_core import api
 from service.db import Database
+from service.jobs.outcomes import StoredPoint
 from service.jobs.queue import (
     cancel_if_queued,
     claim_oldest,
@@ -49,26 +50,6 @@ class Claim:
     document: str
     attempt: int
     n_points: int
-
-
-@dataclass(frozen=True)
-class StoredPoint:
-    """A point's result as the worker encodes it for its row (JSON texts, compressed blobs)."""
-
-    index: int
-    status: str
-    values: str
-    metrics: str
-    properties: str
-    stability: str | None
-    error: str | None
-    elapsed_s: float
-    trajectory: bytes | None = None
-    plot_data: bytes | None = None
-
-    @property
-    def failed(self) -> bool:
-        return self.status != "ok"
 
 
 def claim_next(db: Database) -> Claim | None:

@@ -50,7 +50,8 @@ from auvsim_core import api
 from auvsim_core.api import DesignError, SimulationCancelled
 from service.db import Database
 from service.jobs import cluster, lifeline, study_queue, study_worker
-from service.jobs.study_queue import Claim, StoredPoint
+from service.jobs.outcomes import StoredPoint
+from service.jobs.study_queue import Claim
 from service.jobs.study_sizes import sizes
 from service.jobs.worker import failure
 from service.models import JobStatus

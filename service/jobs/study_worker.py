@@ -9,7 +9,7 @@ process and no message per point: both are shared memory.
 
 A chunk carries the study's id, kind and normalised document and the points ``(index,
 assignments)``; the document is parsed once per study in each process (a few studies are kept). The
-answer is each point's row as :class:`~service.jobs.study_queue.StoredPoint`: JSON texts (NaN as
+answer is each point's row as :class:`~service.jobs.outcomes.StoredPoint`: JSON texts (NaN as
 null), the trajectory's compact npz when the study keeps them, the plot data zlib-compressed.
 """
 
@@ -24,7 +24,7 @@ from typing import Any
 
 from auvsim_core import api
 from service.jobs import lifeline
-from service.jobs.study_queue import StoredPoint
+from service.jobs.outcomes import StoredPoint
 
 CACHED_STUDIES = 4
 

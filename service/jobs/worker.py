@@ -2,7 +2,7 @@
 
 The worker never touches the database. It reports progress on a queue and learns of a cancel
 from a shared mapping (both Manager proxies, so the same code runs in any pool); the parent
-stores everything. The result goes back as an :class:`~service.jobs.queue.Outcome`: the
+stores everything. The result goes back as an :class:`~service.jobs.outcomes.Outcome`: the
 trajectory in blocks (:mod:`service.jobs.blocks`), metrics as JSON, plot data as zlib-compressed JSON.
 """
 
@@ -18,9 +18,9 @@ from typing import Any, Protocol
 from auvsim_core import api
 from auvsim_core.api import DesignError, SimulationCancelled, SimulationError
 from service.jobs import blocks, lifeline
-from service.jobs.queue import Outcome
-from service.models import JobStatus
-from service.problems import design_problem, problem_document
+from service.jobs.outcomes import Outcome
+from service.problem_documents import design_problem_document, problem_document
+from service.status import JobStatus
 
 PLOT_POINTS = 2000
 REPORT_EVERY_S = 0.2
@@ -77,7 +77,7 @@ def run_job(
     except SimulationCancelled:
         return Outcome(JobStatus.cancelled)
     except DesignError as exc:
-        return Outcome(JobStatus.failed, design_problem(exc, "scenario.").document())
+        return Outcome(JobStatus.failed, design_problem_document(exc, "scenario."))
     except SimulationError as exc:
         return Outcome(JobStatus.failed, failure("simulation-failed", "Simulation failed", str(exc), 422))
     except Exception as exc:  # a bug of the core must fail the job, not the worker

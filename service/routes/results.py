@@ -12,7 +12,8 @@ from auvsim_core import api
 from service.deps import ServicesDep, TeamDep
 from service.disposition import content_disposition
 from service.downloads import WRITERS
-from service.jobs.blocks import Head, InMemoryRows, Rows, StoredRows
+from service.jobs.blocks import Head, InMemoryRows, Rows
+from service.jobs.stored_rows import StoredRows
 from service.models import Job, JobResult, JobStatus
 from service.problems import Problem, problem_responses
 from service.routes.jobs import find_job
