@@ -165,8 +165,11 @@ def breakdown(output_every: int, n: int = 50) -> dict[str, float]:
     """Where one point's time goes, in this process, over ``n`` points of distinct designs [ms].
 
     Each stage's median and its fastest (``_min``): on a shared machine the fastest is the closest
-    to what an idle core does. The whole point, ``evaluate_ms``, is ``api.evaluate_points`` of one
-    point whose design is already cached (its derivatives and model are computed once per design).
+    to what an idle core does. ``metrics`` is what a sweep's point pays after its run: the columns
+    the metrics read, computed from the kernel's rows, and the metrics; ``trajectory`` is the whole
+    27-column table, which only a kept or drawn run builds. The whole point, ``evaluate_ms``, is
+    ``api.evaluate_points`` of one point whose design is already cached (its derivatives and model
+    are computed once per design).
     """
     import pickle
 
@@ -177,13 +180,13 @@ def breakdown(output_every: int, n: int = 50) -> dict[str, float]:
     from auvsim_core.hydro.derivatives import estimate_derivatives
     from auvsim_core.maneuvers.scenario import parse_scenario
     from auvsim_core.metrics import compute_metrics
-    from auvsim_core.simulation.runner import Run, initial_state, trajectory_from_raw
+    from auvsim_core.simulation.runner import Run, RunColumns, initial_state
 
     study = api.parse_study(study_document(output_every), "sweep")
     points = study.points()[:: len(study.points()) // n][:n]
     api.evaluate_points(study, points[:1])  # the kernel loaded
     spent: dict[str, list[float]] = {
-        key: [] for key in ("document_and_parse", "derivatives_and_model", "kernel", "trajectory", "metrics")
+        key: [] for key in ("document_and_parse", "derivatives_and_model", "kernel", "metrics", "trajectory")
     }
     for point in points:
         t0 = time.perf_counter()
@@ -200,9 +203,11 @@ def breakdown(output_every: int, n: int = 50) -> dict[str, float]:
             speed_scale_m_s=scenario.speed_m_s,
         )  # fmt: skip
         t3 = time.perf_counter()
-        traj = trajectory_from_raw(outcome.rows, n_rps, {}, scenario.current)
+        compute_metrics(
+            Run(scenario, RunColumns(outcome.rows, n_rps, {}, scenario.current), {"length_m": model.length_m})
+        )
         t4 = time.perf_counter()
-        compute_metrics(Run(scenario, traj, {"length_m": model.length_m}))
+        RunColumns(outcome.rows, n_rps, {}, scenario.current).trajectory()
         t5 = time.perf_counter()
         for key, dt in zip(spent, (t1 - t0, t2 - t1, t3 - t2, t4 - t3, t5 - t4), strict=True):
             spent[key].append(dt)

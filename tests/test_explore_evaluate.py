@@ -59,8 +59,11 @@ def test_a_3x3_grid_in_process_gives_9_csv_rows_with_the_columns() -> None:
         assert diameters[0] > diameters[1] > diameters[2]
 
 
-def test_a_sweep_point_equals_a_single_simulate_of_its_scenario() -> None:
-    study = grid()
+@pytest.mark.parametrize("keep", [False, True], ids=["columns-read-by-the-metrics", "trajectory-kept"])
+def test_a_sweep_point_equals_a_single_simulate_of_its_scenario(keep: bool) -> None:
+    # a point whose run is not kept has its metrics read only their columns from the kernel's rows
+    # (the trajectory never built); a kept one builds the whole table: both are a single job's
+    study = grid(keep_trajectories=keep)
     point = study.points()[4]
     (result,) = api.evaluate_points(study, [point])
     by_hand = scenario()
@@ -68,7 +71,14 @@ def test_a_sweep_point_equals_a_single_simulate_of_its_scenario() -> None:
     by_hand["design"]["fins"]["rudder"]["area_m2"] = 0.0084
     by_hand["maneuver"]["rudder_deg"] = 10.0
     single = api.simulate(api.parse_scenario(by_hand))
-    assert result.metrics == dict(single.metrics)  # exact: the same model, the same kernel, the same rows
+    # exact (stronger than 1e-12): the same model, the same kernel, the same rows, the same formulas
+    assert result.metrics == dict(single.metrics)
+    if keep:
+        kept = api.load_trajectory(result.trajectory or b"")
+        assert kept.columns == single.trajectory.columns
+        np.testing.assert_array_equal(kept.data, single.trajectory.data)
+    else:
+        assert result.trajectory is None
 
 
 def test_failed_points_are_recorded_without_failing_the_study() -> None:

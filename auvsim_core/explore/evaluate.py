@@ -3,10 +3,11 @@
 Each point's scenario is the base with the point's values set, validated as any scenario; its
 design's derivatives and vehicle model are computed once per distinct design in this process
 (an LRU cache keyed by the canonical JSON of the design document) and the compiled kernel is
-reused. A run's trajectory lives only as long as its metrics need it, unless the study keeps
-trajectories (then as its compact npz bytes); plot data only when the study draws runs (a
-comparison). A point that cannot be evaluated (an invalid value, a run that diverges or surfaces)
-is a failed point with the message; it never raises.
+reused. A run's trajectory is not built unless the study keeps trajectories (then kept as its
+compact npz bytes) or draws runs (a comparison's plot data): the metrics read only the columns they
+need from the kernel's rows (``simulation.runner.RunColumns``). A point that cannot be evaluated
+(an invalid value, a run that diverges or surfaces) is a failed point with the message; it never
+raises.
 
 The one call into the simulation and the metrics is :func:`_run_point`.
 """
@@ -300,15 +301,14 @@ def _run_point(
     from auvsim_core.simulation.trajectory import plot_data
 
     result = run(scenario, should_cancel=should_cancel, model=model)
-    metrics = compute_metrics(result)
-    traj = result.trajectory
+    metrics = compute_metrics(result)  # the columns it reads; the whole trajectory only when asked
     return _Run(
         metrics=dict(metrics),
         units=metrics.units,
         stop_reason=result.stop_reason,
         stop_time_s=result.stop_time_s,
-        trajectory=to_npz_bytes(traj) if keep_trajectory else None,
-        plot_data=plot_data(traj, plot_points) if plot_points else None,
+        trajectory=to_npz_bytes(result.trajectory) if keep_trajectory else None,
+        plot_data=plot_data(result.trajectory, plot_points) if plot_points else None,
     )
 
 

@@ -34,7 +34,7 @@ def compute_metrics(run: Run) -> Metrics:
     Parameters
     ----------
     run : Run
-        A finished run (``simulation.runner.run``): its scenario, trajectory and model.
+        A finished run (``simulation.runner.run``): its scenario, columns and model.
 
     Returns
     -------
@@ -47,7 +47,7 @@ def compute_metrics(run: Run) -> Metrics:
     ITTC (2002). Recommended Procedures and Guidelines 7.5-04-02-01, Full Scale Manoeuvring
     Trials.
     """
-    traj, length_m, m = run.trajectory, run.length_m, run.scenario.maneuver
+    traj, length_m, m = run.columns, run.length_m, run.scenario.maneuver  # only the columns read
     out = MetricSet(m.kind)
     z, speed = traj["z_m"], traj["speed_water_m_s"]
     out.put("trim_rpm", float(traj["propeller_rpm"][0]))

@@ -12,20 +12,21 @@ import itertools
 import numpy as np
 
 from auvsim_core.metrics.common import FloatArray, MetricSet, crossing_time, settle_index
-from auvsim_core.simulation.trajectory import Trajectory
+from auvsim_core.simulation.trajectory import Columns
 
 BAND = 0.05
 
 
 def depth_metrics(
-    traj: Trajectory, schedule: tuple[tuple[float, float], ...], length_m: float, out: MetricSet
+    traj: Columns, schedule: tuple[tuple[float, float], ...], length_m: float, out: MetricSet
 ) -> None:
     """Add the depth-step metrics of ``traj``: the first change of the schedule and its return.
 
     Parameters
     ----------
-    traj : Trajectory
-        The run (columns of ``simulation.trajectory.COLUMNS``).
+    traj : Columns
+        The run's columns (those of ``simulation.trajectory.COLUMNS``): a Trajectory, or a run's
+        ``RunColumns``.
     schedule : tuple of (float, float)
         The depth reference, (time [s], depth [m]) pairs; a change is a pair whose depth differs
         from the one before.

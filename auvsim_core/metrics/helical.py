@@ -11,16 +11,17 @@ import numpy as np
 
 from auvsim_core.metrics.common import MetricSet, fit_circle, steady_window
 from auvsim_core.metrics.turning import turning_metrics
-from auvsim_core.simulation.trajectory import Trajectory
+from auvsim_core.simulation.trajectory import Columns
 
 
-def helical_metrics(traj: Trajectory, start_s: float, length_m: float, out: MetricSet) -> None:
+def helical_metrics(traj: Columns, start_s: float, length_m: float, out: MetricSet) -> None:
     """Add the helix metrics of ``traj``, and the turning ones (tactical diameter, …).
 
     Parameters
     ----------
-    traj : Trajectory
-        The run (columns of ``simulation.trajectory.COLUMNS``).
+    traj : Columns
+        The run's columns (those of ``simulation.trajectory.COLUMNS``): a Trajectory, or a run's
+        ``RunColumns``.
     start_s : float
         Time of the fin step that starts the helix [s].
     length_m : float

@@ -17,7 +17,7 @@ import math
 import numpy as np
 
 from auvsim_core.metrics.common import MetricSet, crossing_time, fit_circle, steady_window, value_at
-from auvsim_core.simulation.trajectory import Trajectory
+from auvsim_core.simulation.trajectory import Columns
 
 FRAMES = {"": ("x_water_m", "y_water_m", "speed_water_m_s"), "_over_ground": ("x_m", "y_m", "speed_m_s")}
 """Frame → (x, y, speed) columns: through the water (no suffix) and over the ground."""
@@ -35,13 +35,14 @@ PATH_KEYS = {
 """The metrics of the path, through the water → their names over the ground."""
 
 
-def turning_metrics(traj: Trajectory, start_s: float, length_m: float, out: MetricSet) -> None:
+def turning_metrics(traj: Columns, start_s: float, length_m: float, out: MetricSet) -> None:
     """Add the turning metrics of ``traj``, through the water and over the ground.
 
     Parameters
     ----------
-    traj : Trajectory
-        The run (columns of ``simulation.trajectory.COLUMNS``).
+    traj : Columns
+        The run's columns (those of ``simulation.trajectory.COLUMNS``): a Trajectory, or a run's
+        ``RunColumns``.
     start_s : float
         Time of the rudder step, the execute point [s].
     length_m : float
@@ -53,7 +54,7 @@ def turning_metrics(traj: Trajectory, start_s: float, length_m: float, out: Metr
         _turning(traj, start_s, length_m, out, suffix)
 
 
-def _turning(traj: Trajectory, start_s: float, length_m: float, out: MetricSet, suffix: str) -> None:
+def _turning(traj: Columns, start_s: float, length_m: float, out: MetricSet, suffix: str) -> None:
     t = traj["t_s"]
     x_col, y_col, speed_col = FRAMES[suffix]
     x, y, speed = traj[x_col], traj[y_col], traj[speed_col]

@@ -10,16 +10,17 @@ from __future__ import annotations
 import numpy as np
 
 from auvsim_core.metrics.common import MetricSet
-from auvsim_core.simulation.trajectory import Trajectory
+from auvsim_core.simulation.trajectory import Columns
 
 
-def zigzag_metrics(traj: Trajectory, plane: str, switch_deg: float, start_s: float, out: MetricSet) -> None:
+def zigzag_metrics(traj: Columns, plane: str, switch_deg: float, start_s: float, out: MetricSet) -> None:
     """Add the zigzag metrics of ``traj``: overshoot angles, period, time to the first reversal.
 
     Parameters
     ----------
-    traj : Trajectory
-        The run (columns of ``simulation.trajectory.COLUMNS``).
+    traj : Columns
+        The run's columns (those of ``simulation.trajectory.COLUMNS``): a Trajectory, or a run's
+        ``RunColumns``.
     plane : str
         ``horizontal`` (rudder, heading) or ``vertical`` (stern planes, pitch nose down).
     switch_deg : float

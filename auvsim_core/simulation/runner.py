@@ -14,6 +14,7 @@ measured on those, since the model is Galilean and a current only carries the ma
 
 from __future__ import annotations
 
+import functools
 import math
 import time
 from collections.abc import Callable
@@ -30,7 +31,7 @@ from auvsim_core.dynamics.kernel import RAW_COLUMNS
 from auvsim_core.dynamics.kinematics import rotation_matrix
 from auvsim_core.dynamics.model import VehicleModel
 from auvsim_core.maneuvers.scenario import Scenario
-from auvsim_core.simulation.trajectory import COLUMNS, Trajectory
+from auvsim_core.simulation.trajectory import COLUMN_NAMES, COLUMNS, Trajectory
 
 FloatArray = NDArray[np.float64]
 
@@ -44,14 +45,15 @@ CONVENTIONS = (
 
 @dataclass(frozen=True, eq=False)
 class Run:
-    """A finished run: the scenario, its trajectory, the model that ran it, and how it ended.
+    """A finished run: the scenario, its columns, the model that ran it, and how it ended.
 
     Parameters
     ----------
     scenario : Scenario
         The input.
-    trajectory : Trajectory
-        One row per kept step (columns of ``simulation.trajectory.COLUMNS``).
+    columns : RunColumns
+        One row per kept step (columns of ``simulation.trajectory.COLUMNS``), each column computed
+        from the kernel's rows when first read; :attr:`trajectory` is the whole table.
     model : dict
         The vehicle model's numbers (``VehicleModel.summary()``) and the trim (``trim_rps``,
         ``trim_rpm``).
@@ -64,7 +66,7 @@ class Run:
     """
 
     scenario: Scenario
-    trajectory: Trajectory
+    columns: RunColumns
     model: dict[str, Any] = field(default_factory=dict)
     elapsed_s: float = 0.0
     stop_reason: str | None = None
@@ -74,6 +76,12 @@ class Run:
     def length_m(self) -> float:
         """The vehicle's length [m], the reference length of the metrics."""
         return float(self.model["length_m"])
+
+    @functools.cached_property
+    def trajectory(self) -> Trajectory:
+        """The run's trajectory, every column (built at the first read: a sweep's point whose run
+        is not kept never builds it, its metrics reading only their columns)."""
+        return self.columns.trajectory()
 
 
 def vehicle_model(design: Design, cross_flow: str | None = None) -> VehicleModel:
@@ -169,10 +177,10 @@ def run(
         rtol=scenario.rtol,
     )
     meta = _meta(scenario, model) | {"stop_reason": outcome.stop_reason, "stop_time_s": outcome.stop_time_s}
-    traj = trajectory_from_raw(outcome.rows, n_rps, meta, scenario.current)
+    columns = RunColumns(outcome.rows, n_rps, meta, scenario.current)
     summary = {**model.summary(), "trim_rps": n_rps, "trim_rpm": 60.0 * n_rps}
     elapsed_s = time.perf_counter() - began
-    return Run(scenario, traj, summary, elapsed_s, outcome.stop_reason, outcome.stop_time_s)
+    return Run(scenario, columns, summary, elapsed_s, outcome.stop_reason, outcome.stop_time_s)
 
 
 def current_drift(t: FloatArray, z: FloatArray, current: Current) -> tuple[FloatArray, FloatArray]:
@@ -203,10 +211,13 @@ def current_drift(t: FloatArray, z: FloatArray, current: Current) -> tuple[Float
     return north, east
 
 
-def trajectory_from_raw(
-    raw: FloatArray, n_rps: float, meta: dict[str, Any], current: Current | None = None
-) -> Trajectory:
-    """Kernel rows (SI, radians) → the output columns (degrees at the interface, README, Conventions).
+class RunColumns:
+    """Kernel rows (SI, radians) as the output columns (degrees at the interface, README,
+    Conventions), each computed when it is first read and kept.
+
+    The one place of the columns' formulas (:data:`FORMULAS`): the metrics read the columns they
+    need by name, as from a :class:`Trajectory`, and :meth:`trajectory` builds the whole table
+    (a kept or returned run) from the same arrays.
 
     Parameters
     ----------
@@ -218,30 +229,96 @@ def trajectory_from_raw(
         JSON-able facts about the run, kept as the trajectory's ``meta``.
     current : Current or None
         The run's current, for the path through the water (None: still water).
-
-    Returns
-    -------
-    Trajectory
-        One row per raw row, the columns of ``simulation.trajectory.COLUMNS``.
     """
-    c = {name: raw[:, i] for i, name in enumerate(RAW_COLUMNS)}
-    drift_n, drift_e = current_drift(c["t"], c["z"], Current() if current is None else current)
-    deg = np.degrees
-    data = np.column_stack(
-        [
-            c["t"], c["x"], c["y"], c["z"], deg(c["phi"]), deg(c["theta"]), deg(c["psi"]),
-            c["u"], c["v"], c["w"], deg(c["p"]), deg(c["q"]), deg(c["r"]),
-            np.sqrt(c["u"] ** 2 + c["v"] ** 2 + c["w"] ** 2),
-            np.sqrt(c["ur"] ** 2 + c["vr"] ** 2 + c["wr"] ** 2),
-            c["x"] - drift_n, c["y"] - drift_e,
-            deg(np.arctan2(c["vr"], c["ur"])), deg(np.arctan2(c["wr"], c["ur"])),
-            deg(c["rudder_cmd"]), deg(c["rudder"]), deg(c["rudder_eff"]),
-            deg(c["stern_cmd"]), deg(c["stern"]), deg(c["stern_eff"]),
-            np.full(raw.shape[0], 60.0 * n_rps), c["thrust"],
-        ]
-    )  # fmt: skip
-    names, units, descriptions = zip(*COLUMNS, strict=True)
-    return Trajectory(tuple(names), tuple(units), tuple(descriptions), np.ascontiguousarray(data), meta)
+
+    def __init__(
+        self, raw: FloatArray, n_rps: float, meta: dict[str, Any], current: Current | None = None
+    ) -> None:
+        self.raw, self.n_rps, self.meta = raw, n_rps, meta
+        self.current = Current() if current is None else current
+        self._computed: dict[str, FloatArray] = {}
+
+    def __len__(self) -> int:
+        return int(self.raw.shape[0])
+
+    def __getitem__(self, name: str) -> FloatArray:
+        """The column ``name`` (e.g. ``columns["psi_deg"]``); KeyError naming the columns if none."""
+        column = self._computed.get(name)
+        if column is None:
+            if name not in FORMULAS:
+                raise KeyError(f"no column {name!r}; columns: {', '.join(COLUMN_NAMES)}")
+            column = self._computed[name] = FORMULAS[name](self)
+        return column
+
+    def kernel(self, name: str) -> FloatArray:
+        """A column of the kernel's rows.
+
+        Parameters
+        ----------
+        name : str
+            One of ``kernel.RAW_COLUMNS`` (``t``, ``u``, …, ``thrust``).
+
+        Returns
+        -------
+        (n,) float array
+            Its values [SI units, rad], a view of the rows.
+        """
+        return self.raw[:, RAW_INDEX[name]]
+
+    @functools.cached_property
+    def drift(self) -> tuple[FloatArray, FloatArray]:
+        """North and east drift of the water along the path [m] (:func:`current_drift`)."""
+        return current_drift(self.kernel("t"), self.kernel("z"), self.current)
+
+    def trajectory(self) -> Trajectory:
+        """Every column as one table.
+
+        Returns
+        -------
+        Trajectory
+            One row per raw row, the columns of ``simulation.trajectory.COLUMNS``.
+        """
+        data = np.column_stack([self[name] for name in COLUMN_NAMES])
+        names, units, descriptions = zip(*COLUMNS, strict=True)
+        return Trajectory(
+            tuple(names), tuple(units), tuple(descriptions), np.ascontiguousarray(data), self.meta
+        )
+
+
+RAW_INDEX = {name: i for i, name in enumerate(RAW_COLUMNS)}
+
+
+def _kept(raw_name: str) -> Callable[[RunColumns], FloatArray]:
+    return lambda c: c.kernel(raw_name)
+
+
+def _degrees(raw_name: str) -> Callable[[RunColumns], FloatArray]:
+    return lambda c: np.degrees(c.kernel(raw_name))
+
+
+def _norm(a: str, b: str, d: str) -> Callable[[RunColumns], FloatArray]:
+    return lambda c: np.sqrt(c.kernel(a) ** 2 + c.kernel(b) ** 2 + c.kernel(d) ** 2)
+
+
+FORMULAS: dict[str, Callable[[RunColumns], FloatArray]] = {
+    "t_s": _kept("t"), "x_m": _kept("x"), "y_m": _kept("y"), "z_m": _kept("z"),
+    "phi_deg": _degrees("phi"), "theta_deg": _degrees("theta"), "psi_deg": _degrees("psi"),
+    "u_m_s": _kept("u"), "v_m_s": _kept("v"), "w_m_s": _kept("w"),
+    "p_deg_s": _degrees("p"), "q_deg_s": _degrees("q"), "r_deg_s": _degrees("r"),
+    "speed_m_s": _norm("u", "v", "w"),
+    "speed_water_m_s": _norm("ur", "vr", "wr"),
+    "x_water_m": lambda c: c.kernel("x") - c.drift[0],
+    "y_water_m": lambda c: c.kernel("y") - c.drift[1],
+    "drift_deg": lambda c: np.degrees(np.arctan2(c.kernel("vr"), c.kernel("ur"))),
+    "attack_deg": lambda c: np.degrees(np.arctan2(c.kernel("wr"), c.kernel("ur"))),
+    "rudder_cmd_deg": _degrees("rudder_cmd"), "rudder_deg": _degrees("rudder"),
+    "rudder_eff_deg": _degrees("rudder_eff"),
+    "stern_cmd_deg": _degrees("stern_cmd"), "stern_deg": _degrees("stern"),
+    "stern_eff_deg": _degrees("stern_eff"),
+    "propeller_rpm": lambda c: np.full(len(c), 60.0 * c.n_rps),
+    "thrust_n": _kept("thrust"),
+}  # fmt: skip
+"""Each output column (``simulation.trajectory.COLUMNS``) from the kernel's rows."""
 
 
 def _meta(scenario: Scenario, model: VehicleModel) -> dict[str, Any]:

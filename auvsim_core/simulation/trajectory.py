@@ -8,7 +8,7 @@ simulated run. The file formats of a trajectory (the paper's .txt, CSV, JSON, np
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
@@ -47,6 +47,15 @@ COLUMNS: tuple[tuple[str, str, str], ...] = (
 )
 COLUMN_NAMES = tuple(c[0] for c in COLUMNS)
 PLOTTED = tuple(name for name in COLUMN_NAMES if name != "propeller_rpm")  # the rpm is held constant
+
+
+class Columns(Protocol):
+    """A run's columns by name, as the metrics read them: a :class:`Trajectory`, or a run's
+    columns computed from its kernel rows as they are read (``simulation.runner.RunColumns``)."""
+
+    def __len__(self) -> int: ...
+
+    def __getitem__(self, name: str) -> FloatArray: ...
 
 
 @dataclass(frozen=True, eq=False)
