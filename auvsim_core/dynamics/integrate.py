@@ -41,7 +41,8 @@ class RunOutcome:
     Parameters
     ----------
     rows : (n, N_RAW) float array
-        Raw rows (``kernel.RAW_COLUMNS``, SI and radians), only those reached.
+        Raw rows (``kernel.RAW_COLUMNS``, SI and radians), only those reached; column-major (each
+        raw column contiguous, as the output columns read them).
     stop_reason : str | None
         Why the run ended early (None: it did not).
     stop_time_s : float
@@ -150,7 +151,9 @@ def integrate_run(
     plan_arrays = plan.arrays()
     y = np.array(y0, dtype=np.float64)
     mem = start_memory(plan, y, model.max_deflection_rad)
-    rows = np.zeros((n_steps // output_every + 1, kernel.N_RAW))
+    # column-major (the transpose of a C array): a step writes one row, but every output column
+    # and metric reads whole columns (simulation.runner.RunColumns), which are then contiguous
+    rows = np.zeros((kernel.N_RAW, n_steps // output_every + 1)).T
     chunk = n_steps if progress is None and should_cancel is None else max(1, math.ceil(n_steps / 100))
     done = 0
     while done < n_steps:

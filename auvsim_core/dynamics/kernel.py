@@ -573,7 +573,8 @@ def run_steps(
     plan : PlanArrays
         The packed control plan (``ControlPlan.arrays``).
     rows : (n_steps // out_every + 1, N_RAW) float array
-        Receives the raw rows (:data:`RAW_COLUMNS`) [s, m/s, rad/s, m, rad, N].
+        Receives the raw rows (:data:`RAW_COLUMNS`) [s, m/s, rad/s, m, rad, N]; any layout
+        (``integrate_run`` gives a column-major one).
     substep : (1,) float array
         Dormand–Prince's step size [s], carried from one call to the next (unused by RK4).
 
