@@ -97,7 +97,8 @@ def measure(repeats: int = 20) -> dict[str, Any]:
     full = []
     for _ in range(repeats // 2):
         t = time.perf_counter()
-        compute_metrics(run(scenario, model=model))  # what api.simulate does, the model given
+        done = run(scenario, model=model)  # what api.simulate does, the model given:
+        compute_metrics(done), done.trajectory  # the metrics and the whole trajectory
         full.append(time.perf_counter() - t)
 
     arrays = kernel.pack(model, n_rps, table, scenario.dt_s, 1.0)
