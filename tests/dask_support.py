@@ -58,7 +58,9 @@ def env() -> dict[str, str]:
     }
 
 
-def start_cluster(log_dir: Path, workers: int = 2) -> DaskCluster:
+def start_cluster(log_dir: Path, workers: int = 2, nthreads: int = 1) -> DaskCluster:
+    """A scheduler and ``workers`` worker processes of ``nthreads`` threads each (the service wants
+    one: ``nthreads`` > 1 only to test its warning)."""
     port = free_port()
     address = f"tcp://127.0.0.1:{port}"
     processes: list[subprocess.Popen[bytes]] = []
@@ -80,7 +82,7 @@ def start_cluster(log_dir: Path, workers: int = 2) -> DaskCluster:
             "--nworkers",
             "1",
             "--nthreads",
-            "1",
+            str(nthreads),
             "--host",
             "127.0.0.1",
             "--dashboard-address",

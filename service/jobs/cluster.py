@@ -26,6 +26,12 @@ task returns its rows; the workers never see the database).
 - **Warm workers.** :class:`~service.jobs.cluster_plugin.WarmUp`, a worker plugin registered at
   connect, loads the compiled kernel (numba's on-disk cache; :func:`auvsim_core.api.warm_up`) once
   per worker process, and again in a worker that a nanny restarts, never per task.
+- **One thread per worker.** A slot is one task at a time on one core: a worker process with more
+  threads runs several tasks at once, which contend for the compiled kernel in one process, and
+  study chunks in it share the process's cancel flag and points counter (set by the slot's
+  initializer, ``study_worker.use_slot``). At connect the service reads each worker's threads from
+  the scheduler and logs a warning naming every worker with more than one
+  (:func:`warn_threaded_workers`; the fix: ``dask worker --nthreads 1``).
 
 ``distributed`` is the ``cluster`` extra (``pip install .[cluster]``); it is imported only when the
 setting is given.
@@ -60,6 +66,7 @@ class Cluster:
 
         self.address = address
         self.client = Client(address, timeout=CONNECT_TIMEOUT_S)  # the default: the primitives find it
+        warn_threaded_workers(self.client.scheduler_info(n_workers=-1)["workers"])
         # the plugin's setup on every worker is awaited: in a thread, so the service starts meanwhile
         # (a task that a cold worker runs first loads the kernel itself)
         threading.Thread(target=self._warm, args=(WarmUp(),), name="auvsim-dask-warm-up", daemon=True).start()
@@ -91,6 +98,25 @@ class Cluster:
 
     def close(self) -> None:
         self.client.close()
+
+
+def warn_threaded_workers(workers: dict[str, dict[str, Any]]) -> list[str]:
+    """Log a warning for each worker of ``workers`` (the scheduler's, by address:
+    ``Client.scheduler_info()["workers"]``) that runs more than one thread; their addresses."""
+    threaded = sorted(address for address, info in workers.items() if int(info.get("nthreads", 1)) > 1)
+    for address in threaded:
+        info = workers[address]
+        named = f" ({info['name']})" if str(info.get("name", address)) != address else ""
+        log.warning(
+            "dask worker %s%s runs %d threads: the service expects one task at a time per worker process "
+            "(tasks in threads of one process contend for the compiled kernel, and study chunks share "
+            "its cancel flag and progress counter); start it with `dask worker --nthreads 1` (more "
+            "processes with --nworkers N)",
+            address,
+            named,
+            info["nthreads"],
+        )
+    return threaded
 
 
 class WorkerLost(Exception):
