@@ -1,7 +1,8 @@
 """A bench script's figures as one JSON record: the command, the date, the machine, the figures.
 
 ``--json`` prints the record; ``--save`` writes it to ``bench/results/<script>.json``, which
-``bench/report.py`` turns into ``docs/performance.md``.
+``bench/report.py`` turns into ``docs/performance.md``. The sweep benches keep their own ``--json``
+(the figures on one line) and take ``--save`` alone: ``record.save(record.record(figures))``.
 """
 
 from __future__ import annotations
@@ -21,9 +22,11 @@ RESULTS = Path(__file__).resolve().parent / "results"
 LOAD_AT_START = os.getloadavg()[0] if hasattr(os, "getloadavg") else None  # imported as the script starts
 
 
-def add_arguments(parser: argparse.ArgumentParser) -> None:
-    """The ``--json`` and ``--save`` options every recording bench script takes."""
-    parser.add_argument("--json", action="store_true", help="print the record (command, machine, figures)")
+def add_arguments(parser: argparse.ArgumentParser, *, json_option: bool = True) -> None:
+    """The ``--json`` and ``--save`` options every recording bench script takes (``json_option=False``:
+    ``--save`` alone, for a script whose own ``--json`` prints its figures on one line)."""
+    if json_option:
+        parser.add_argument("--json", action="store_true", help="print the record: command, machine, figures")
     parser.add_argument("--save", action="store_true", help="write the record to bench/results/<script>.json")
 
 
@@ -65,13 +68,18 @@ def emit(args: argparse.Namespace, figures: dict[str, Any]) -> bool:
         return False
     done = record(figures)
     if args.save:
-        RESULTS.mkdir(exist_ok=True)
-        path = RESULTS / f"{Path(sys.argv[0]).stem}.json"
-        path.write_text(json.dumps(done, indent=2, ensure_ascii=False) + "\n")
-        print(f"wrote {path.relative_to(RESULTS.parents[1])}", file=sys.stderr)
+        save(done)
     if args.json:
         print(json.dumps(done, indent=2, ensure_ascii=False))
     return bool(args.json)
+
+
+def save(done: dict[str, Any]) -> None:
+    """Write the record ``done`` (:func:`record`) to ``bench/results/<script>.json``."""
+    RESULTS.mkdir(exist_ok=True)
+    path = RESULTS / f"{Path(sys.argv[0]).stem}.json"
+    path.write_text(json.dumps(done, indent=2, ensure_ascii=False) + "\n")
+    print(f"wrote {path.relative_to(RESULTS.parents[1])}", file=sys.stderr)
 
 
 def _proc_field(path: str, name: str) -> str | None:

@@ -1,7 +1,7 @@
 """Replicas of the service on one PostgreSQL: status reads with one and two replicas, and the time
 a job waits when the dispatching replica dies.
 
-python bench/replicas.py [--clients 32] [--seconds 10] [--failovers 3] [--lease-s 6]
+python bench/replicas.py [--clients 32] [--seconds 10] [--failovers 3] [--lease-s 6] [--json] [--save]
 
 1. One ``auvsim serve`` on a throwaway PostgreSQL cluster (tests/pg_support.py), one finished job:
    ``GET /jobs/{id}`` from ``--clients`` concurrent keep-alive connections for ``--seconds``;
@@ -12,16 +12,15 @@ python bench/replicas.py [--clients 32] [--seconds 10] [--failovers 3] [--lease-
    ``started_at``); the killed replica is started again as the standby of the next round.
 
 The servers come from the API tests' harness (tests/api_support.py); everything listens on
-127.0.0.1 and is stopped at the end, the cluster removed. One JSON line is printed.
+127.0.0.1 and is stopped at the end, the cluster removed. ``--json`` prints the record (bench/record.py:
+the command, the machine, the figures), ``--save`` writes it to bench/results/replicas.json, figures of
+docs/performance.md (bench/report.py); otherwise a summary is printed.
 """
 
 from __future__ import annotations
 
 import argparse
 import asyncio
-import json
-import os
-import platform
 import shutil
 import sys
 import tempfile
@@ -30,12 +29,13 @@ from datetime import datetime
 from pathlib import Path
 from typing import Any
 
+import record  # first: the machine's load average as the script starts
+
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))  # the one harness
 import api_support
 import pg_support
 from api_support import Server, wait_final
 
-LOAD_AT_START = os.getloadavg()[0]  # other work on the machine shares its cores with the figures
 SHORT = {
     "design": "fig5-myring",
     "maneuver": {"type": "turning", "rudder_deg": 15.0, "start_s": 1.0, "hold_depth": True},
@@ -124,6 +124,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seconds", type=float, default=10.0)
     parser.add_argument("--failovers", type=int, default=3)
     parser.add_argument("--lease-s", type=int, default=6)
+    record.add_arguments(parser)
     args = parser.parse_args(argv)
 
     cluster = pg_support.start_cluster()
@@ -153,18 +154,25 @@ def main(argv: list[str] | None = None) -> int:
                 "kill_to_job_started_s": [round(w, 2) for w in waits],
                 "max_s": round(max(waits), 2) if waits else None,
             },
-            "machine": {
-                "cpus": os.cpu_count(),
-                "python": platform.python_version(),
-                "load_average_1min_at_start": round(LOAD_AT_START, 2),
-            },
         }
-        print(json.dumps(figures))
     finally:
         for server in servers:
             server.crash()
         cluster.stop()
         shutil.rmtree(root, ignore_errors=True)
+    if record.emit(args, figures):
+        return 0
+    for label, read in (("one replica", one), ("two replicas", two)):
+        print(
+            f"GET /jobs/{{id}}, {label}, {read['clients']} clients: {read['requests_per_s']} req/s, "
+            f"p50 {read['p50_ms']} ms, p99 {read['p99_ms']} ms, {read['errors']} errors"
+        )
+    print(f"failover (lease {args.lease_s} s), kill -> job started: {', '.join(f'{w:.2f} s' for w in waits)}")
+    machine = record.machine()
+    print(
+        f"machine: {machine['cpu']}, {machine['logical_cpus']} logical CPUs, "
+        f"load average {machine['load_average_1min_at_start']} at the start"
+    )
     return 0
 
 

@@ -11,7 +11,8 @@ rss_mb_peak, the process tree's peak resident memory (this process and its child
 /proc every 50 ms, the tree rescanned every second), and cpu_s, the CPU time of this process and
 its workers: on a machine shared with other work the wall time moves with their load, the CPU time
 per point much less.
-``--breakdown`` adds where one point's time goes, measured in this process.
+``--breakdown`` adds where one point's time goes, measured in this process. ``--save`` writes
+bench/results/sweep.json, figures of docs/performance.md (bench/record.py, bench/report.py).
 
 One function per mode: ``library`` here; a ``service`` mode (posting the same document to a running
 service) is added with the service's sweep jobs.
@@ -30,6 +31,8 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
+
+import record
 
 from auvsim_core import api
 
@@ -230,11 +233,14 @@ def main() -> None:
     parser.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
     parser.add_argument("--output-every", type=int, default=1, help="the runs' output_every (default 1)")
     parser.add_argument("--breakdown", action="store_true", help="add a per-point time breakdown")
+    record.add_arguments(parser, json_option=False)
     args = parser.parse_args()
     figures = MODES[args.mode](args)
     if args.breakdown:
         figures["breakdown"] = breakdown(args.output_every)
     figures["machine"] = f"{platform.machine()}, {os.cpu_count()} logical CPUs, load {os.getloadavg()[0]:.2f}"
+    if args.save:
+        record.save(record.record(figures))
     if args.json:
         print(json.dumps(figures))
         return

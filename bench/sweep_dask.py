@@ -1,4 +1,4 @@
-"""The service's sweep on its local processes vs on a Dask cluster: ``python bench/sweep_dask.py [--json]``.
+"""The service's sweep on its local processes vs on a Dask cluster: ``python bench/sweep_dask.py [--save]``.
 
 The 1,000-point grid of ``bench/sweep_service.py`` (40 rudder areas × 25 rudder angles, 100 s turns
 at dt 0.01 s) posted to ``POST /sweeps`` of a real ``auvsim serve`` twice: on ``--workers`` local
@@ -11,8 +11,10 @@ gathered, per task) and the per-chunk overhead (an empty chunk of the sweep thro
 ``service.jobs.cluster.Slot``, one after the other: submit, the slot's cancel flag and counter,
 the result back; the median).
 
-Prints one JSON line (``--json``) or a sentence: per mode wall_s and points_per_s, the ratio
-local / dask of the points per second, the overheads [ms], the chunks of the sweep.
+Prints a sentence, or the record (``--json``; bench/record.py: the command, the machine, the
+figures): per mode wall_s and points_per_s, the ratio local / dask of the points per second, the
+overheads [ms], the chunks of the sweep. ``--save`` writes the record to
+bench/results/sweep_dask.json, figures of docs/performance.md (bench/report.py).
 """
 
 from __future__ import annotations
@@ -20,7 +22,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
 import statistics
 import sys
 import tempfile
@@ -35,6 +36,7 @@ sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT / "bench"))
 os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT), os.environ.get("PYTHONPATH")]))
 
+import record  # noqa: E402
 from api_support import start_server  # noqa: E402  (the tests' harness, not a package)
 from dask_support import start_cluster, stop_cluster  # noqa: E402
 from sweep_service import run_sweep, study_document  # noqa: E402
@@ -95,10 +97,10 @@ def main() -> None:
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
-    parser.add_argument("--json", action="store_true", help="print the figures as one JSON line")
     parser.add_argument(
         "--workers", type=int, default=2, help="local study workers = dask workers (default 2)"
     )
+    record.add_arguments(parser)
     args = parser.parse_args()
     doc = study_document()
     n_chunks = len(study_runner.chunks(api.parse_study(doc, "sweep").points(), args.workers))
@@ -123,16 +125,16 @@ def main() -> None:
         "ratio_local_over_dask": round(dask_s / local_s, 3),
         "wall_difference_per_chunk_ms": round((dask_s - local_s) / n_chunks * 1e3, 1),
         **measured,
-        "machine": f"{platform.machine()}, {os.cpu_count()} logical CPUs, load {os.getloadavg()[0]:.2f}",
     }
-    if args.json:
-        print(json.dumps(figures))
+    if record.emit(args, figures):
         return
+    machine = record.machine()
     print(
         f"{points} points in {n_chunks} chunks on {args.workers} workers: local {figures['local']}, "
         f"dask {figures['dask']}; local points/s ÷ dask points/s = {figures['ratio_local_over_dask']}; "
         f"per task {measured['per_task_ms']} ms, per chunk {measured['per_chunk_ms']} ms; "
-        f"{figures['machine']}"
+        f"{machine['cpu']}, {machine['logical_cpus']} logical CPUs, load average "
+        f"{machine['load_average_1min_at_start']} at the start"
     )
 
 

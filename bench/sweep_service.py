@@ -1,4 +1,4 @@
-"""Sweep throughput through the service: ``python bench/sweep_service.py [--json] [--workers 2]``.
+"""Sweep throughput through the service: ``python bench/sweep_service.py [--json] [--save] [--workers 2]``.
 
 The 1,000-point grid of ``bench/sweep.py`` (the Fig. 5 Myring AUV's turning circle: 40 rudder areas
 × 25 rudder angles, each a 100 s run at dt 0.01 s, 10,000 RK4 steps) posted to ``POST /sweeps`` of a
@@ -12,7 +12,8 @@ Prints one JSON line (``--json``) or a sentence: points, wall_s, points_per_s, s
 workers, the resource tracker), sampled from /proc every 50 ms, and the tree at each quarter of the
 run (it must not grow with the points); the CPU time of the server and of its workers during the
 sweep (on a machine shared with other work the wall time moves with their load, the CPU time per
-point much less); how long the results took to download (csv and json).
+point much less); how long the results took to download (csv and json). ``--save`` writes
+bench/results/sweep_service.json, figures of docs/performance.md (bench/record.py, bench/report.py).
 """
 
 from __future__ import annotations
@@ -34,6 +35,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT / "bench"))
 
+import record  # noqa: E402
 from api_support import start_server  # noqa: E402  (the tests' harness, not a package)
 from sweep import study_document  # noqa: E402  (the same grid as the library's bench)
 
@@ -126,6 +128,7 @@ def main() -> None:
     parser.add_argument("--json", action="store_true", help="print the figures as one JSON line")
     parser.add_argument("--workers", type=int, default=2, help="study (and job) worker processes (default 2)")
     parser.add_argument("--output-every", type=int, default=1, help="the runs' output_every (default 1)")
+    record.add_arguments(parser, json_option=False)
     args = parser.parse_args()
     doc = study_document(args.output_every)
     warm = {**doc, "axes": [doc["axes"][1] | {"num": 2 * args.workers}]}
@@ -175,6 +178,8 @@ def main() -> None:
         "results_json": {"bytes": json_bytes, "s": round(json_s, 3)},
         "machine": f"{platform.machine()}, {os.cpu_count()} logical CPUs, load {os.getloadavg()[0]:.2f}",
     }
+    if args.save:
+        record.save(record.record(figures))
     if args.json:
         print(json.dumps(figures))
         return
