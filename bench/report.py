@@ -4,8 +4,10 @@ python bench/report.py [--check]
 
 Each record is one run of a bench script with ``--save`` (bench/record.py: the command, the date,
 the machine, the figures); the tables of the page are filled from them and the words around the
-tables are here. ``--check`` writes nothing and exits 1 when the page is not what the records give
-(tests/test_performance_page.py asserts the same).
+tables are here. The records of :data:`SCRIPTS` must be there; a script of :data:`LATER` has its
+section once its record is (until then the page names it as not measured yet). ``--check`` writes
+nothing and exits 1 when the page is not what the records give (tests/test_performance_page.py
+asserts the same).
 """
 
 from __future__ import annotations
@@ -13,22 +15,25 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "bench" / "results"
 PAGE = ROOT / "docs" / "performance.md"
-SCRIPTS = ("derivatives", "simulate", "load")  # the records the page is made of, in its order
-MEASURE = "\n".join(f"python bench/{name}.py --save" for name in SCRIPTS)
+SCRIPTS = ("derivatives", "simulate", "load", "replicas", "sweep_dask")  # the records the page needs
+LATER = ("sweep", "sweep_service")  # each with its section once its record is stored
+MEASURE = "\n".join(f"python bench/{name}.py --save" for name in (*SCRIPTS, *LATER))
 COMMAND = "python bench/report.py"
 
 Record = dict[str, Any]
 
 
 def load_records(folder: Path = RESULTS) -> dict[str, Record]:
-    """The stored record of each script of :data:`SCRIPTS`."""
-    return {name: json.loads((folder / f"{name}.json").read_text()) for name in SCRIPTS}
+    """The stored record of each script of :data:`SCRIPTS`, and of each of :data:`LATER` stored."""
+    names = [*SCRIPTS, *(name for name in LATER if (folder / f"{name}.json").is_file())]
+    return {name: json.loads((folder / f"{name}.json").read_text()) for name in names}
 
 
 def sig(value: float, digits: int = 3) -> str:
@@ -40,6 +45,14 @@ def sig(value: float, digits: int = 3) -> str:
 
 def duration_ms(value_ms: float) -> str:
     return f"{value_ms / 1000:.2f} s" if value_ms >= 1000 else f"{sig(value_ms)} ms"
+
+
+def status_reads(r: dict[str, Any]) -> str:
+    """Status reads of a bench: the rate, the latencies, the errors."""
+    return (
+        f"{sig(r['requests_per_s'])} req/s, p50 {duration_ms(r['p50_ms'])}, "
+        f"p99 {duration_ms(r['p99_ms'])}, {r['errors']} errors"
+    )
 
 
 def machine_rows(records: dict[str, Record]) -> list[str]:
@@ -88,11 +101,7 @@ def service_rows(load: Record) -> list[str]:
     lean, reads, turn, drain = f["get_job_lean_client"], f["get_job"], f["turning_250s"], f["drain"]
 
     def reads_cell(r: dict[str, Any]) -> str:
-        return (
-            f"{sig(r['requests_per_s'])} req/s, p50 {duration_ms(r['p50_ms'])}, "
-            f"p99 {duration_ms(r['p99_ms'])}, {r['errors']} errors; "
-            f"server CPU {r['server_cpu_ms_per_request']:.2f} ms per request"
-        )
+        return f"{status_reads(r)}; server CPU {r['server_cpu_ms_per_request']:.2f} ms per request"
 
     return [
         f"| `GET /jobs/{{id}}`, {lean['clients']} concurrent clients, {lean['requests']:,} requests, a "
@@ -109,9 +118,123 @@ def service_rows(load: Record) -> list[str]:
     ]
 
 
+def replicas_rows(replicas: Record) -> list[str]:
+    f = replicas["figures"]
+    one, two, failover = f["status_reads"]["one_replica"], f["status_reads"]["two_replicas"], f["failover"]
+
+    def reads_cell(r: dict[str, Any]) -> str:
+        return f"{status_reads(r)} ({r['requests']:,} requests in {r['wall_s']:.1f} s)"
+
+    waits = ", ".join(f"{w:.2f} s" for w in failover["kill_to_job_started_s"])
+    return [
+        f"| `GET /jobs/{{id}}`, one replica, {one['clients']} concurrent keep-alive clients | "
+        f"{reads_cell(one)} | `{replicas['command']}` |",
+        f"| the same, two replicas (the clients spread over both) | {reads_cell(two)} | same |",
+        f"| failover: SIGKILL of the lease holder (`AUVSIM_LEASE_S={failover['lease_s']}`) → a job "
+        f"submitted to the survivor starts, {len(failover['kill_to_job_started_s'])} rounds | {waits} "
+        f"(at most {failover['max_s']:.2f} s) | same |",
+    ]
+
+
+def sweep_dask_rows(sweep_dask: Record) -> list[str]:
+    f = sweep_dask["figures"]
+
+    def sweep_cell(mode: dict[str, Any]) -> str:
+        return f"{mode['wall_s']:.1f} s ({sig(mode['points_per_s'])} points/s)"
+
+    return [
+        f"| the service's {f['points']:,}-point sweep on its local pool ({f['workers']} study workers) | "
+        f"{sweep_cell(f['local'])} | `{sweep_dask['command']}` |",
+        f"| the same sweep on the Dask cluster ({f['workers']} one-thread workers, as many chunks in "
+        f"flight) | {sweep_cell(f['dask'])} | same |",
+        f"| local points/s ÷ Dask points/s | {f['ratio_local_over_dask']:.2f} | same |",
+        f"| a task: 1,000 no-op tasks submitted at once and gathered, per task | {sig(f['per_task_ms'])} ms "
+        "| same |",
+        "| an empty chunk through a study slot (cancel flag, counter, submit, the result back; median) | "
+        f"{sig(f['per_chunk_ms'])} ms, paid by each of the sweep's {f['chunks']} chunks | same |",
+    ]
+
+
+def sweep_rows(sweep: Record) -> list[str]:
+    f = sweep["figures"]
+    return [
+        f"| {f['points']:,} points through `api.run_study` on {f['workers']} worker processes (the pool's "
+        f"start and the 40 designs' derivatives included) | {f['wall_s']:.1f} s "
+        f"({sig(f['points_per_s'])} points/s, {f['failed']} failed) | `{sweep['command']}` |",
+        f"| CPU time per point, this process and its workers | {sig(f['cpu_ms_per_point'])} ms | same |",
+        f"| peak resident memory of the process tree | {sig(f['rss_mb_peak'])} MB | same |",
+    ]
+
+
+def sweep_service_rows(sweep_service: Record) -> list[str]:
+    f = sweep_service["figures"]
+    csv, table = f["results_csv"], f["results_json"]
+    return [
+        f"| {f['points']:,} points posted to `POST /sweeps`, {f['workers']} study workers, POST → "
+        f"{f['status']} | {f['wall_s']:.1f} s ({sig(f['points_per_s'])} points/s, {f['failed']} failed) "
+        f"| `{sweep_service['command']}` |",
+        "| CPU time per point, the server and its workers | "
+        f"{sig(f['cpu_ms_per_point'])} ms (server {f['server_cpu_s']:.1f} s, workers "
+        f"{f['workers_cpu_s']:.1f} s) | same |",
+        f"| peak resident memory, the server / its process tree | {sig(f['server_rss_mb_peak'])} MB / "
+        f"{sig(f['tree_rss_mb_peak'])} MB | same |",
+        f"| the results downloaded, csv / json | {csv['bytes'] / 1e3:,.0f} kB in "
+        f"{duration_ms(1e3 * csv['s'])} / {table['bytes'] / 1e3:,.0f} kB in {duration_ms(1e3 * table['s'])} "
+        "| same |",
+    ]
+
+
+TABLE = "| figure | value | command |\n|---|---|---|\n"
+SECTIONS: dict[str, tuple[str, str, Callable[[Record], list[str]]]] = {
+    "replicas": (
+        "Replicas on PostgreSQL",
+        """One and two `auvsim serve` replicas (one job worker each) on a throwaway PostgreSQL 15 cluster,
+status reads of one finished job from lean asyncio keep-alive clients for a fixed time (after a
+second of the same load, not counted), then failovers: the replica holding the dispatcher lease is
+killed, a job is posted to the survivor at once, and the time from the kill to the job's start is
+what a queued job waits (the rest of the dead holder's lease, then the claim). Clients, replicas and
+PostgreSQL share the two CPUs ([Replicas](cluster.md)).""",
+        replicas_rows,
+    ),
+    "sweep": (
+        "The 1,000-point sweep in the library",
+        """A grid of the Fig. 5 Myring AUV's turning circle, 40 rudder areas (0.004–0.016 m²) ×
+25 rudder angles (3–15 deg), each 100 s at dt 0.01 s (10,000 RK4 steps), every row kept, through
+`api.run_study` on a local process pool ([Exploration](exploration.md)).""",
+        sweep_rows,
+    ),
+    "sweep_service": (
+        "The 1,000-point sweep through the service",
+        """The same grid posted to `POST /sweeps` of a real `auvsim serve` on a fresh SQLite data folder,
+after a small warm-up sweep; the wall time is from the POST to its end, polled every 50 ms
+([Exploration through the service](exploration-service.md)).""",
+        sweep_service_rows,
+    ),
+    "sweep_dask": (
+        "The sweep on a Dask cluster",
+        """The 1,000-point grid of `bench/sweep.py` (40 rudder areas × 25 rudder angles of the
+Fig. 5 Myring AUV's turning circle, 100 s at dt 0.01 s) posted to `POST /sweeps` twice, each time to
+a fresh service after a small warm-up sweep: on its local study workers, then with
+`AUVSIM_DASK_SCHEDULER` on a `dask scheduler` and as many one-thread `dask worker` processes on this
+machine, over loopback; then the executor's own costs on that cluster. The scheduler, the nannies
+and the workers share the same two CPUs ([Dask](cluster-dask.md)).""",
+        sweep_dask_rows,
+    ),
+}
+
+
+def section(name: str, record: Record) -> str:
+    title, words, rows = SECTIONS[name]
+    return f"## {title}\n\n{words}\n\n{TABLE}{chr(10).join(rows(record))}\n\n"
+
+
 def render(records: dict[str, Record]) -> str:
-    """The page for ``records`` (one per script of :data:`SCRIPTS`)."""
-    table = "| figure | value | command |\n|---|---|---|\n"
+    """The page for ``records`` (one per script of :data:`SCRIPTS`, and those of :data:`LATER` stored)."""
+    later = "".join(section(name, records[name]) for name in SECTIONS if name in records)
+    missing = [f"`python bench/{name}.py`" for name in LATER if name not in records]
+    if missing:
+        later += f"Not measured yet: {', '.join(missing)} (no stored record).\n\n"
+    table = TABLE
     machines = (
         "| record | date (UTC) | CPU | logical CPUs | memory | Python, numpy, numba "
         "| load average at start |\n|---|---|---|---|---|---|---|\n"
@@ -123,7 +246,8 @@ def render(records: dict[str, Record]) -> str:
 Every figure on this page is a bench script's, as its last stored record says: each script writes
 its record (`bench/results/<script>.json`: the command, the date, the machine and the figures) when
 run with `--save`, and `{COMMAND}` writes this page from the records; a test fails when the
-page and the records differ. To measure again (about 2 minutes on 2 CPUs):
+page and the records differ. To measure again (on 2 CPUs about 2 minutes for the first three, a
+minute or so each for the replicas and the Dask sweep):
 
 ```sh
 {MEASURE}
@@ -137,7 +261,8 @@ page and the records differ. To measure again (about 2 minutes on 2 CPUs):
 A shared virtual machine: other sessions ran their tests on the same two CPUs while these were
 measured (the one-minute load average at each start is beside it), so a timing moves by ±30 % from
 run to run. The core's figures are the fastest of their repeats, pinned to one core, with the median
-and the CPU time beside the turning circle's; the service's are medians or totals of one run.
+and the CPU time beside the turning circle's; the service's, the replicas' and the sweeps' are
+medians or totals of one run.
 
 ## The core
 
@@ -150,7 +275,7 @@ and the CPU time beside the turning circle's; the service's are medians or total
 The server runs with 2 worker processes on a fresh SQLite database in a temporary folder; the load
 generator shares the two CPUs with the server and its workers.
 
-## Not from a bench script
+{later}## Not from a bench script
 
 `bash .ci/run` on a fresh clone (install from the lock files, ruff, import-linter, mypy, chromium,
 the tests on 2 processes, the container test) took 4.8–5.9 min in the December 2026 runs on the

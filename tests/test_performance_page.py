@@ -4,9 +4,11 @@
 from __future__ import annotations
 
 import importlib.util
+import json
 import re
 from pathlib import Path
 from types import ModuleType
+from typing import Any
 
 ROOT = Path(__file__).resolve().parents[1]
 REGENERATE = "python bench/report.py"
@@ -50,4 +52,50 @@ def test_the_readme_quotes_the_measured_figures() -> None:
     assert quoted.groups() == want, (
         f"README.md quotes {quoted.groups()} ms, the stored records give {want} ms: update its first "
         "paragraph to the figures of docs/performance.md"
+    )
+
+
+def the_shape_of_a_record(command: str, figures: dict[str, Any]) -> dict[str, Any]:
+    """A record as bench/record.py writes it; its figures are the test's, not a measurement."""
+    machine = {"cpu": "a test CPU", "logical_cpus": 2, "memory_gib": 1.0, "system": "Linux x86_64"}
+    machine |= {"python": "3.11.7", "numpy": "2.4.6", "numba": "0.68.1", "load_average_1min_at_start": 0.5}
+    return {"command": command, "date": "2026-12-17T00:00:00Z", "machine": machine, "figures": figures}
+
+
+SWEEP_FIGURES = {  # the keys bench/sweep.py writes (not measured: the test's values)
+    "points": 1000, "failed": 0, "wall_s": 11.2, "points_per_s": 89.3, "workers": 2, "mode": "library",
+    "rss_mb_peak": 612.0, "output_every": 1, "cpu_s": 20.4, "cpu_ms_per_point": 20.4,
+    "machine": "x86_64, 2 logical CPUs, load 0.50",
+}  # fmt: skip
+SWEEP_SERVICE_FIGURES = {  # the keys bench/sweep_service.py writes (not measured: the test's values)
+    "points": 1000, "failed": 0, "status": "succeeded", "wall_s": 10.5, "points_per_s": 95.2,
+    "server_rss_mb_peak": 220.0, "tree_rss_mb_peak": 1300.0, "tree_rss_mb_by_quarter": [1300.0] * 4,
+    "mode": "service", "server_cpu_s": 1.5, "workers_cpu_s": 19.8, "cpu_ms_per_point": 21.3, "workers": 2,
+    "output_every": 1, "results_csv": {"bytes": 180_000, "s": 0.04},
+    "results_json": {"bytes": 420_000, "s": 0.06},
+    "machine": "x86_64, 2 logical CPUs, load 0.50",
+}  # fmt: skip
+
+
+def test_a_later_bench_has_its_section_once_its_record_is_stored(tmp_path: Path) -> None:
+    bench = report()
+    for name in bench.SCRIPTS:
+        (tmp_path / f"{name}.json").write_text((bench.RESULTS / f"{name}.json").read_text())
+    page = bench.render(bench.load_records(tmp_path))
+    assert "Not measured yet: `python bench/sweep.py`, `python bench/sweep_service.py`" in page
+    assert "## The 1,000-point sweep in the library" not in page
+    record = the_shape_of_a_record("python bench/sweep.py", SWEEP_FIGURES)
+    (tmp_path / "sweep.json").write_text(json.dumps(record))
+    page = bench.render(bench.load_records(tmp_path))
+    assert "Not measured yet: `python bench/sweep_service.py`" in page
+    assert "| `python bench/sweep.py` | 2026-12-17 00:00 | a test CPU |" in page  # where it was measured
+    assert "on 2 worker processes" in page and "| 11.2 s (89.3 points/s, 0 failed) |" in page
+    record = the_shape_of_a_record("python bench/sweep_service.py", SWEEP_SERVICE_FIGURES)
+    (tmp_path / "sweep_service.json").write_text(json.dumps(record))
+    page = bench.render(bench.load_records(tmp_path))
+    assert "Not measured yet" not in page
+    assert "## The 1,000-point sweep through the service" in page
+    assert (
+        "| 10.5 s (95.2 points/s, 0 failed) |" in page
+        and "| 21.3 ms (server 1.5 s, workers 19.8 s) |" in page
     )
