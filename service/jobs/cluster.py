@@ -100,9 +100,9 @@ class Cluster:
         self.client.close()
 
 
-def warn_threaded_workers(workers: dict[str, dict[str, Any]]) -> list[str]:
+def warn_threaded_workers(workers: dict[str, dict[str, Any]]) -> None:
     """Log a warning for each worker of ``workers`` (the scheduler's, by address:
-    ``Client.scheduler_info()["workers"]``) that runs more than one thread; their addresses."""
+    ``Client.scheduler_info()["workers"]``) that runs more than one thread."""
     threaded = sorted(address for address, info in workers.items() if int(info.get("nthreads", 1)) > 1)
     for address in threaded:
         info = workers[address]
@@ -116,7 +116,6 @@ def warn_threaded_workers(workers: dict[str, dict[str, Any]]) -> list[str]:
             named,
             info["nthreads"],
         )
-    return threaded
 
 
 class WorkerLost(Exception):
