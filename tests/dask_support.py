@@ -58,8 +58,9 @@ def env() -> dict[str, str]:
     }
 
 
-def start_cluster(log_dir: Path, workers: int = 2, port: int | None = None) -> DaskCluster:
-    """A scheduler on ``port`` (a free one by default) and ``workers`` one-thread worker processes."""
+def start_cluster(log_dir: Path, workers: int = 2, nthreads: int = 1, port: int | None = None) -> DaskCluster:
+    """A scheduler on ``port`` (a free one by default) and ``workers`` worker processes of
+    ``nthreads`` threads each (the service wants one: ``nthreads`` > 1 only to test its warning)."""
     port = port or free_port()
     address = f"tcp://127.0.0.1:{port}"
     processes: list[subprocess.Popen[bytes]] = []
@@ -81,7 +82,7 @@ def start_cluster(log_dir: Path, workers: int = 2, port: int | None = None) -> D
             "--nworkers",
             "1",
             "--nthreads",
-            "1",
+            str(nthreads),
             "--host",
             "127.0.0.1",
             "--dashboard-address",
