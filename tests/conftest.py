@@ -3,14 +3,17 @@ storage and service tests."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-from contextlib import contextmanager
+import threading
+import time
+from collections.abc import Callable, Iterator
+from contextlib import AbstractContextManager, contextmanager
 from pathlib import Path
 from typing import Any
 
 import pytest
 from dask_support import dask_cluster  # noqa: F401  (the session's Dask cluster, a fixture for every module)
 from pg_support import Cluster, start_cluster
+from sqlalchemy import text
 
 from auvsim_core import library
 from auvsim_core.design import Design, parse_design
@@ -110,3 +113,31 @@ def module_pg_url(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempP
     """As ``pg_url``, shared by a module's tests."""
     with database_url("postgresql", request, tmp_path_factory.mktemp("pg")) as url:
         yield url
+
+
+@contextmanager
+def paused_inside(
+    transaction: Callable[[], AbstractContextManager[Any]], statement: str, pause_s: float
+) -> Iterator[list[BaseException]]:
+    """A process paused inside a transaction (SIGSTOP, a paused VM): in a thread, ``transaction()``
+    runs ``statement`` and then stays idle for ``pause_s`` [s]. Entered once the statement ran;
+    yields the list its error (the server ending the transaction) will be in; joined at exit."""
+    errors: list[BaseException] = []
+    inside = threading.Event()
+
+    def paused() -> None:
+        try:
+            with transaction() as connection:
+                connection.execute(text(statement))
+                inside.set()
+                time.sleep(pause_s)
+        except BaseException as exc:
+            errors.append(exc)
+
+    thread = threading.Thread(target=paused)
+    thread.start()
+    try:
+        assert inside.wait(10), "the paused transaction never ran its statement"
+        yield errors
+    finally:
+        thread.join(pause_s + 10)

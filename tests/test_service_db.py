@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 from alembic import command
 from alembic.config import Config
-from conftest import database_url
+from conftest import database_url, paused_inside
 from sqlalchemy import inspect, text
 from sqlmodel import SQLModel
 
@@ -191,24 +191,9 @@ def test_a_writer_stalled_in_its_transaction_loses_it_and_the_lock(
 
     monkeypatch.setattr(db_module, "STALLED_WRITER_MS", 300)
     ensure_team(db, "local")
-    stalled_error: list[BaseException] = []
-    inside = threading.Event()
-
-    def stalled() -> None:
-        try:
-            with db.write() as session:
-                session.exec(text("UPDATE team SET name = name"))  # type: ignore[call-overload]
-                inside.set()
-                time.sleep(2.0)  # idle in the transaction, holding the lock, as a paused process
-        except BaseException as exc:
-            stalled_error.append(exc)
-
-    thread = threading.Thread(target=stalled)
-    thread.start()
-    assert inside.wait(10)
-    began = time.monotonic()
-    ensure_team(db, "other")  # another writer: waits for the lock, then gets it
-    waited = time.monotonic() - began
-    thread.join(10)
+    with paused_inside(db.write, "UPDATE team SET name = name", 2.0) as stalled_error:  # holding the lock
+        began = time.monotonic()
+        ensure_team(db, "other")  # another writer: waits for the lock, then gets it
+        waited = time.monotonic() - began
     assert waited < 1.5, waited  # the 0.3 s timeout, not the stall's 2 s nor the 10 s lock timeout
     assert stalled_error, "the stalled transaction must not commit after the server ended it"

@@ -5,11 +5,11 @@ PostgreSQL; a SQLite service is the sole dispatcher of its file)."""
 
 from __future__ import annotations
 
-import threading
 import time
 from collections.abc import Iterator
 
 import pytest
+from conftest import paused_inside
 from sqlalchemy import text
 
 from service import migrations
@@ -125,25 +125,12 @@ def test_a_holder_paused_inside_its_renewal_does_not_hold_the_row(
     a.attempt()
     with db.engine.begin() as connection:  # a's lease ran out (as it would during a long pause)
         connection.execute(text("UPDATE dispatcher_lease SET expires_at = now() - interval '1 second'"))
-    inside, paused_error = threading.Event(), []
-
-    def paused() -> None:
-        try:
-            with db.atomic() as connection:
-                connection.execute(text("UPDATE dispatcher_lease SET expires_at = expires_at"))
-                inside.set()
-                time.sleep(2.5)  # idle inside its transaction, the row locked
-        except Exception as exc:
-            paused_error.append(exc)
-
-    thread = threading.Thread(target=paused)
-    thread.start()
-    assert inside.wait(10)
-    began = time.monotonic()
-    b.attempt()  # waits for the row until the server ends a's transaction
-    waited = time.monotonic() - began
-    assert b.held() and events == ["a recovers", "a holds", "b recovers", "b holds"]
-    thread.join(10)
+    statement = "UPDATE dispatcher_lease SET expires_at = expires_at"  # a's renewal, the row locked
+    with paused_inside(db.atomic, statement, 2.5) as paused_error:
+        began = time.monotonic()
+        b.attempt()  # waits for the row until the server ends a's transaction
+        waited = time.monotonic() - began
+        assert b.held() and events == ["a recovers", "a holds", "b recovers", "b holds"]
     assert waited < 1.5, waited  # ended at 0.3 s idle, not after the 2.5 s pause nor the 10 s lock timeout
     assert paused_error, "the paused renewal must not commit after the server ended it"
 
