@@ -23,7 +23,8 @@ from typing import Any
 
 import httpx
 import pytest
-from api_support import Server, start_server, wait_final, wait_for
+from api_support import Server, assert_problem, start_server, wait_final, wait_for
+from conftest import design_doc
 
 pytestmark = pytest.mark.server
 
@@ -143,6 +144,18 @@ def test_jobs_submitted_to_both_replicas_run_once_on_the_dispatcher(shared: Repl
     assert dispatching(a) and not dispatching(b), (a.log(), b.log())
     with a.client() as at_a, b.client() as at_b:  # a result reads alike at either replica
         assert at_a.get(f"/jobs/{ids[1]}/metrics").json() == at_b.get(f"/jobs/{ids[1]}/metrics").json()
+
+
+def test_a_design_changed_at_one_replica_has_a_stale_etag_at_the_other(shared: Replicas) -> None:
+    a, b = shared.holder, shared.standby
+    doc = design_doc("fig5-myring") | {"name": f"replicas-{time.monotonic_ns()}"}
+    with a.client() as at_a, b.client() as at_b:
+        location = at_a.post("/designs", json=doc).headers["location"]
+        longer = doc | {"hull": doc["hull"] | {"length_m": 1.8}}
+        assert at_b.put(location, json=longer, headers={"If-Match": '"v1"'}).headers["etag"] == '"v2"'
+        stale = assert_problem(at_a.put(location, json=doc, headers={"If-Match": '"v1"'}), 412)
+        assert stale["etag"] == '"v2"'  # the version b wrote, read at a
+        assert at_a.get(location).json()["document"]["hull"]["length_m"] == 1.8
 
 
 def test_a_replica_follows_cancels_and_replays_jobs_the_other_runs(shared: Replicas) -> None:
