@@ -23,8 +23,10 @@ from typing import Any
 
 import httpx
 import pytest
+import test_api_studies as studies
 from api_support import Server, assert_problem, start_server, wait_final, wait_for
 from conftest import design_doc
+from dask_support import DaskCluster
 
 pytestmark = pytest.mark.server
 
@@ -65,13 +67,15 @@ class Replicas:
 
 
 @contextmanager
-def replicas_on(root: Path, db_url: str) -> Iterator[Replicas]:
-    """Two replicas on ``db_url``; killed at the end (the database is dropped after)."""
+def replicas_on(root: Path, db_url: str, **extra: str) -> Iterator[Replicas]:
+    """Two replicas on ``db_url`` (and ``extra`` settings); killed at the end (the database is
+    dropped after)."""
     settings = {
         "AUVSIM_DATABASE_URL": db_url,
         "AUVSIM_WORKERS": "1",
         "AUVSIM_LEASE_S": str(LEASE_S),
         "AUVSIM_MAX_STEPS_PER_JOB": "6000000",
+        **extra,
     }
     pair = Replicas(root, settings, [])
     try:
@@ -144,6 +148,27 @@ def test_jobs_submitted_to_both_replicas_run_once_on_the_dispatcher(shared: Repl
     assert dispatching(a) and not dispatching(b), (a.log(), b.log())
     with a.client() as at_a, b.client() as at_b:  # a result reads alike at either replica
         assert at_a.get(f"/jobs/{ids[1]}/metrics").json() == at_b.get(f"/jobs/{ids[1]}/metrics").json()
+
+
+def test_the_compose_topology_as_processes_runs_each_job_and_point_once(
+    tmp_path: Path, pg_url: str, dask_cluster: DaskCluster
+) -> None:
+    """compose.yaml's topology as plain processes: two replicas on one PostgreSQL, their work on a
+    Dask scheduler and two workers. Jobs and a sweep submitted to both replicas run once each, on
+    the cluster, dispatched by the lease's holder alone."""
+    with replicas_on(tmp_path, pg_url, AUVSIM_DASK_SCHEDULER=dask_cluster.address) as pair:
+        a, b = pair.holder, pair.standby
+        ids = [submit(server, SHORT)["id"] for server in (a, b, a, b)]
+        with b.client() as at_b:
+            sweep = studies.submit(at_b, "/sweeps", studies.GRID)
+            jobs = [wait_final(at_b, job_id, timeout_s=120) for job_id in ids]
+            ended = studies.wait_study(at_b, sweep)
+        assert [(job["status"], job["attempts"]) for job in jobs] == [("succeeded", 1)] * 4
+        assert (ended["status"], ended["n_done"], ended["attempts"]) == ("succeeded", 9, 1)
+        assert {ident: n for ident, n in results(a).items() if ident in ids} == dict.fromkeys(ids, 1)
+        assert [(n, attempt) for _, n, attempt in studies.point_rows(a, sweep["id"])] == [(1, 1)] * 9
+        assert dispatching(a) and not dispatching(b), (a.log(), b.log())
+        assert all(f"on the dask cluster {dask_cluster.address}" in s.log() for s in (a, b))
 
 
 def test_a_design_changed_at_one_replica_has_a_stale_etag_at_the_other(shared: Replicas) -> None:
