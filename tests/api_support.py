@@ -125,8 +125,20 @@ def query(url: str, statement: str, **params: Any) -> list[tuple[Any, ...]]:
 
 
 def start_server(data_dir: Path, *args: str, port: int | None = None, **settings: str) -> Server:
-    """Start ``auvsim serve`` on ``data_dir`` and wait (bounded) until ``/health`` answers."""
-    port = port or free_port()
+    """Start ``auvsim serve`` on ``data_dir`` and wait (bounded) until it listens and ``/health``
+    answers. Without ``port``, a free one; if another process took it meanwhile (a test process
+    beside this one, a Dask dashboard on port 0), again on a new one."""
+    for _ in range(3):
+        server = _start(data_dir, args, port or free_port(), settings)
+        if server is not None or port is not None:
+            break
+    if server is None:
+        raise RuntimeError(f"auvsim serve found its port taken three times (last: {data_dir})")
+    return server
+
+
+def _start(data_dir: Path, args: tuple[str, ...], port: int, settings: dict[str, str]) -> Server | None:
+    """The server on ``port``, ready; None when it exited because the port was taken."""
     data_dir.mkdir(parents=True, exist_ok=True)
     log_path = data_dir / f"server-{port}-{time.monotonic_ns()}.log"
     log = log_path.open("w")
@@ -142,15 +154,42 @@ def start_server(data_dir: Path, *args: str, port: int | None = None, **settings
     deadline = time.monotonic() + START_TIMEOUT_S
     while time.monotonic() < deadline:
         if process.poll() is not None:
+            if "address already in use" in server.log().lower():
+                return None
             raise RuntimeError(f"auvsim serve exited with {process.returncode}:\n{server.log()}")
-        try:
-            if httpx.get(f"{server.url}/health", timeout=1.0).status_code == 200:
+        try:  # our process's socket, not another's that took the port: then /health
+            if (
+                listens(process.pid, port)
+                and httpx.get(f"{server.url}/health", timeout=1.0).status_code == 200
+            ):
                 return server
         except httpx.HTTPError:
             pass
         time.sleep(0.1)
     server.stop()
     raise RuntimeError(f"auvsim serve did not answer within {START_TIMEOUT_S} s:\n{server.log()}")
+
+
+def listens(pid: int, port: int) -> bool:
+    """Process ``pid`` holds the socket listening on 127.0.0.1:``port`` (Linux's /proc)."""
+    wanted = f"0100007F:{port:04X}"
+    inodes = {
+        fields[9]
+        for line in Path("/proc/net/tcp").read_text().splitlines()[1:]
+        if (fields := line.split())[1] == wanted and fields[3] == "0A"  # 0A: LISTEN
+    }
+    if not inodes:
+        return False
+    sockets = {f"socket:[{inode}]" for inode in inodes}
+    try:
+        fds = list(Path(f"/proc/{pid}/fd").iterdir())
+    except OSError:  # it ended meanwhile
+        return False
+    for fd in fds:
+        with suppress(OSError):  # closed meanwhile (the listing's own descriptor, for one)
+            if os.readlink(fd) in sockets:
+                return True
+    return False
 
 
 @contextmanager
