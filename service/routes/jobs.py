@@ -21,7 +21,7 @@ from service.documents import check_document, check_name, check_size
 from service.jobs import queue
 from service.jobs.feed import Subscription
 from service.limits import StrictJSONRoute, add_within_team_bound
-from service.models import Design, Job, JobStatus, as_utc, utcnow
+from service.models import Design, Job, JobStatus, Study, as_utc, utcnow
 from service.pagination import DEFAULT_PAGE, Cursor, Limit, decode, encode
 from service.problems import Problem, design_problem, links, not_found, problem_responses
 from service.schemas import (
@@ -61,10 +61,26 @@ def _seconds(start: datetime | None, end: datetime | None) -> float | None:
     return round((end - start).total_seconds(), 3)
 
 
-def summary(row: Job) -> JobSummary:
+def run_fields(row: Job | Study, instance: str) -> dict[str, Any]:
+    """The members a job's and a study's summary share: its times (UTC), how long it queued and ran
+    (so far, while running), its attempts and cancel flag, and its stored problem (``instance``: its URL)."""
     created, started, finished = as_utc(row.created_at), as_utc(row.started_at), as_utc(row.finished_at)
     assert created is not None
     running_until = finished or (utcnow() if row.status == JobStatus.running.value else None)
+    error = ProblemDocument(**{"instance": instance, **json.loads(row.error)}) if row.error else None
+    return {
+        "created_at": created,
+        "started_at": started,
+        "finished_at": finished,
+        "queued_s": _seconds(created, started),
+        "run_s": _seconds(started, running_until),
+        "attempts": row.attempts,
+        "cancel_requested": row.cancel_requested,
+        "error": error,
+    }
+
+
+def summary(row: Job) -> JobSummary:
     return JobSummary(
         id=row.id,
         status=row.status,  # type: ignore[arg-type]
@@ -73,16 +89,7 @@ def summary(row: Job) -> JobSummary:
         n_steps=row.n_steps,
         design_id=row.design_id,
         design_version=row.design_version,
-        created_at=created,
-        started_at=started,
-        finished_at=finished,
-        queued_s=_seconds(created, started),
-        run_s=_seconds(started, running_until),
-        attempts=row.attempts,
-        cancel_requested=row.cancel_requested,
-        error=ProblemDocument(**{"instance": f"/jobs/{row.id}", **json.loads(row.error)})
-        if row.error
-        else None,
+        **run_fields(row, f"/jobs/{row.id}"),
     )
 
 

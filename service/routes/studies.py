@@ -19,7 +19,6 @@ import io
 import json
 from collections.abc import AsyncIterator, Iterator
 from dataclasses import dataclass
-from datetime import datetime
 from typing import Annotated, Any
 
 from fastapi import APIRouter, Depends, Header, Query, Response
@@ -42,10 +41,11 @@ from service.jobs.feed import Subscription
 from service.jobs.study_runner import summary as outcome_of
 from service.jobs.study_sizes import n_points, sizes
 from service.limits import StrictJSONRoute, add_within_team_bound
-from service.models import Design, JobStatus, Study, as_utc, utcnow
+from service.models import Design, JobStatus, Study
 from service.pagination import DEFAULT_PAGE, Cursor, Limit, decode, encode
 from service.problems import Problem, design_problem, links, not_found, problem_responses
 from service.routes import designs
+from service.routes.jobs import run_fields
 from service.routes.results import MEDIA as TRAJECTORY_MEDIA
 from service.schemas import (
     ComparisonCreate,
@@ -54,7 +54,6 @@ from service.schemas import (
     DesignPublic,
     JobStatusName,
     OptimizationCreate,
-    ProblemDocument,
     ResultsFormat,
     SaveDesign,
     SensitivityCreate,
@@ -129,15 +128,7 @@ def load(services: Services, team: TeamRef, family: Family, study_id: str) -> St
         return find_study(session, team, family, study_id)
 
 
-def _seconds(start: datetime | None, end: datetime | None) -> float | None:
-    return None if start is None or end is None else round((end - start).total_seconds(), 3)
-
-
 def summary(row: Study) -> StudySummary:
-    created, started, finished = as_utc(row.created_at), as_utc(row.started_at), as_utc(row.finished_at)
-    assert created is not None
-    running_until = finished or (utcnow() if row.status == JobStatus.running.value else None)
-    family = BY_KIND[row.kind]
     return StudySummary(
         id=row.id,
         kind=row.kind,  # type: ignore[arg-type]
@@ -149,16 +140,7 @@ def summary(row: Study) -> StudySummary:
         n_failed=row.n_failed,
         design_id=row.design_id,
         design_version=row.design_version,
-        created_at=created,
-        started_at=started,
-        finished_at=finished,
-        queued_s=_seconds(created, started),
-        run_s=_seconds(started, running_until),
-        attempts=row.attempts,
-        cancel_requested=row.cancel_requested,
-        error=ProblemDocument(**{"instance": f"{family.path}/{row.id}", **json.loads(row.error)})
-        if row.error
-        else None,
+        **run_fields(row, f"{BY_KIND[row.kind].path}/{row.id}"),
     )
 
 
