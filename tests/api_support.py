@@ -34,7 +34,7 @@ def free_port() -> int:
 
 # A test's server runs one worker process of each kind (the study workers follow AUVSIM_WORKERS)
 # unless the test asks for more: the suite runs on two processes of a 2-core machine, and each warm
-# worker costs its start (about a second of CPU).
+# worker costs its start (0.7 s of CPU, measured: imports and the kernel from numba's cache).
 TEST_WORKERS = {"AUVSIM_WORKERS": "1"}
 
 
