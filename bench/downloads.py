@@ -6,6 +6,7 @@ One turning job of ``--steps`` steps with every row kept (the largest the defaul
 then ``--downloads`` concurrent downloads of its trajectory while ``/health`` is polled. Prints the
 idle and peak resident memory of the server's main process, each download's first-byte and total
 time and size, and the ``/health`` latency meanwhile. Loopback only; the server is stopped at the end.
+``--save`` writes bench/results/downloads.json, figures of docs/performance.md.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ import time
 from pathlib import Path
 
 import httpx
+import record
 from load import paper_turning, serve, wait_final
 
 
@@ -72,6 +74,7 @@ def main() -> int:
     parser.add_argument("--downloads", type=int, default=8)
     parser.add_argument("--steps", type=int, default=200_000)
     parser.add_argument("--format", choices=["txt", "csv", "json"], default="json")
+    record.add_arguments(parser)
     args = parser.parse_args()
     scenario = paper_turning() | {"duration_s": args.steps * 0.01, "dt_s": 0.01, "output_every": 1}
     with tempfile.TemporaryDirectory(prefix="auvsim-dl-") as folder, serve(Path(folder), workers=1) as server:
@@ -89,14 +92,34 @@ def main() -> int:
     assert isinstance(health, list)
     firsts = [d[0] for d in downloads]
     totals = [d[1] for d in downloads]
-    rows, peak = args.steps + 1, figures["peak_mb"]
+    peak = figures["peak_mb"]
     assert isinstance(peak, float)
-    print(f"{rows} rows, {args.downloads} concurrent {args.format} downloads of {downloads[0][2]} bytes each")
+    result = {
+        "rows": args.steps + 1,
+        "downloads": args.downloads,
+        "format": args.format,
+        "bytes_each": downloads[0][2],
+        "server_rss_mb_idle": round(idle, 1),
+        "server_rss_mb_peak": round(peak, 1),
+        "first_byte_s": [round(min(firsts), 3), round(max(firsts), 3)],
+        "whole_s": [round(min(totals), 2), round(max(totals), 2)],
+        "health_requests": len(health),
+        "health_median_ms": round(statistics.median(health) * 1000, 1) if health else None,
+        "health_max_ms": round(max(health) * 1000, 1) if health else None,
+    }
+    if record.emit(args, result):
+        return 0
+    print(
+        f"{result['rows']} rows, {args.downloads} concurrent {args.format} downloads "
+        f"of {result['bytes_each']} bytes each"
+    )
     print(f"server main process: idle {idle:.0f} MB, peak {peak:.0f} MB (+{peak - idle:.0f} MB)")
     print(f"first byte: {min(firsts):.3f}-{max(firsts):.3f} s; whole: {min(totals):.2f}-{max(totals):.2f} s")
     if health:
-        median, worst = statistics.median(health) * 1000, max(health) * 1000
-        print(f"/health meanwhile: {len(health)} requests, median {median:.1f} ms, max {worst:.0f} ms")
+        print(
+            f"/health meanwhile: {len(health)} requests, median {result['health_median_ms']:.1f} ms, "
+            f"max {result['health_max_ms']:.0f} ms"
+        )
     return 0
 
 

@@ -23,7 +23,7 @@ ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "bench" / "results"
 PAGE = ROOT / "docs" / "performance.md"
 SCRIPTS = ("derivatives", "simulate", "load", "replicas", "sweep_dask")  # the records the page needs
-LATER = ("sweep", "sweep_service")  # each with its section once its record is stored
+LATER = ("sweep", "sweep_service", "streams", "downloads", "mixed", "ci")  # each with its section once stored
 MEASURE = "\n".join(f"python bench/{name}.py --save" for name in (*SCRIPTS, *LATER))
 COMMAND = "python bench/report.py"
 
@@ -184,6 +184,66 @@ def sweep_service_rows(sweep_service: Record) -> list[str]:
     ]
 
 
+def streams_rows(streams: Record) -> list[str]:
+    f = streams["figures"]
+    return [
+        f"| {f['streams']} event streams open over {f['jobs']} queued jobs: the server's CPU over "
+        f"{f['seconds']:.0f} s | {f['server_cpu_percent_of_one_core']} % of one core "
+        f"| `{streams['command']}` |",
+        f"| `GET /jobs/{{id}}` meanwhile, {f['requests']} requests one after the other | "
+        f"p50 {duration_ms(f['p50_ms'])}, p99 {duration_ms(f['p99_ms'])} | same |",
+    ]
+
+
+def downloads_rows(downloads: Record) -> list[str]:
+    f = downloads["figures"]
+    first, whole = f["first_byte_s"], f["whole_s"]
+    return [
+        f"| {f['downloads']} concurrent {f['format']} downloads of a {f['rows']:,}-row trajectory "
+        f"({f['bytes_each'] / 1e6:.1f} MB each): the server main process's resident memory, idle → peak | "
+        f"{sig(f['server_rss_mb_idle'])} MB → {sig(f['server_rss_mb_peak'])} MB "
+        f"(+{sig(f['server_rss_mb_peak'] - f['server_rss_mb_idle'])} MB) | `{downloads['command']}` |",
+        f"| first byte / whole download | {first[0]:.2f}–{first[1]:.2f} s / {whole[0]:.1f}–{whole[1]:.1f} s "
+        "| same |",
+        f"| `/health` meanwhile, polled every 50 ms | {f['health_requests']} requests, median "
+        f"{duration_ms(f['health_median_ms'])}, max {duration_ms(f['health_max_ms'])} | same |",
+    ]
+
+
+def mixed_rows(mixed: Record) -> list[str]:
+    f = mixed["figures"]
+    memory = f["server_rss_mb"]
+    rows = [
+        f"| {f['clients']} clients for {f['seconds']:.0f} s on {f['workers']} workers: requests, errors "
+        f"| {f['requests']:,} requests, {f['errors']} errors | `{mixed['command']}` |",
+    ]
+    rows += [
+        f"| {name} | {r['requests']:,} requests, p50 {duration_ms(r['p50_ms'])}, "
+        f"p99 {duration_ms(r['p99_ms'])}, {r['errors']} errors | same |"
+        for name, r in f["routes"].items()
+    ]
+    rows.append(
+        f"| the server main process's resident memory, {memory[0][0]} s → {memory[-1][0]} s | "
+        + " → ".join(f"{sig(mb)}" for _, mb in memory)
+        + " MB | same |"
+    )
+    return rows
+
+
+def ci_rows(ci: Record) -> list[str]:
+    f = ci["figures"]
+    return [
+        f"| `bash .ci/run` on a fresh clone of {f['commit']}, from the clone to the end | "
+        f"{f['total_s'] / 60:.1f} min | `{ci['command']}` |",
+        f"| the clone's install (virtual environment from the lock files, the kernels compiled) | "
+        f"{f['install_s']:.0f} s | same |",
+        f"| ruff, import-linter / mypy | {f['lint_s']:.0f} s / {f['typecheck_s']:.0f} s | same |",
+        f"| pytest on 2 processes ({f['pytest_summary']}) | {f['pytest_s']:.0f} s | same |",
+        "| the container test (the image built and run with podman) | "
+        f"{f['container_test_s']:.0f} s | same |",
+    ]
+
+
 TABLE = "| figure | value | command |\n|---|---|---|\n"
 SECTIONS: dict[str, tuple[str, str, Callable[[Record], list[str]]]] = {
     "replicas": (
@@ -220,6 +280,35 @@ machine, over loopback; then the executor's own costs on that cluster. The sched
 and the workers share the same two CPUs ([Dask](cluster-dask.md)).""",
         sweep_dask_rows,
     ),
+    "streams": (
+        "Event streams",
+        """A fresh `auvsim serve` with no workers (its jobs stay queued, so their streams stay open) and
+many `GET /jobs/{id}/events` streams from plain asyncio sockets; then the server's CPU and the
+latency of status reads with every stream open ([The service](service.md)).""",
+        streams_rows,
+    ),
+    "downloads": (
+        "Large downloads",
+        """One turning job with every row kept, then concurrent downloads of its trajectory while
+`/health` is polled: a download is made block by block, so the server's memory should not grow
+with the trajectory's length or the number of downloads ([The service](service.md)).""",
+        downloads_rows,
+    ),
+    "mixed": (
+        "Mixed load",
+        """Clients on one `httpx.AsyncClient`, each looping over a random choice of a job's status, the job
+list, the design list, one design, a job's metrics and (one time in ten) a submission of a 20 s
+turning job, against a fresh `auvsim serve` with the demo designs; the clients, the server and its
+workers share the two CPUs ([The service](service.md)).""",
+        mixed_rows,
+    ),
+    "ci": (
+        "The CI run",
+        """What CI runs, on this machine: a fresh clone of the committed HEAD, then `bash .ci/run`, which
+installs everything itself and runs `make test` and the container test; each phase timed from the
+line of the run's output that starts it ([Development](development.md)).""",
+        ci_rows,
+    ),
 }
 
 
@@ -247,7 +336,7 @@ Every figure on this page is a bench script's, as its last stored record says: e
 its record (`bench/results/<script>.json`: the command, the date, the machine and the figures) when
 run with `--save`, and `{COMMAND}` writes this page from the records; a test fails when the
 page and the records differ. To measure again (on 2 CPUs about 2 minutes for the first three, a
-minute or so each for the replicas and the Dask sweep):
+minute or so each for the others, and the CI run as long as CI takes):
 
 ```sh
 {MEASURE}
@@ -275,14 +364,7 @@ medians or totals of one run.
 The server runs with 2 worker processes on a fresh SQLite database in a temporary folder; the load
 generator shares the two CPUs with the server and its workers.
 
-{later}## Not from a bench script
-
-`bash .ci/run` on a fresh clone (install from the lock files, ruff, import-linter, mypy, chromium,
-the tests on 2 processes, the container test) took 4.8–5.9 min in the December 2026 runs on the
-Intel Xeon (pytest 172–175 s for the 605 tests of then; the container test 38–41 s with the base
-image cached, about 140 s without): timed by hand from those runs' output, not measured by a script
-and not regenerated here.
-"""
+{later}"""
 
 
 def main() -> int:

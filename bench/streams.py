@@ -6,6 +6,7 @@ python bench/streams.py [--streams 500] [--jobs 50] [--seconds 10] [--requests 2
 event streams spread over them (plain asyncio sockets: the load generator costs next to nothing),
 then the server's CPU over ``--seconds`` and the latency of ``--requests`` ``GET /jobs/{id}``,
 one after the other, with every stream open. Loopback only; the server is stopped at the end.
+``--save`` writes bench/results/streams.json, figures of docs/performance.md.
 """
 
 from __future__ import annotations
@@ -17,9 +18,11 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Any
 from urllib.parse import urlparse
 
 import httpx
+import record
 from load import cpu_s, percentile, serve
 
 
@@ -35,7 +38,7 @@ async def open_stream(host: str, port: int, path: str) -> asyncio.StreamWriter:
 
 async def measure(
     url: str, pid: int, job_ids: list[str], streams: int, seconds: float, requests: int
-) -> None:
+) -> dict[str, Any]:
     parsed = urlparse(url)
     assert parsed.hostname is not None and parsed.port is not None
     writers = [
@@ -53,14 +56,17 @@ async def measure(
             response = await client.get(f"/jobs/{job_ids[i % len(job_ids)]}")
             latencies.append(time.perf_counter() - began)
             response.raise_for_status()
-    print(f"{streams} open event streams over {len(job_ids)} queued jobs")
-    print(f"server CPU with the streams open: {cpu * 100:.1f} % of one core (over {seconds:.0f} s)")
-    print(
-        f"GET /jobs/{{id}} meanwhile: {requests} requests, p50 {statistics.median(latencies) * 1000:.1f} ms, "
-        f"p99 {percentile(latencies, 0.99) * 1000:.1f} ms"
-    )
     for writer in writers:
         writer.close()
+    return {
+        "streams": streams,
+        "jobs": len(job_ids),
+        "seconds": round(seconds, 1),
+        "server_cpu_percent_of_one_core": round(cpu * 100, 1),
+        "requests": requests,
+        "p50_ms": round(statistics.median(latencies) * 1000, 2),
+        "p99_ms": round(percentile(latencies, 0.99) * 1000, 2),
+    }
 
 
 def main() -> int:
@@ -69,6 +75,7 @@ def main() -> int:
     parser.add_argument("--jobs", type=int, default=50)
     parser.add_argument("--seconds", type=float, default=10.0)
     parser.add_argument("--requests", type=int, default=200)
+    record.add_arguments(parser)
     args = parser.parse_args()
     scenario = {"design": "fig5-myring", "maneuver": {"type": "straight"}, "duration_s": 5.0}
     with (
@@ -79,9 +86,20 @@ def main() -> int:
             job_ids = [
                 client.post("/jobs", json={"scenario": scenario}).json()["id"] for _ in range(args.jobs)
             ]
-        asyncio.run(
+        figures = asyncio.run(
             measure(server.url, server.process.pid, job_ids, args.streams, args.seconds, args.requests)
         )
+    if record.emit(args, figures):
+        return 0
+    print(f"{figures['streams']} open event streams over {figures['jobs']} queued jobs")
+    print(
+        f"server CPU with the streams open: {figures['server_cpu_percent_of_one_core']} % of one core "
+        f"(over {figures['seconds']:.0f} s)"
+    )
+    print(
+        f"GET /jobs/{{id}} meanwhile: {figures['requests']} requests, p50 {figures['p50_ms']:.1f} ms, "
+        f"p99 {figures['p99_ms']:.1f} ms"
+    )
     return 0
 
 

@@ -77,25 +77,51 @@ SWEEP_SERVICE_FIGURES = {  # the keys bench/sweep_service.py writes (not measure
 }  # fmt: skip
 
 
+STREAMS_FIGURES = {  # the keys bench/streams.py writes (the test's values)
+    "streams": 500, "jobs": 50, "seconds": 10.0, "server_cpu_percent_of_one_core": 1.6, "requests": 200,
+    "p50_ms": 2.5, "p99_ms": 10.1,
+}  # fmt: skip
+DOWNLOADS_FIGURES = {  # the keys bench/downloads.py writes (the test's values)
+    "rows": 200001, "downloads": 8, "format": "json", "bytes_each": 93_763_853, "server_rss_mb_idle": 210.0,
+    "server_rss_mb_peak": 238.0, "first_byte_s": [0.115, 0.348], "whole_s": [32.44, 33.21],
+    "health_requests": 259, "health_median_ms": 69.1, "health_max_ms": 369.0,
+}  # fmt: skip
+MIXED_FIGURES = {  # the keys bench/mixed.py writes (the test's values)
+    "clients": 50, "seconds": 60.0, "requests": 4008, "errors": 0, "error_kinds": {}, "workers": 2,
+    "routes": {"GET /jobs/{id}": {"requests": 1112, "p50_ms": 509.9, "p99_ms": 3452.5, "errors": 0}},
+    "server_rss_mb": [[0, 203.0], [60, 243.0]], "server_log_lines_naming_an_error": 0,
+}  # fmt: skip
+CI_FIGURES = {  # the keys bench/ci.py writes (the test's values)
+    "install_s": 95.0, "lint_s": 6.0, "typecheck_s": 25.0, "pytest_s": 280.0, "container_test_s": 29.0,
+    "total_s": 435.0, "pytest_summary": "935 passed, 2 warnings", "pytest_own_s": 279.5, "passed": 935,
+    "failed": 0, "commit": "0123456789ab", "status": 0,
+}  # fmt: skip
+LATER_FIGURES = {
+    "sweep": (SWEEP_FIGURES, "| 11.2 s (89.3 points/s, 0 failed) |"),
+    "sweep_service": (SWEEP_SERVICE_FIGURES, "| 21.3 ms (server 1.5 s, workers 19.8 s) |"),
+    "streams": (STREAMS_FIGURES, "| 1.6 % of one core |"),
+    "downloads": (DOWNLOADS_FIGURES, "| 210 MB → 238 MB (+28.0 MB) |"),
+    "mixed": (MIXED_FIGURES, "| GET /jobs/{id} | 1,112 requests, p50 510 ms, p99 3.45 s, 0 errors | same |"),
+    "ci": (CI_FIGURES, "| pytest on 2 processes (935 passed, 2 warnings) | 280 s | same |"),
+}
+
+
 def test_a_later_bench_has_its_section_once_its_record_is_stored(tmp_path: Path) -> None:
     bench = report()
+    assert tuple(LATER_FIGURES) == bench.LATER, "a later bench without figures in this test"
     for name in bench.SCRIPTS:
         (tmp_path / f"{name}.json").write_text((bench.RESULTS / f"{name}.json").read_text())
     page = bench.render(bench.load_records(tmp_path))
-    assert "Not measured yet: `python bench/sweep.py`, `python bench/sweep_service.py`" in page
+    waiting = ", ".join(f"`python bench/{name}.py`" for name in bench.LATER)
+    assert f"Not measured yet: {waiting} (no stored record)." in page
     assert "## The 1,000-point sweep in the library" not in page
-    record = the_shape_of_a_record("python bench/sweep.py", SWEEP_FIGURES)
-    (tmp_path / "sweep.json").write_text(json.dumps(record))
-    page = bench.render(bench.load_records(tmp_path))
-    assert "Not measured yet: `python bench/sweep_service.py`" in page
-    assert "| `python bench/sweep.py` | 2026-12-17 00:00 | a test CPU |" in page  # where it was measured
-    assert "on 2 worker processes" in page and "| 11.2 s (89.3 points/s, 0 failed) |" in page
-    record = the_shape_of_a_record("python bench/sweep_service.py", SWEEP_SERVICE_FIGURES)
-    (tmp_path / "sweep_service.json").write_text(json.dumps(record))
-    page = bench.render(bench.load_records(tmp_path))
-    assert "Not measured yet" not in page
-    assert "## The 1,000-point sweep through the service" in page
-    assert (
-        "| 10.5 s (95.2 points/s, 0 failed) |" in page
-        and "| 21.3 ms (server 1.5 s, workers 19.8 s) |" in page
-    )
+    for i, (name, (figures, row)) in enumerate(LATER_FIGURES.items()):
+        assert row not in page
+        record = the_shape_of_a_record(f"python bench/{name}.py", figures)
+        (tmp_path / f"{name}.json").write_text(json.dumps(record))
+        page = bench.render(bench.load_records(tmp_path))
+        assert f"| `python bench/{name}.py` | 2026-12-17 00:00 | a test CPU |" in page  # where measured
+        assert row in page, (name, row)
+        waiting = ", ".join(f"`python bench/{later}.py`" for later in bench.LATER[i + 1 :])
+        assert (f"Not measured yet: {waiting}" in page) if waiting else ("Not measured yet" not in page)
+    assert "## The 1,000-point sweep through the service" in page and "## The CI run" in page
