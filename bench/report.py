@@ -163,6 +163,26 @@ def sweep_rows(sweep: Record) -> list[str]:
         f"({sig(f['points_per_s'])} points/s, {f['failed']} failed) | `{sweep['command']}` |",
         f"| CPU time per point, this process and its workers | {sig(f['cpu_ms_per_point'])} ms | same |",
         f"| peak resident memory of the process tree | {sig(f['rss_mb_peak'])} MB | same |",
+        *breakdown_rows(f.get("breakdown")),
+    ]
+
+
+def breakdown_rows(b: dict[str, float] | None) -> list[str]:
+    """Where one point's time goes (``bench/sweep.py --breakdown``): each stage's median, its fastest."""
+    if b is None:
+        return []
+    stages = (
+        ("evaluate", "one whole point through `api.evaluate_points`, its design cached"),
+        ("kernel", "of which the compiled RK4 run"),
+        ("metrics", "the metrics, from the columns they read"),
+        ("document_and_parse", "the point's scenario document, parsed"),
+        ("derivatives_and_model", "derivatives and model, once per distinct design"),
+        ("trajectory", "the 27-column trajectory, built only for a kept or drawn run"),
+    )
+    return [
+        f"| {words} (`--breakdown`: median, fastest) | {sig(b[f'{key}_ms'])} ms, "
+        f"{sig(b[f'{key}_min_ms'])} ms | same |"
+        for key, words in stages
     ]
 
 
