@@ -33,7 +33,8 @@ def read_document(arg: str, kind: str) -> dict[str, Any]:
         return doc
     if arg in library.names(kind):
         return library.load(kind, arg)
-    raise CliError(f"{arg}: no such file, nor a shipped {kind[:-1]} ({', '.join(library.names(kind))})")
+    known = ", ".join(library.names(kind))
+    raise CliError(f"{arg}: no such file, nor a shipped {library.ONE[kind]} ({known})")
 
 
 def add_design_arguments(parser: argparse.ArgumentParser, formats: Sequence[str]) -> None:

@@ -1,9 +1,10 @@
-"""``auvsim sweep|sensitivity|compare|optimize STUDY`` and ``auvsim studies list|show``: design exploration.
+"""``auvsim sweep|sensitivity|compare|optimize STUDY``: design exploration.
 
-Each command takes a study document (a JSON file, or the name of a shipped study), runs it on a
-local process pool (``--workers``; 1 runs in this process), shows a progress bar on stderr when it
-is a terminal and ends with a summary line there (points, failed, wall time, points/s). The first
-Ctrl-C cancels the study within about a second and writes the points finished (exit code 130).
+Each command takes a study document (a JSON file, or the name of a shipped study, which ``auvsim
+studies list`` lists: ``shipped.py``), runs it on a local process pool (``--workers``; 1 runs in
+this process), shows a progress bar on stderr when it is a terminal and ends with a summary line
+there (points, failed, wall time, points/s). The first Ctrl-C cancels the study within about a
+second and writes the points finished (exit code 130).
 """
 
 from __future__ import annotations
@@ -13,7 +14,6 @@ import dataclasses
 import signal
 import sys
 from collections.abc import Callable
-from pathlib import Path
 from typing import Any
 
 from auvsim_cli.common import CliError, dumps, read_document, write_output
@@ -24,13 +24,6 @@ CANCELLED = 130
 
 
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
-    studies = sub.add_parser("studies", help="list or show the shipped example studies")
-    actions = studies.add_subparsers(dest="action", required=True, metavar="ACTION")
-    actions.add_parser("list", help="names, kinds and one-line descriptions").set_defaults(func=_list)
-    show = actions.add_parser("show", help="print a study document")
-    show.add_argument("name", choices=api.study_names())
-    show.set_defaults(func=_show)
-
     sweep = _command(sub, "sweep", "sweep", "run a parameter sweep: a row of metrics per point", _sweep)
     sweep.add_argument("-o", "--out", help="results file, .csv or .json (default: CSV on stdout)")
     sweep.add_argument("--metrics", help="comma-separated metric columns to keep (default: all)")
@@ -72,29 +65,9 @@ def _command(
     return parser
 
 
-def _list(args: argparse.Namespace) -> int:
-    names = api.study_names()
-    width = max(map(len, names)) + 2
-    for name in names:
-        doc = api.load_study(name)
-        print(f"{name:<{width}} {doc.get('kind', ''):<13} {str(doc.get('description', ''))[:100]}")
-    return 0
-
-
-def _show(args: argparse.Namespace) -> int:
-    print(dumps(api.load_study(args.name)), end="")
-    return 0
-
-
 def _run(args: argparse.Namespace) -> api.StudyResult:
     """Read, validate and run the study of ``args`` (its kind is the command's)."""
-    if Path(args.study).is_file():
-        doc = read_document(args.study, "scenarios")  # a file: the kind only names shipped documents
-    elif args.study in api.study_names():
-        doc = api.load_study(args.study)
-    else:
-        raise CliError(f"{args.study}: no such file, nor a shipped study ({', '.join(api.study_names())})")
-    study = api.parse_study(doc, args.kind)
+    study = api.parse_study(read_document(args.study, "studies"), args.kind)
     if args.workers is not None and args.workers < 1:
         raise CliError(f"--workers {args.workers}: must be >= 1")
     show = not args.no_progress and sys.stderr.isatty()

@@ -1,19 +1,14 @@
 """The example study documents shipped with the package (``data/studies/``), as designs and scenarios are.
 
-Each document names its ``kind`` (``sweep``, ``sensitivity``, ``comparison``, ``optimization``).
+Each document names its ``kind`` (``sweep``, ``sensitivity``, ``comparison``, ``optimization``);
+``auvsim_core.library`` reads the folder, as it reads the designs' and the scenarios'.
 """
 
 from __future__ import annotations
 
-import json
-from importlib import resources
 from typing import Any
 
-from auvsim_core.errors import AuvsimError
-
-
-def _folder() -> Any:
-    return resources.files("auvsim_core").joinpath("data", "studies")
+from auvsim_core import library
 
 
 def study_names() -> list[str]:
@@ -24,7 +19,7 @@ def study_names() -> list[str]:
     list[str]
         The names (file names without ``.json``).
     """
-    return sorted(p.name[:-5] for p in _folder().iterdir() if p.name.endswith(".json"))
+    return library.names("studies")
 
 
 def load_study(name: str) -> dict[str, Any]:
@@ -38,9 +33,6 @@ def load_study(name: str) -> dict[str, Any]:
     Returns
     -------
     dict[str, Any]
-        The document.
+        The document (its ``kind`` says which).
     """
-    if name not in study_names():
-        raise AuvsimError(f"no shipped study named {name!r}; known: {', '.join(study_names())}")
-    doc: dict[str, Any] = json.loads(_folder().joinpath(f"{name}.json").read_text())
-    return doc
+    return library.load("studies", name)
