@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from auvsim_core import api
-from auvsim_core.explore.study import MAIN_METRICS, Optimization, Sensitivity
+from auvsim_core.explore.reading import MAIN_METRICS
+from auvsim_core.explore.specs import Optimization, Sensitivity
 
 
 def scenario(**extra: Any) -> dict[str, Any]:

@@ -15,7 +15,8 @@ from auvsim_core.explore.optimize import Evaluation, OptimizationResult, optimiz
 from auvsim_core.explore.result import StudyResult
 from auvsim_core.explore.run import run_study
 from auvsim_core.explore.sampling import MAX_POINTS
-from auvsim_core.explore.study import KINDS, Point, Study, parse_study
+from auvsim_core.explore.specs import Point
+from auvsim_core.explore.study import KINDS, Study, parse_study
 from auvsim_core.explore.tornado import Tornado, tornado
 
 __all__ = [

@@ -24,7 +24,8 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 from auvsim_core.errors import AuvsimError, SimulationCancelled
-from auvsim_core.explore.study import Point, Study
+from auvsim_core.explore.specs import Point
+from auvsim_core.explore.study import Study
 
 if TYPE_CHECKING:
     from auvsim_core.design import Design
@@ -193,7 +194,7 @@ def evaluate_points(
     should_cancel: Callable[[], bool] | None = None,
     progress: Progress | None = None,
 ) -> list[PointResult]:
-    """Evaluate ``points`` of ``study`` here, one after the other.
+    """Evaluate ``points`` of ``study`` here, one after the other (a failed point is a result, not a raise).
 
     Parameters
     ----------

@@ -37,7 +37,8 @@ import numpy as np
 from auvsim_core.errors import DesignError, SimulationCancelled
 from auvsim_core.explore.evaluate import PointResult
 from auvsim_core.explore.paths import finite
-from auvsim_core.explore.study import Constraint, Optimization, Point, Study
+from auvsim_core.explore.specs import Constraint, Optimization, Point
+from auvsim_core.explore.study import Study
 
 INFEASIBLE = 1e9
 UNDEFINED = 1e11
@@ -291,12 +292,13 @@ def optimize(study: Study, evaluate_batch: EvaluateBatch) -> OptimizationResult:
     evaluate_batch : Callable[[list[Point]], Sequence[PointResult | Mapping[str, Any]]]
         Given a generation's points (indices counting up from 0 over the whole run), their results in
         the same order, e.g. ``lambda points: evaluate_points(study, points)``; a stored result's
-        ``to_dict()`` serves as well. Fewer results than points means cancelled.
+        ``to_dict()`` serves as well. Fewer results than points means cancelled. Same seed and same
+        results: same points.
 
     Returns
     -------
     OptimizationResult
-        The history, the best feasible point and its design.
+        The history, the best feasible point, its metrics and its design document.
 
     Examples
     --------

@@ -20,7 +20,8 @@ from types import TracebackType
 from typing import Any
 
 from auvsim_core.explore.evaluate import PointResult, Progress, evaluate_points, warm_up
-from auvsim_core.explore.study import Point, Study
+from auvsim_core.explore.specs import Point
+from auvsim_core.explore.study import Study
 
 POINTS_PER_WORKER = 25
 """A worker costs about a second to start: fewer points than this per worker run on fewer workers."""

@@ -20,7 +20,8 @@ from auvsim_core.errors import DesignError
 from auvsim_core.explore.comparison import ComparisonTable, comparison_table
 from auvsim_core.explore.evaluate import PROPERTY_UNITS, PointResult, json_safe
 from auvsim_core.explore.optimize import OptimizationResult
-from auvsim_core.explore.study import Comparison, Sensitivity, Study, Sweep
+from auvsim_core.explore.specs import Comparison, Sensitivity, Sweep
+from auvsim_core.explore.study import Study
 from auvsim_core.explore.tornado import Tornado, tornado
 
 STABILITY_COLUMNS = ("stable", "slowest_root_re_per_s")

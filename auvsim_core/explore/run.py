@@ -10,7 +10,8 @@ from auvsim_core.explore.evaluate import PointResult, Progress
 from auvsim_core.explore.optimize import optimize
 from auvsim_core.explore.pool import PointPool, default_workers
 from auvsim_core.explore.result import StudyResult
-from auvsim_core.explore.study import Optimization, Point, Study
+from auvsim_core.explore.specs import Optimization, Point
+from auvsim_core.explore.study import Study
 
 
 def run_study(
@@ -39,7 +40,8 @@ def run_study(
     Returns
     -------
     StudyResult
-        The points' results in point order (and an optimisation's outcome).
+        The points' results in point order, with the kind's table (``tornado()``, ``comparison()``,
+        ``optimization``).
 
     Examples
     --------
