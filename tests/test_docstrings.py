@@ -19,6 +19,8 @@ from pathlib import Path
 import griffe
 import pytest
 
+from auvsim_core import api
+
 ROOT = Path(__file__).resolve().parents[1]
 
 # the packages and modules whose public functions are the library's interface (issue: the facade,
@@ -36,14 +38,17 @@ CHECKED = (
     "auvsim_core.explore",
 )
 
-# the entry points a reader meets first: each shows itself in an Examples section
+# the entry points a reader meets first: each shows itself in an Examples section (where it is
+# written; the facade's are also names of the package auvsim_core.api, checked below)
 WITH_EXAMPLES = (
-    "auvsim_core.api.load_design",
-    "auvsim_core.api.geometry",
-    "auvsim_core.api.derivatives",
-    "auvsim_core.api.parse_scenario",
-    "auvsim_core.api.simulate",
-    "auvsim_core.api.stability",
+    "auvsim_core.api.design.load_design",
+    "auvsim_core.api.design.geometry",
+    "auvsim_core.api.hydrodynamics.derivatives",
+    "auvsim_core.api.simulation.parse_scenario",
+    "auvsim_core.api.simulation.simulate",
+    "auvsim_core.api.hydrodynamics.stability",
+    "auvsim_core.explore.study.parse_study",
+    "auvsim_core.explore.run.run_study",
     "auvsim_core.stability.stability",
 )
 
@@ -155,4 +160,6 @@ def test_entry_points_have_examples_that_run() -> None:
         module_name, _, name = path.rpartition(".")
         obj = getattr(importlib.import_module(module_name), name)
         checked[path] = len(doctest.DocTestFinder().find(obj)[0].examples)
+        if module_name.startswith(("auvsim_core.api.", "auvsim_core.explore.")):
+            assert getattr(api, name) is obj, f"{path} is not auvsim_core.api.{name}"
     assert all(n > 0 for n in checked.values()), checked

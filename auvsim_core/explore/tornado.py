@@ -180,7 +180,7 @@ def tornado(
     units: Mapping[str, str] | None = None,
     skipped: Mapping[str, str] | None = None,
 ) -> Tornado:
-    """The ranked tornado table from metric values (pure: no simulation).
+    """The ranked tornado table from metric values at the base and at each parameter × (1 ∓ p) (pure).
 
     Parameters
     ----------
@@ -202,7 +202,7 @@ def tornado(
     Returns
     -------
     Tornado
-        Per metric, the bars ranked by |Δ|.
+        Per metric: low, high, Δ = high − low and S = (Δ / base) / (2 p), ranked by |Δ|.
 
     Examples
     --------

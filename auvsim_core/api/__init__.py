@@ -1,0 +1,99 @@
+"""The small facade that the service and the CLI call: documents in, value objects out.
+
+Each function is one stage of the one-way flow (design → geometry → derivatives → simulation →
+metrics → exports), or, for :func:`simulate`, the composition of a run and its metrics into a
+:class:`SimulationResult`. A module per stage: ``api/design.py`` (the design document, its hull's
+geometry, the catalogs), ``api/hydrodynamics.py`` (the derivatives and the stability they give),
+``api/simulation.py`` (scenarios, runs and their metrics), ``api/trajectories.py`` (a run's files
+and figures); the design exploration's studies (issue 11) are ``auvsim_core.explore``'s own
+functions, named here. The CLI and the service import this package, never its modules (an
+import-linter contract in pyproject.toml). The later stages are imported where they are used, so
+that reading a design does not load the compiled simulator.
+"""
+
+from __future__ import annotations
+
+from auvsim_core import explore as explore  # api.explore: the studies' package, for its constants
+from auvsim_core import library
+from auvsim_core.api.design import fin_sections, geometry, geometry_report, hull_families, load_design
+from auvsim_core.api.hydrodynamics import derivatives, derivatives_table, stability
+from auvsim_core.api.simulation import SimulationResult, merge_patch, parse_scenario, simulate, warm_up
+from auvsim_core.api.trajectories import (
+    load_trajectory,
+    plot_trajectory,
+    read_trajectory_text,
+    trajectory_npz,
+    trajectory_text,
+)
+from auvsim_core.design import MAX_SPEED_M_S
+from auvsim_core.errors import (
+    AuvsimError,
+    BemUnavailableError,
+    DesignError,
+    SimulationCancelled,
+    SimulationError,
+)
+from auvsim_core.explore import (  # no simulator at import: the studies' documents and results
+    MAX_POINTS,
+    ComparisonTable,
+    OptimizationResult,
+    Point,
+    PointResult,
+    Study,
+    StudyResult,
+    Tornado,
+    evaluate_points,
+    load_study,
+    parse_study,
+    run_study,
+    study_names,
+)
+from auvsim_core.explore.optimize import optimize  # from its module of the same name: the package's
+from auvsim_core.explore.tornado import tornado  # `optimize` and `tornado` read as the modules in the docs
+from auvsim_core.simulation.trajectory import Trajectory  # numpy only
+from auvsim_core.stability import MIN_SPEED_M_S as MIN_STABILITY_SPEED_M_S  # numpy only
+
+__all__ = [
+    "MAX_POINTS",
+    "MAX_SPEED_M_S",
+    "MIN_STABILITY_SPEED_M_S",
+    "AuvsimError",
+    "BemUnavailableError",
+    "ComparisonTable",
+    "DesignError",
+    "OptimizationResult",
+    "Point",
+    "PointResult",
+    "SimulationCancelled",
+    "SimulationError",
+    "SimulationResult",
+    "Study",
+    "StudyResult",
+    "Tornado",
+    "Trajectory",
+    "derivatives",
+    "derivatives_table",
+    "evaluate_points",
+    "fin_sections",
+    "geometry",
+    "geometry_report",
+    "hull_families",
+    "library",
+    "load_design",
+    "load_study",
+    "load_trajectory",
+    "merge_patch",
+    "optimize",
+    "parse_scenario",
+    "parse_study",
+    "plot_trajectory",
+    "read_trajectory_text",
+    "run_study",
+    "simulate",
+    "stability",
+    "study_names",
+    "tornado",
+    "trajectory_npz",
+    "trajectory_text",
+    "warm_up",
+]

@@ -1,0 +1,105 @@
+"""The facade's export stage: a trajectory's files (the paper's table, CSV, JSON, npz) and figures."""
+
+from __future__ import annotations
+
+from auvsim_core.simulation.trajectory import Trajectory  # numpy only
+
+
+def read_trajectory_text(text: str) -> Trajectory:
+    """A trajectory from the paper's ``.txt`` table as ``auvsim simulate`` writes it.
+
+    Parameters
+    ----------
+    text : str
+        The table: the ``#`` header naming every column and unit, then the rows.
+
+    Returns
+    -------
+    Trajectory
+        Its columns, units, descriptions, rows and meta.
+
+    Raises
+    ------
+    ValueError
+        The text is not such a table.
+    """
+    from auvsim_core.export.trajectory import from_txt
+
+    return from_txt(text)
+
+
+def trajectory_text(trajectory: Trajectory, fmt: str) -> str:
+    """``trajectory`` as the paper's ``txt`` table, ``csv`` or column-oriented ``json``.
+
+    Parameters
+    ----------
+    trajectory : Trajectory
+        A run's trajectory (``SimulationResult.trajectory``).
+    fmt : str
+        ``txt``, ``csv`` or ``json``.
+
+    Returns
+    -------
+    str
+        The text; a trajectory without rows gives its header alone (txt, csv) or a document with
+        empty columns (json).
+    """
+    from auvsim_core.export.trajectory import to_csv, to_json, to_txt
+
+    writers = {"txt": to_txt, "csv": to_csv, "json": to_json}
+    if fmt not in writers:
+        raise ValueError(f"format must be one of {', '.join(writers)}")
+    return writers[fmt](trajectory)
+
+
+def trajectory_npz(trajectory: Trajectory) -> bytes:
+    """``trajectory`` in its compact, lossless form (compressed npz), read back by :func:`load_trajectory`.
+
+    Parameters
+    ----------
+    trajectory : Trajectory
+        A run's trajectory.
+
+    Returns
+    -------
+    bytes
+        The npz file's bytes.
+    """
+    from auvsim_core.export.trajectory import to_npz_bytes
+
+    return to_npz_bytes(trajectory)
+
+
+def load_trajectory(blob: bytes) -> Trajectory:
+    """A trajectory stored in its compact form (:func:`trajectory_npz`), bit for bit.
+
+    Parameters
+    ----------
+    blob : bytes
+        The npz file's bytes.
+
+    Returns
+    -------
+    Trajectory
+        The trajectory as it was stored.
+    """
+    from auvsim_core.export.trajectory import from_npz_bytes
+
+    return from_npz_bytes(blob)
+
+
+def plot_trajectory(trajectory: Trajectory, out: str, title: str | None = None) -> None:
+    """The paper's figure panels of ``trajectory``, written to an image file.
+
+    Parameters
+    ----------
+    trajectory : Trajectory
+        A run's trajectory (or one read back with :func:`read_trajectory_text`).
+    out : str
+        The image file; its suffix gives the format (``.png``, ``.svg``, ``.pdf``).
+    title : str or None
+        The figure's title (None: the scenario, maneuver and design of the trajectory's meta).
+    """
+    from auvsim_core.plot import plot_trajectory as plot
+
+    plot(trajectory, out, title)
