@@ -5,7 +5,7 @@ metrics → exports), or, for :func:`simulate`, the composition of a run and its
 :class:`SimulationResult`. A module per stage: ``api/design.py`` (the design document, its hull's
 geometry, the catalogs), ``api/hydrodynamics.py`` (the derivatives and the stability they give),
 ``api/simulation.py`` (scenarios, runs and their metrics), ``api/trajectories.py`` (a run's files
-and figures); the design exploration's studies (issue 11) are ``auvsim_core.explore``'s own
+and figures); the design exploration's studies are ``auvsim_core.explore``'s own
 functions, named here. The CLI and the service import this package, never its modules (an
 import-linter contract in pyproject.toml). The later stages are imported where they are used, so
 that reading a design does not load the compiled simulator.
