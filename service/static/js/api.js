@@ -116,6 +116,8 @@ export const api = {
   post: (path, body, opts = {}) => send("POST", path, { ...opts, body }),
   put: (path, body, opts = {}) => send("PUT", path, { ...opts, body }),
   del: (path, opts) => send("DELETE", path, opts),
+  // a new job or study: its Idempotency-Key makes a repeated request return the first one's
+  create: (path, body) => send("POST", path, { body, headers: { "Idempotency-Key": crypto.randomUUID() } }),
 };
 
 // Follow the server-sent events of a job or a study (`/jobs/{id}/events`, `/sweeps/{id}/events`, …):

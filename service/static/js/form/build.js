@@ -1,0 +1,124 @@
+// The form built into the page's boxes (index.html) from its spec (form/spec.js) and the hull
+// families of GET /catalog/hull-families.
+
+import { el } from "../dom.js";
+import { checkField, errorParagraph, inputId, numberField, selectField, specField, textField } from "./fields.js";
+import { FIN, HYDRO, MANEUVERS, SECTIONS } from "./spec.js";
+
+export function buildForm(root, families) {
+  const q = (sel) => root.querySelector(sel);
+  q("#hydro-fields").append(
+    selectField("design:method", "Method", [
+      { value: "seed", label: "seed (the paper)" },
+      { value: "prestero", label: "prestero (Prestero 2001)" },
+    ]),
+    ...HYDRO.map(([key, label, options]) => selectField(`design:hydro.${key}`, label, options)),
+    numberField("design:hydro.fin_aspect_ratio_factor", "Fin AR factor (blank: default)", "–", { step: 0.1 }),
+  );
+  q("#override-fields").append(
+    textField("design:derivatives_override", "Imported derivatives: JSON {\"Yvv\": -1310} or one “Name value” a line", {
+      rows: 5,
+      placeholder: '{"Yvv": -113.4, "Nrr": -9.2}',
+    }),
+  );
+  q("#family-select").append(familySelect(families));
+  for (const f of families) q("#family-params").append(familyParams(f));
+  q("#hull-fields").append(...sectionFields("#hull-fields"));
+  for (const [key, title] of [
+    ["rudder", "Rudders (upper and lower)"],
+    ["stern_plane", "Stern planes (port and starboard)"],
+  ]) {
+    const box = el("fieldset", { class: "sub grid" }, el("legend", { text: title }));
+    box.append(checkField(`design:fins.${key}.present`, "fitted"));
+    for (const [name, label, unit, step] of FIN) box.append(numberField(`design:fins.${key}.${name}`, label, unit, { step }));
+    q("#fin-fields").append(box);
+  }
+  q("#fin-fields").append(
+    el(
+      "div",
+      { class: "grid" },
+      numberField("design:fins.max_deflection_deg", "Max deflection", "deg"),
+      numberField("design:fins.max_rate_deg_s", "Max rate", "deg/s"),
+    ),
+  );
+  q("#section-fields").append(sectionRadios());
+  q("#propeller-fields").append(...sectionFields("#propeller-fields"));
+  q("#fluid-fields").append(...sectionFields("#fluid-fields"));
+  q("#current-fields").append(
+    selectField("scenario:current.mode", "Current", [
+      { value: "constant", label: "constant" },
+      { value: "profile", label: "depth profile" },
+    ]),
+    numberField("scenario:current.speed_m_s", "Speed", "m/s"),
+    numberField("scenario:current.direction_deg", "Towards (from north)", "deg"),
+    textField("scenario:current.profile", "Profile: depth [m]  speed [m/s]  towards [deg], one a line", {
+      rows: 3,
+      placeholder: "0 0.2 90\n10 0.1 45",
+    }),
+  );
+  q("#maneuver-type").append(
+    selectField("scenario:maneuver.type", "Maneuver type", [
+      { value: "turning", label: "turning circle" },
+      { value: "depth_change", label: "depth change" },
+      { value: "helical", label: "helical descent" },
+      { value: "zigzag", label: "zigzag" },
+      { value: "schedule", label: "deflection schedule" },
+      { value: "straight", label: "straight run" },
+    ]),
+  );
+  for (const [kind, fields] of Object.entries(MANEUVERS)) {
+    const box = el("div", { class: "grid maneuver", "data-maneuver": kind, hidden: true });
+    for (const [key, label, unit, , columns] of fields) box.append(specField(`scenario:maneuver.${kind}.${key}`, label, unit, { columns }));
+    q("#maneuver-fields").append(box);
+  }
+}
+
+function sectionFields(box) {
+  return SECTIONS[box].map(([path, label, unit, step]) => specField(path, label, unit, { step }));
+}
+
+function familySelect(families) {
+  return selectField(
+    "design:hull.family",
+    "Hull form class",
+    families.map((f) => ({ value: f.name, label: f.title })),
+  );
+}
+
+// A family's own shape parameters, shown while it is the chosen one.
+function familyParams(f) {
+  const box = el("div", { class: "family-params grid", "data-family": f.name, hidden: true });
+  for (const p of f.parameters) {
+    const node = numberField(`design:hull.${f.name}.${p.name}`, p.description, p.unit, { step: "any" });
+    node.querySelector("input").dataset.default = p.default;
+    box.append(node);
+  }
+  if (f.name === "offsets") {
+    box.append(
+      textField("design:hull.offsets", "Offsets: x [m]  r [m], one station a line (paste from a spreadsheet)", {
+        rows: 6,
+        placeholder: "0 0\n0.1 0.06\n0.3 0.094\n1.3 0.094\n1.6 0",
+      }),
+    );
+  }
+  if (!f.parameters.length && f.name !== "offsets") {
+    box.append(el("p", { class: "note", text: "No shape parameters: the standard body scaled to L and D." }));
+  }
+  box.append(el("p", { class: "note", text: f.constraints.join("; ") }));
+  return box;
+}
+
+// The wing section profile of the fins: one radio a profile.
+function sectionRadios() {
+  const sections = el("div", { class: "radios", role: "radiogroup", "aria-label": "Wing section profile" });
+  for (const [value, label] of [["ELLIPSE", "Ellipse"], ["NACA0009", "NACA 0009"], ["NACA0012", "NACA 0012"], ["NACA0015", "NACA 0015"]]) {
+    const id = inputId(value);
+    sections.append(
+      el("span", { class: "radio" },
+        el("input", { type: "radio", name: "fin-section", id, value, "data-path": "design:fins.section" }),
+        el("label", { for: id, text: label })),
+    );
+  }
+  sections.append(errorParagraph());
+  return sections;
+}

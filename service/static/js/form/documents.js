@@ -1,0 +1,225 @@
+// The form read into a design and a scenario document, and filled from them.
+
+import { FIG5_DESIGN, TURNING_SCENARIO } from "./defaults.js";
+import { FIN, HYDRO, MANEUVERS } from "./spec.js";
+
+// The input that holds ``path`` ("design:hull.length_m").
+export function input(root, path) {
+  return root.querySelector(`[data-path="${CSS.escape(path)}"]`);
+}
+
+function num(root, path) {
+  const node = input(root, path);
+  if (!node || node.value.trim() === "") return null;
+  const value = Number(node.value);
+  return Number.isFinite(value) ? value : node.value; // the API names a non-number
+}
+
+export function val(root, path) {
+  return input(root, path)?.value ?? "";
+}
+
+function set(root, path, value) {
+  const node = input(root, path);
+  if (!node) return;
+  if (node.type === "checkbox") node.checked = Boolean(value);
+  else node.value = value === null || value === undefined ? "" : String(value);
+}
+
+function parseTable(text, columns) {
+  const rows = [];
+  for (const line of text.split(/\n/)) {
+    const cells = line.trim().split(/[\s,;]+/).filter(Boolean);
+    if (!cells.length || !/^[-+.\d]/.test(cells[0])) continue; // blank lines and header rows
+    const row = {};
+    columns.forEach((c, i) => {
+      if (i < cells.length) row[c] = Number(cells[i]);
+    });
+    rows.push(row);
+  }
+  return rows;
+}
+
+function formatTable(rows, columns) {
+  return (rows || []).map((r) => columns.map((c) => r[c] ?? "").join(" ")).join("\n");
+}
+
+function parseOverride(text) {
+  const t = text.trim();
+  if (!t) return {};
+  if (t.startsWith("{")) {
+    try {
+      return JSON.parse(t);
+    } catch (err) {
+      throw Object.assign(new Error(`not JSON: ${err.message}`), { field: "design:derivatives_override" });
+    }
+  }
+  const out = {};
+  for (const line of t.split(/\n/)) {
+    const cells = line.trim().split(/[\s,;:=]+/).filter(Boolean);
+    if (cells.length >= 2 && Number.isFinite(Number(cells[1]))) out[cells[0]] = Number(cells[1]);
+  }
+  return out;
+}
+
+export function readDesign(root, families) {
+  const family = val(root, "design:hull.family");
+  const hull = { family, length_m: num(root, "design:hull.length_m"), diameter_m: num(root, "design:hull.diameter_m") };
+  const fam = families.find((f) => f.name === family);
+  if (fam?.parameters.length) {
+    hull[family] = {};
+    for (const p of fam.parameters) {
+      const v = num(root, `design:hull.${family}.${p.name}`);
+      if (v !== null) hull[family][p.name] = v;
+    }
+  }
+  if (family === "offsets") {
+    const rows = parseTable(val(root, "design:hull.offsets"), ["x_m", "r_m"]);
+    hull.offsets = { x_m: rows.map((r) => r.x_m), r_m: rows.map((r) => r.r_m) };
+  }
+  const inertia = ["ixx", "iyy", "izz"].map((k) => num(root, `design:mass.inertia_kg_m2.${k}`));
+  const fins = {
+    section: root.querySelector('[data-path="design:fins.section"]:checked')?.value || "NACA0012",
+    max_deflection_deg: num(root, "design:fins.max_deflection_deg"),
+    max_rate_deg_s: num(root, "design:fins.max_rate_deg_s"),
+  };
+  for (const key of ["rudder", "stern_plane"]) {
+    if (!input(root, `design:fins.${key}.present`).checked) {
+      fins[key] = null;
+      continue;
+    }
+    fins[key] = {};
+    for (const [name] of FIN) fins[key][name] = num(root, `design:fins.${key}.${name}`);
+  }
+  const hydro = {};
+  for (const [key] of HYDRO) {
+    const v = val(root, `design:hydro.${key}`);
+    if (v) hydro[key] = v;
+  }
+  const far = num(root, "design:hydro.fin_aspect_ratio_factor");
+  if (far !== null) hydro.fin_aspect_ratio_factor = far;
+  const imported = root.querySelector("#hydro-imported").checked;
+  const doc = {
+    name: val(root, "design:name") || "unnamed",
+    hull,
+    mass: {
+      mass_kg: num(root, "design:mass.mass_kg"),
+      xg_m: num(root, "design:mass.xg_m") ?? 0,
+      zg_m: num(root, "design:mass.zg_m") ?? 0,
+      inertia_kg_m2: inertia.every((v) => v === null) ? null : { ixx: inertia[0], iyy: inertia[1], izz: inertia[2] },
+    },
+    fins,
+    propeller: {
+      diameter_m: num(root, "design:propeller.diameter_m"),
+      kt: [0, 1, 2].map((i) => num(root, `design:propeller.kt[${i}]`)),
+      wake_fraction: num(root, "design:propeller.wake_fraction") ?? 0,
+      thrust_deduction: num(root, "design:propeller.thrust_deduction") ?? 0,
+    },
+    fluid: {
+      density_kg_m3: num(root, "design:fluid.density_kg_m3"),
+      gravity_m_s2: num(root, "design:fluid.gravity_m_s2"),
+      kinematic_viscosity_m2_s: num(root, "design:fluid.kinematic_viscosity_m2_s"),
+    },
+    method: val(root, "design:method"),
+    speed_m_s: num(root, "design:speed_m_s"),
+    derivatives_override: imported ? parseOverride(val(root, "design:derivatives_override")) : {},
+  };
+  if (Object.keys(hydro).length) doc.hydro = hydro;
+  if (root.dataset.description) doc.description = root.dataset.description;
+  return doc;
+}
+
+export function readScenario(root) {
+  const kind = val(root, "scenario:maneuver.type");
+  const maneuver = { type: kind };
+  for (const [key, , unit, , cols] of MANEUVERS[kind]) {
+    const path = `scenario:maneuver.${kind}.${key}`;
+    if (unit === "check") maneuver[key] = input(root, path).checked;
+    else if (unit === "table") maneuver[key] = parseTable(val(root, path), cols);
+    else if (Array.isArray(unit)) maneuver[key] = val(root, path);
+    else {
+      const v = num(root, path);
+      if (v !== null) maneuver[key] = v;
+    }
+  }
+  const current =
+    val(root, "scenario:current.mode") === "profile"
+      ? { profile: parseTable(val(root, "scenario:current.profile"), ["depth_m", "speed_m_s", "direction_deg"]) }
+      : { speed_m_s: num(root, "scenario:current.speed_m_s") ?? 0, direction_deg: num(root, "scenario:current.direction_deg") ?? 0 };
+  const doc = { maneuver, current };
+  for (const key of ["duration_s", "dt_s", "output_every", "initial_depth_m", "initial_heading_deg"]) {
+    const v = num(root, `scenario:${key}`);
+    if (v !== null) doc[key] = v;
+  }
+  doc.integrator = val(root, "scenario:integrator") || "rk4";
+  return doc;
+}
+
+export function fillDesign(root, doc, families) {
+  const h = doc.hull || {};
+  set(root, "design:name", doc.name);
+  root.dataset.description = doc.description || "";
+  set(root, "design:hull.family", h.family);
+  set(root, "design:hull.length_m", h.length_m);
+  set(root, "design:hull.diameter_m", h.diameter_m);
+  for (const f of families) {
+    for (const p of f.parameters) set(root, `design:hull.${f.name}.${p.name}`, (h[f.name] || {})[p.name] ?? p.default);
+  }
+  if (h.offsets) set(root, "design:hull.offsets", h.offsets.x_m.map((x, i) => `${x} ${h.offsets.r_m[i]}`).join("\n"));
+  const m = doc.mass || {};
+  set(root, "design:mass.mass_kg", m.mass_kg);
+  set(root, "design:mass.xg_m", m.xg_m ?? 0);
+  set(root, "design:mass.zg_m", m.zg_m ?? 0);
+  for (const k of ["ixx", "iyy", "izz"]) set(root, `design:mass.inertia_kg_m2.${k}`, m.inertia_kg_m2?.[k]);
+  set(root, "design:speed_m_s", doc.speed_m_s ?? 1.0);
+  const fins = doc.fins || {};
+  for (const key of ["rudder", "stern_plane"]) {
+    const fin = fins[key];
+    set(root, `design:fins.${key}.present`, Boolean(fin));
+    const fallback = FIG5_DESIGN.fins[key];
+    for (const [name] of FIN) set(root, `design:fins.${key}.${name}`, (fin || fallback)[name] ?? fallback[name]);
+  }
+  set(root, "design:fins.max_deflection_deg", fins.max_deflection_deg ?? 15);
+  set(root, "design:fins.max_rate_deg_s", fins.max_rate_deg_s ?? 30);
+  for (const r of root.querySelectorAll('[data-path="design:fins.section"]')) r.checked = r.value === (fins.section || "NACA0012");
+  const p = doc.propeller || {};
+  set(root, "design:propeller.diameter_m", p.diameter_m);
+  (p.kt || [0.28, -0.22, -0.015]).forEach((k, i) => set(root, `design:propeller.kt[${i}]`, k));
+  set(root, "design:propeller.wake_fraction", p.wake_fraction ?? 0);
+  set(root, "design:propeller.thrust_deduction", p.thrust_deduction ?? 0);
+  const fl = doc.fluid || {};
+  set(root, "design:fluid.density_kg_m3", fl.density_kg_m3 ?? 1026);
+  set(root, "design:fluid.gravity_m_s2", fl.gravity_m_s2 ?? 9.81);
+  set(root, "design:fluid.kinematic_viscosity_m2_s", fl.kinematic_viscosity_m2_s ?? 1.19e-6);
+  set(root, "design:method", doc.method || "seed");
+  const hydro = doc.hydro || {};
+  for (const [key] of HYDRO) set(root, `design:hydro.${key}`, hydro[key] ?? "");
+  set(root, "design:hydro.fin_aspect_ratio_factor", hydro.fin_aspect_ratio_factor);
+  const override = doc.derivatives_override || {};
+  const imported = Object.keys(override).length > 0;
+  root.querySelector("#hydro-imported").checked = imported;
+  root.querySelector("#hydro-computed").checked = !imported;
+  set(root, "design:derivatives_override", imported ? JSON.stringify(override, null, 1) : "");
+}
+
+export function fillScenario(root, doc) {
+  const m = doc.maneuver || { type: "turning" };
+  set(root, "scenario:maneuver.type", m.type);
+  for (const [kind, fields] of Object.entries(MANEUVERS)) {
+    for (const [key, , unit, dflt, cols] of fields) {
+      const path = `scenario:maneuver.${kind}.${key}`;
+      const given = kind === m.type && key in m ? m[key] : undefined;
+      if (unit === "table") set(root, path, given ? formatTable(given, cols) : dflt);
+      else set(root, path, given ?? dflt);
+    }
+  }
+  const c = doc.current || {};
+  set(root, "scenario:current.mode", c.profile ? "profile" : "constant");
+  set(root, "scenario:current.speed_m_s", c.speed_m_s ?? 0);
+  set(root, "scenario:current.direction_deg", c.direction_deg ?? 0);
+  set(root, "scenario:current.profile", c.profile ? formatTable(c.profile, ["depth_m", "speed_m_s", "direction_deg"]) : "");
+  for (const key of ["duration_s", "dt_s", "output_every", "initial_depth_m", "initial_heading_deg"]) {
+    set(root, `scenario:${key}`, doc[key] ?? TURNING_SCENARIO[key] ?? "");
+  }
+  set(root, "scenario:integrator", doc.integrator || "rk4");
+}

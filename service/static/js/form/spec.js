@@ -1,0 +1,89 @@
+// The inputs of the form as data: the hydrodynamic options, a fin's planform, each maneuver's
+// settings and the plain sections (hull and mass, propeller, fluid and run). A row's unit says the
+// kind of input: a unit, a number; "check", a checkbox; "table", a textarea of rows; a list, a select.
+
+const DEFAULT_OPTION = { value: "", label: "default" };
+export const HYDRO = [
+  ["preset", "Preset", [DEFAULT_OPTION, { value: "paper", label: "paper (literal reading)" }]],
+  ["added_mass", "Added-mass model", [DEFAULT_OPTION, "spheroid", "strip", "bem"]],
+  ["body_lift", "Body lift", [DEFAULT_OPTION, "slender", "hoerner"]],
+  ["fin_lift_point", "Fin lift point", [DEFAULT_OPTION, "quarter_chord", "fin_position"]],
+  ["cross_flow", "Cross-flow drag", [DEFAULT_OPTION, "integrated", "split"]],
+  ["linear_damping", "Linear damping", [DEFAULT_OPTION, "none", "eq25"]],
+];
+
+// [key, label, unit, step]
+export const FIN = [
+  ["area_m2", "Area", "m²", 0.0001],
+  ["span_m", "Span", "m", 0.001],
+  ["taper_ratio", "Taper ratio", "–", 0.05],
+  ["sweep_deg", "Sweep", "deg", 1],
+  ["position_from_nose_m", "Position from nose", "m", 0.01],
+];
+
+// kind: [key, label, unit, default, columns of a table]
+export const MANEUVERS = {
+  turning: [
+    ["rudder_deg", "Rudder", "deg", 15],
+    ["start_s", "Start", "s", 5],
+    ["stern_plane_deg", "Stern planes", "deg", 0],
+    ["hold_depth", "Hold depth (stern-plane autopilot)", "check", true],
+  ],
+  depth_change: [
+    ["schedule", "Depth schedule: t [s]  depth [m], one point a line", "table", "0 1\n5 3\n80 1", ["t_s", "depth_m"]],
+    ["hold_heading", "Hold heading", "check", true],
+  ],
+  helical: [
+    ["rudder_deg", "Rudder", "deg", 15],
+    ["stern_plane_deg", "Stern planes", "deg", 10],
+    ["start_s", "Start", "s", 5],
+  ],
+  zigzag: [
+    ["plane", "Plane", ["horizontal", "vertical"], "horizontal"],
+    ["deflection_deg", "Deflection", "deg", 15],
+    ["switch_deg", "Switch at", "deg", 15],
+    ["start_s", "Start", "s", 5],
+  ],
+  schedule: [
+    ["points", "Deflections: t [s]  rudder [deg]  stern planes [deg]", "table", "0 0 0\n5 0 0\n8 10 0\n30 10 0", ["t_s", "rudder_deg", "stern_plane_deg"]],
+    ["interpolation", "Interpolation", ["linear", "step"], "linear"],
+  ],
+  straight: [
+    ["hold_depth", "Hold depth", "check", true],
+    ["hold_heading", "Hold heading", "check", true],
+  ],
+};
+
+// The sections without a rule of their own, by the id of their box: [path, label, unit, step].
+export const SECTIONS = {
+  "#hull-fields": [
+    ["design:hull.length_m", "Length L", "m"],
+    ["design:hull.diameter_m", "Diameter D", "m"],
+    ["design:mass.mass_kg", "Mass (blank: neutrally buoyant)", "kg"],
+    ["design:mass.xg_m", "CG ahead of CB, x_G", "m"],
+    ["design:mass.zg_m", "CG below CB, z_G", "m"],
+    ["design:speed_m_s", "Speed", "m/s"],
+    ["design:mass.inertia_kg_m2.ixx", "Ixx (blank: ITTC estimate)", "kg m²"],
+    ["design:mass.inertia_kg_m2.iyy", "Iyy", "kg m²"],
+    ["design:mass.inertia_kg_m2.izz", "Izz", "kg m²"],
+  ],
+  "#propeller-fields": [
+    ["design:propeller.diameter_m", "Diameter D_p", "m"],
+    ["design:propeller.kt[0]", "k0", "–"],
+    ["design:propeller.kt[1]", "k1", "–"],
+    ["design:propeller.kt[2]", "k2", "–"],
+    ["design:propeller.wake_fraction", "Wake fraction w", "–"],
+    ["design:propeller.thrust_deduction", "Thrust deduction t", "–"],
+  ],
+  "#fluid-fields": [
+    ["design:fluid.density_kg_m3", "Density ρ", "kg/m³"],
+    ["design:fluid.gravity_m_s2", "Gravity g", "m/s²"],
+    ["design:fluid.kinematic_viscosity_m2_s", "Kinematic viscosity ν", "m²/s"],
+    ["scenario:duration_s", "Time", "s"],
+    ["scenario:dt_s", "Time step", "s"],
+    ["scenario:output_every", "Output every", "steps", 1],
+    ["scenario:integrator", "Integrator", ["rk4", "dopri5"]],
+    ["scenario:initial_depth_m", "Initial depth", "m"],
+    ["scenario:initial_heading_deg", "Initial heading", "deg"],
+  ],
+};

@@ -1,0 +1,54 @@
+// The Derivatives tab: the design's derivatives (POST /derivatives) with their prime form and
+// components on request, and their download as txt or csv.
+
+import { api, download } from "../api.js";
+import { $, banner, el, fmt, headRow } from "../dom.js";
+import { onShown } from "./tabs.js";
+import { designOrError, report, state } from "./state.js";
+
+export async function refreshDerivatives() {
+  banner($("#deriv-error"), "");
+  const design = designOrError();
+  if (!design) return;
+  try {
+    const d = state.derivatives || (await api.post("/derivatives", design));
+    state.derivatives = d;
+    derivativeTable(d);
+  } catch (err) {
+    report(err, "design", $("#deriv-error"));
+  }
+}
+
+function derivativeTable(d) {
+  const withParts = $("#show-components").checked;
+  const withPrime = $("#show-prime").checked;
+  const parts = Object.keys(d.components || {});
+  const head = ["Derivative", "Value", "Unit"];
+  if (withPrime) head.push("Prime", "Scaling");
+  if (withParts) head.push(...parts);
+  const table = $("#deriv-table");
+  table.replaceChildren(headRow(head));
+  const body = el("tbody");
+  for (const [name, value] of Object.entries(d.derivatives)) {
+    const given = d.user_given.includes(name);
+    const cells = [el("th", { scope: "row", text: given ? `${name} (user)` : name }), el("td", { text: fmt(value, 5) }), el("td", { class: "unit", text: d.units[name] || "" })];
+    if (withPrime) cells.push(el("td", { text: fmt(d.nondimensional?.[name], 4) }), el("td", { class: "unit", text: d.nondimensional_scaling?.[name] || "" }));
+    if (withParts) for (const p of parts) cells.push(el("td", { text: fmt(d.components[p]?.[name], 4) }));
+    body.append(el("tr", { class: given ? "given" : "" }, ...cells));
+  }
+  table.append(body);
+  $("#deriv-note").textContent = `${d.design}: method ${d.method}, at ${fmt(d.speed_m_s)} m/s. ${d.sign_convention}`;
+}
+for (const id of ["#show-components", "#show-prime"]) $(id).addEventListener("change", () => state.derivatives && derivativeTable(state.derivatives));
+for (const format of ["txt", "csv"]) {
+  $(`#deriv-${format}`).addEventListener("click", async () => {
+    const design = designOrError();
+    if (!design) return;
+    try {
+      await download("POST", "/derivatives", design, `${design.name}-derivatives.${format}`, { format });
+    } catch (err) {
+      report(err, "design", $("#deriv-error"));
+    }
+  });
+}
+onShown("derivatives", refreshDerivatives);

@@ -1,0 +1,112 @@
+// The Results tab: one or more runs (a job's, jobs compared, a comparison study's designs) in the
+// plan view, the 3-D path and the time series overlaid, a line of each run's inputs, the metrics
+// side by side, and a single job's trajectory to download.
+
+import { api, download, explain } from "../api.js";
+import { $, banner, el, fmt, headRow } from "../dom.js";
+import { PathView3D, drawPlan, drawTimeSeries } from "../plots.js";
+import { state } from "./state.js";
+import { onShown, showTab } from "./tabs.js";
+
+async function loadRun(jobId) {
+  const [job, data, metrics] = await Promise.all([
+    api.get(`/jobs/${jobId}`),
+    api.get(`/jobs/${jobId}/plot-data`),
+    api.get(`/jobs/${jobId}/metrics`),
+  ]);
+  const scenario = await api.get(`/jobs/${jobId}/scenario`);
+  const label = `${scenario.design?.name || "design"} · ${job.maneuver} · ${jobId.slice(0, 6)}`;
+  return { id: jobId, label, job, data, metrics, scenario };
+}
+
+// Runs in the result view, {id, label, data, metrics, scenario} each (a job's also its ``job``),
+// under ``title`` (null: "Results: …" or "Comparison of n runs").
+export function showRuns(runs, title) {
+  state.runs = runs;
+  state.runsTitle = title;
+  showTab("results");
+}
+
+// Jobs' runs in the result view: one, or several compared.
+export async function openJobs(ids) {
+  try {
+    showRuns(await Promise.all(ids.map(loadRun)), null);
+  } catch (err) {
+    banner($("#global-error"), explain(err));
+  }
+}
+
+function drawRuns() {
+  const runs = state.runs;
+  $("#result-empty").hidden = runs.length > 0;
+  $("#result-body").hidden = runs.length === 0;
+  $("#result-title").textContent = state.runsTitle || (runs.length > 1 ? `Comparison of ${runs.length} runs` : `Results: ${runs[0].label}`);
+  for (const f of ["txt", "csv", "json"]) $(`#dl-${f}`).disabled = runs.length !== 1 || !runs[0].job;
+  $("#result-summary").replaceChildren(...runs.map((r) => el("li", { text: `${r.label}: ${describe(r.scenario)}` })));
+  requestAnimationFrame(() => {
+    drawPlan($("#plan"), runs);
+    state.view3d ||= new PathView3D($("#view3d"));
+    state.view3d.show(runs);
+    state.charts = drawTimeSeries($("#charts"), runs, state.charts);
+  });
+  metricsTable(runs);
+}
+
+// One line for a run's inputs: the maneuver's settings, speed, duration, step, current.
+function describe(sc) {
+  const m = { ...(sc.maneuver || {}) };
+  const type = m.type;
+  delete m.type;
+  const settings = Object.entries(m)
+    .map(([k, v]) => `${k} ${Array.isArray(v) ? `${v.length} points` : typeof v === "object" ? JSON.stringify(v) : v}`)
+    .join(", ");
+  const d = sc.design || {};
+  const c = sc.current || {};
+  const current = c.profile ? `current profile of ${c.profile.length} points` : `current ${c.speed_m_s ?? 0} m/s towards ${c.direction_deg ?? 0}°`;
+  return `${type} (${settings}); ${d.hull?.family} hull ${d.hull?.length_m} m × ${d.hull?.diameter_m} m, ${d.mass?.mass_kg ?? "neutral"} kg, method ${d.method || "seed"}; ${sc.speed_m_s ?? d.speed_m_s ?? 1} m/s, ${sc.duration_s} s at dt ${sc.dt_s} s; ${current}`;
+}
+
+const UNITS = [
+  ["_deg_s", "deg/s"], ["_m_s", "m/s"], ["_m_per_10s", "m per 10 s"], ["_L_per_10s", "L per 10 s"], ["_deg", "deg"], ["_rpm", "rpm"],
+  ["_m2", "m²"], ["_kg", "kg"], ["_m", "m"], ["_s", "s"], ["_L", "hull lengths"], ["_n", "N"], ["_fraction", "–"], ["_percent", "%"],
+];
+function metricUnit(name) {
+  for (const [suffix, unit] of UNITS) if (name.endsWith(suffix)) return [name.slice(0, -suffix.length), unit];
+  return [name, "–"];
+}
+
+function metricsTable(runs) {
+  const names = [];
+  for (const r of runs) for (const k of Object.keys(r.metrics)) if (!["maneuver", "undefined"].includes(k) && !names.includes(k)) names.push(k);
+  const body = el("tbody");
+  for (const name of names) {
+    const [label, unit] = metricUnit(name);
+    const cells = runs.map((r) => {
+      const v = r.metrics[name];
+      if (v === null || v === undefined) {
+        const why = r.metrics.undefined?.[name];
+        return el("td", { class: "undefined", text: why ? `undefined: ${why}` : "–" });
+      }
+      return el("td", { text: Array.isArray(v) ? v.map((x) => fmt(x)).join(", ") : fmt(v, 5) });
+    });
+    body.append(el("tr", { "data-metric": name }, el("th", { scope: "row", text: label.replaceAll("_", " ") }), el("td", { class: "unit", text: unit }), ...cells));
+  }
+  $("#metrics-table").replaceChildren(headRow(["Metric", "Unit", ...runs.map((r) => r.label)]), body);
+}
+
+for (const format of ["txt", "csv", "json"]) {
+  $(`#dl-${format}`).addEventListener("click", async () => {
+    const run = state.runs[0];
+    if (!run) return;
+    try {
+      await download("GET", `/jobs/${run.id}/trajectory`, undefined, `job-${run.id}.${format}`, { format });
+    } catch (err) {
+      banner($("#global-error"), explain(err));
+    }
+  });
+}
+window.addEventListener("resize", () => {
+  clearTimeout(state.resize);
+  state.resize = setTimeout(() => !$("#tab-results").hidden && state.runs.length && drawRuns(), 250);
+});
+onShown("results", () => state.runs.length && drawRuns());
