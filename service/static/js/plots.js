@@ -186,12 +186,23 @@ function axesBox(ctx, m, W, H, [x0, x1], [y0, y1], X, Y, xl, yl) {
   }
   ctx.strokeStyle = "#888";
   ctx.strokeRect(m.l, m.t, W - m.l - m.r, H - m.t - m.b);
+  axisTitles(ctx, m, W, H, xl, yl);
+}
+
+// The titles of a plot's axes (``m``: the margins of its box, W × H the canvas [px]): x centred
+// under the box, ``below`` above the canvas's bottom; y upwards, ``left`` from its left edge [px].
+export function axisTitles(ctx, m, W, H, xLabel, yLabel, below = 8, left = 14) {
   ctx.textAlign = "center";
-  ctx.fillText(xl, m.l + (W - m.l - m.r) / 2, H - 8);
+  ctx.fillText(xLabel, m.l + (W - m.l - m.r) / 2, H - below);
+  upwards(ctx, yLabel, left, m.t + (H - m.t - m.b) / 2);
+}
+
+// ``text`` written upwards about (x, y) [px] (with the context's alignment).
+export function upwards(ctx, text, x, y) {
   ctx.save();
-  ctx.translate(14, m.t + (H - m.t - m.b) / 2);
+  ctx.translate(x, y);
   ctx.rotate(-Math.PI / 2);
-  ctx.fillText(yl, 0, 0);
+  ctx.fillText(text, 0, 0);
   ctx.restore();
 }
 

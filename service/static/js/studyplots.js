@@ -4,7 +4,7 @@
 // objective against the evaluation. Each takes the body of a route as it comes.
 
 import uPlot from "../vendor/uplot/uPlot.esm.js";
-import { COLORS, DASH, setup, ticks, width } from "./plots.js";
+import { COLORS, DASH, axisTitles, setup, ticks, upwards, width } from "./plots.js";
 
 const short = (v) => (v === null || v === undefined ? "–" : String(+Number(v).toPrecision(4)));
 const tickValues = (u, splits) => splits.map((v) => (v === null ? "" : String(+v.toPrecision(6)))); // 0.0075, not 0.008
@@ -120,13 +120,7 @@ export function drawHeatMap(canvas, grid, { xLabel, yLabel, zLabel, missing, onH
   ctx.textAlign = "right";
   const everyY = Math.max(1, Math.ceil(16 / ch));
   grid.axis_values.forEach((b, j) => j % everyY === 0 && ctx.fillText(short(b), m.l - 6, H - m.b - (j + 0.5) * ch + 4));
-  ctx.textAlign = "center";
-  ctx.fillText(xLabel, m.l + (W - m.l - m.r) / 2, H - 10);
-  ctx.save();
-  ctx.translate(13, m.t + (H - m.t - m.b) / 2);
-  ctx.rotate(-Math.PI / 2);
-  ctx.fillText(yLabel, 0, 0);
-  ctx.restore();
+  axisTitles(ctx, m, W, H, xLabel, yLabel, 10, 13);
   // the colour scale
   const bx = W - m.r + 14;
   const bw = 14;
@@ -143,12 +137,8 @@ export function drawHeatMap(canvas, grid, { xLabel, yLabel, zLabel, missing, onH
   ctx.fillStyle = "#333";
   const marks = hi > lo ? ticks(lo, hi, 4) : [lo];
   for (const v of marks) ctx.fillText(short(v), bx + bw + 4, top + bh - scale(v) * bh + 4);
-  ctx.save();
-  ctx.translate(W - 6, top + bh / 2);
-  ctx.rotate(-Math.PI / 2);
   ctx.textAlign = "center";
-  ctx.fillText(zLabel, 0, 0);
-  ctx.restore();
+  upwards(ctx, zLabel, W - 6, top + bh / 2);
   canvas.dataset.cells = JSON.stringify(cells);
   canvas.dataset.range = JSON.stringify([lo, hi]);
   canvas.onpointermove = (e) => {
