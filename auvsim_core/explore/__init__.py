@@ -1,4 +1,4 @@
-"""Design exploration (issue 11): sweeps, sensitivities, comparisons and optimisations of a scenario.
+"""Design exploration: sweeps, sensitivities, comparisons and optimisations of a scenario.
 
 One engine, four kinds of study. A study document is read by :func:`parse_study` into a
 :class:`Study`; its points ``(index, {path: value})`` (``Study.points()``) are evaluated by

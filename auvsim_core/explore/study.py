@@ -1,4 +1,4 @@
-"""Study documents (issue 11) read into a :class:`Study`: one base scenario and what varies around it.
+"""Study documents read into a :class:`Study`: one base scenario and what varies around it.
 
 Four kinds share the document's ``scenario`` (a scenario document as ``parse_scenario`` reads it,
 or a shipped scenario's name; its ``design`` inline or a shipped design's name) and the engine:
