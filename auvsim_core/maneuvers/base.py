@@ -1,16 +1,17 @@
 """What every maneuver is: a validated parameter set that yields a :class:`ControlPlan`.
 
 Angles are degrees in documents and radians in plans (README, Conventions). Each maneuver's
-defaults are its dataclass's field defaults; its ``from_document`` reads them from the class
-(``cls.rudder_deg``), so that a default is written once.
+defaults are its dataclass's field defaults; its reader (``Maneuver._read``) takes them from the
+class (``cls.rudder_deg``), so that a default is written once.
 """
 
 from __future__ import annotations
 
 import math
+from abc import ABC, abstractmethod
 from collections.abc import Mapping
-from dataclasses import asdict, dataclass
-from typing import Any, ClassVar, Protocol
+from dataclasses import asdict, dataclass, fields
+from typing import Any, ClassVar, Self
 
 import numpy as np
 
@@ -20,15 +21,51 @@ from auvsim_core.errors import DesignError
 from auvsim_core.validate import join, number, section
 
 
-class Maneuver(Protocol):
-    """A maneuver type: ``kind``, ``start_s`` (execute time for the metrics), a plan, its JSON."""
+@dataclass(frozen=True)
+class Maneuver(ABC):
+    """A maneuver type: ``kind``, ``start_s`` (execute time for the metrics), a plan, its JSON.
+
+    Each maneuver is a frozen dataclass of this class whose fields are its parameters and their
+    defaults the document's; it gives its reader (``_read``) and its fin laws (``_fins``), and the
+    public methods below serve them all.
+    """
 
     kind: ClassVar[str]
 
     @property
+    @abstractmethod
     def start_s(self) -> float:
         """The execute time the metrics measure from [s]."""
-        ...
+
+    @classmethod
+    def from_document(cls, doc: Mapping[str, Any], path: str, design: Design) -> Self:
+        """The maneuver of a scenario's ``maneuver`` object, each absent key at its field default.
+
+        Parameters
+        ----------
+        doc : mapping
+            The ``maneuver`` object.
+        path : str
+            Its dotted path, for messages.
+        design : Design
+            The vehicle (its fins' ``max_deflection_deg`` bounds the angles).
+
+        Returns
+        -------
+        Maneuver
+            The validated maneuver, of this type.
+
+        Raises
+        ------
+        DesignError
+            A value out of its range, naming the field.
+        """
+        return cls(**cls._read(doc, path, design))
+
+    @classmethod
+    @abstractmethod
+    def _read(cls, doc: Mapping[str, Any], path: str, design: Design) -> dict[str, Any]:
+        """The fields of :meth:`from_document`'s maneuver, by name (the defaults: ``cls.<field>``)."""
 
     def plan(self, gains: Gains, initial_depth_m: float, initial_heading_rad: float) -> ControlPlan:
         """The fin laws of this maneuver from a start condition.
@@ -47,7 +84,16 @@ class Maneuver(Protocol):
         ControlPlan
             The rudder and stern-plane laws, in radians.
         """
-        ...
+        rudder, stern = self._fins(initial_depth_m, initial_heading_rad)
+        return gains.apply(rudder, stern, **self._zigzag())
+
+    @abstractmethod
+    def _fins(self, initial_depth_m: float, initial_heading_rad: float) -> tuple[Channel, Channel]:
+        """The rudder's and the stern planes' laws of :meth:`plan`, in radians."""
+
+    def _zigzag(self) -> dict[str, tuple[float, float, float]]:
+        """``Gains.apply``'s zigzag law of a ``ZIGZAG`` channel (none here)."""
+        return {}
 
     def to_dict(self) -> dict[str, Any]:
         """The maneuver as the scenario document writes it, defaults filled in.
@@ -55,9 +101,14 @@ class Maneuver(Protocol):
         Returns
         -------
         dict
-            ``type`` and the maneuver's parameters (angles [deg], times [s]).
+            ``type`` and the maneuver's parameters by their field names (angles [deg], times [s],
+            a list of points as a list of objects).
         """
-        ...
+        return {"type": self.kind, **self._document()}
+
+    def _document(self) -> dict[str, Any]:
+        """The parameters of :meth:`to_dict`: every field in its order, as it is."""
+        return {f.name: getattr(self, f.name) for f in fields(self)}
 
 
 def fin_angle(

@@ -12,16 +12,16 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from auvsim_core.control.controllers import DEPTH_PD, HOLD, Channel, ControlPlan
+from auvsim_core.control.controllers import DEPTH_PD, HOLD, Channel
 from auvsim_core.design import Design
-from auvsim_core.maneuvers.base import Gains, constant, flag, hold_heading, timed_points
+from auvsim_core.maneuvers.base import Maneuver, constant, flag, hold_heading, timed_points
 from auvsim_core.validate import join, number
 
 PAPER_SCHEDULE = ((0.0, 1.0), (5.0, 3.0), (80.0, 1.0))
 
 
 @dataclass(frozen=True)
-class DepthChange:
+class DepthChange(Maneuver):
     """A depth schedule followed by the depth autopilot on the stern planes.
 
     Parameters
@@ -46,28 +46,7 @@ class DepthChange:
         return self.schedule[0][0]
 
     @classmethod
-    def from_document(cls, doc: Mapping[str, Any], path: str, design: Design) -> DepthChange:
-        """The maneuver of a scenario's ``maneuver`` object, each absent key at its field default.
-
-        Parameters
-        ----------
-        doc : mapping
-            The ``maneuver`` object.
-        path : str
-            Its dotted path, for messages.
-        design : Design
-            The vehicle (its fins' ``max_deflection_deg`` bounds the angles).
-
-        Returns
-        -------
-        DepthChange
-            The validated maneuver.
-
-        Raises
-        ------
-        DesignError
-            A value out of its range, naming the field.
-        """
+    def _read(cls, doc: Mapping[str, Any], path: str, design: Design) -> dict[str, Any]:
         raw = doc.get("schedule")
         schedule = cls.schedule
         if raw is not None:
@@ -75,38 +54,19 @@ class DepthChange:
                 (t, float(number(point, "depth_m", p, ge=0.0, le=1e4)))
                 for t, point, p in timed_points(raw, join(path, "schedule"), '"t_s", "depth_m"', 10_000)
             )
-        return cls(schedule=schedule, hold_heading=flag(doc, "hold_heading", path, cls.hold_heading))
+        return {"schedule": schedule, "hold_heading": flag(doc, "hold_heading", path, cls.hold_heading)}
 
-    def plan(self, gains: Gains, initial_depth_m: float, initial_heading_rad: float) -> ControlPlan:
-        """The fin laws from a start condition.
-
-        Parameters
-        ----------
-        gains : Gains
-            Autopilot gains, for the closed-loop channels.
-        initial_depth_m : float
-            Depth at t = 0 [m], unused (the schedule sets the depths).
-        initial_heading_rad : float
-            Heading at t = 0 [rad], held when ``hold_heading``.
-
-        Returns
-        -------
-        ControlPlan
-            The depth schedule on the stern planes and the rudder's law, in radians.
-        """
+    def _fins(self, initial_depth_m: float, initial_heading_rad: float) -> tuple[Channel, Channel]:
+        # the schedule sets the depths (the initial one is not held); the initial heading is held
+        # when hold_heading
         stern = Channel(
             DEPTH_PD, np.array([t for t, _ in self.schedule]), np.array([d for _, d in self.schedule]), HOLD
         )
         rudder = hold_heading(initial_heading_rad) if self.hold_heading else constant(0.0)
-        return gains.apply(rudder, stern)
+        return rudder, stern
 
-    def to_dict(self) -> dict[str, Any]:
-        """The maneuver as the scenario document writes it, defaults filled in.
-
-        Returns
-        -------
-        dict
-            ``type`` and ``schedule`` [{``t_s``, ``depth_m``}], ``hold_heading``.
-        """
-        return {"type": self.kind, "schedule": [{"t_s": t, "depth_m": d} for t, d in self.schedule],
-                "hold_heading": self.hold_heading}  # fmt: skip
+    def _document(self) -> dict[str, Any]:
+        return {
+            "schedule": [{"t_s": t, "depth_m": d} for t, d in self.schedule],
+            "hold_heading": self.hold_heading,
+        }

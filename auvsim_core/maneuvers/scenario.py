@@ -34,7 +34,9 @@ from auvsim_core.maneuvers.turning import Turning
 from auvsim_core.maneuvers.zigzag import Zigzag
 from auvsim_core.validate import choice, integer, join, number, section, text
 
-MANEUVERS: dict[str, Any] = {m.kind: m for m in (Straight, Turning, DepthChange, Helical, Zigzag, Schedule)}
+MANEUVERS: dict[str, type[Maneuver]] = {
+    m.kind: m for m in (Straight, Turning, DepthChange, Helical, Zigzag, Schedule)
+}
 MAX_ROWS = 2_000_000
 MAX_STEPS = 100_000_000
 

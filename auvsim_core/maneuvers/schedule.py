@@ -8,16 +8,16 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from auvsim_core.control.controllers import HOLD, LINEAR, SCHEDULE, Channel, ControlPlan
+from auvsim_core.control.controllers import HOLD, LINEAR, SCHEDULE, Channel
 from auvsim_core.design import Design
-from auvsim_core.maneuvers.base import Gains, fin_angle, timed_points
+from auvsim_core.maneuvers.base import Maneuver, fin_angle, timed_points
 from auvsim_core.validate import choice, join
 
 INTERPOLATIONS = {"linear": LINEAR, "hold": HOLD}
 
 
 @dataclass(frozen=True)
-class Schedule:
+class Schedule(Maneuver):
     """A time series of rudder and stern-plane angles, open loop.
 
     Parameters
@@ -42,28 +42,7 @@ class Schedule:
         return self.points[0][0]
 
     @classmethod
-    def from_document(cls, doc: Mapping[str, Any], path: str, design: Design) -> Schedule:
-        """The maneuver of a scenario's ``maneuver`` object, each absent key at its field default.
-
-        Parameters
-        ----------
-        doc : mapping
-            The ``maneuver`` object.
-        path : str
-            Its dotted path, for messages.
-        design : Design
-            The vehicle (its fins' ``max_deflection_deg`` bounds the angles).
-
-        Returns
-        -------
-        Schedule
-            The validated maneuver.
-
-        Raises
-        ------
-        DesignError
-            A value out of its range, naming the field.
-        """
+    def _read(cls, doc: Mapping[str, Any], path: str, design: Design) -> dict[str, Any]:
         keys = '"t_s", "rudder_deg", "stern_plane_deg"'
         points = [
             (
@@ -74,41 +53,18 @@ class Schedule:
             for t, point, p in timed_points(doc.get("points"), join(path, "points"), keys, 100_000)
         ]
         interpolation = choice(doc, "interpolation", list(INTERPOLATIONS), path, default=cls.interpolation)
-        return cls(points=tuple(points), interpolation=interpolation)
+        return {"points": tuple(points), "interpolation": interpolation}
 
-    def plan(self, gains: Gains, initial_depth_m: float, initial_heading_rad: float) -> ControlPlan:
-        """The fin laws from a start condition.
-
-        Parameters
-        ----------
-        gains : Gains
-            Autopilot gains, for the closed-loop channels.
-        initial_depth_m : float
-            Depth at t = 0 [m], unused.
-        initial_heading_rad : float
-            Heading at t = 0 [rad], unused.
-
-        Returns
-        -------
-        ControlPlan
-            The two schedules, in radians.
-        """
+    def _fins(self, initial_depth_m: float, initial_heading_rad: float) -> tuple[Channel, Channel]:
+        # open loop: the initial depth and heading are not held
         times = np.array([p[0] for p in self.points])
         mode = INTERPOLATIONS[self.interpolation]
         rudder = Channel(SCHEDULE, times, np.radians([p[1] for p in self.points]), mode)
         stern = Channel(SCHEDULE, times.copy(), np.radians([p[2] for p in self.points]), mode)
-        return gains.apply(rudder, stern)
+        return rudder, stern
 
-    def to_dict(self) -> dict[str, Any]:
-        """The maneuver as the scenario document writes it, defaults filled in.
-
-        Returns
-        -------
-        dict
-            ``type`` and ``interpolation``, ``points`` [{``t_s``, ``rudder_deg``, ``stern_plane_deg``}].
-        """
+    def _document(self) -> dict[str, Any]:
         return {
-            "type": self.kind,
             "interpolation": self.interpolation,
             "points": [{"t_s": t, "rudder_deg": r, "stern_plane_deg": s} for t, r, s in self.points],
         }

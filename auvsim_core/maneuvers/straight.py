@@ -7,13 +7,13 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
-from auvsim_core.control.controllers import ControlPlan
+from auvsim_core.control.controllers import Channel
 from auvsim_core.design import Design
-from auvsim_core.maneuvers.base import Gains, constant, fin_angle, flag, hold_depth, hold_heading
+from auvsim_core.maneuvers.base import Maneuver, constant, fin_angle, flag, hold_depth, hold_heading
 
 
 @dataclass(frozen=True)
-class Straight:
+class Straight(Maneuver):
     """Fins held at fixed angles from t = 0, or the autopilot holding the initial depth and heading.
 
     Parameters
@@ -40,52 +40,16 @@ class Straight:
         return 0.0
 
     @classmethod
-    def from_document(cls, doc: Mapping[str, Any], path: str, design: Design) -> Straight:
-        """The maneuver of a scenario's ``maneuver`` object, each absent key at its field default.
+    def _read(cls, doc: Mapping[str, Any], path: str, design: Design) -> dict[str, Any]:
+        return {
+            "rudder_deg": fin_angle(doc, "rudder_deg", path, design, default=cls.rudder_deg),
+            "stern_plane_deg": fin_angle(doc, "stern_plane_deg", path, design, default=cls.stern_plane_deg),
+            "hold_depth": flag(doc, "hold_depth", path, cls.hold_depth),
+            "hold_heading": flag(doc, "hold_heading", path, cls.hold_heading),
+        }
 
-        Parameters
-        ----------
-        doc : mapping
-            The ``maneuver`` object.
-        path : str
-            Its dotted path, for messages.
-        design : Design
-            The vehicle (its fins' ``max_deflection_deg`` bounds the angles).
-
-        Returns
-        -------
-        Straight
-            The validated maneuver.
-
-        Raises
-        ------
-        DesignError
-            A value out of its range, naming the field.
-        """
-        return cls(
-            rudder_deg=fin_angle(doc, "rudder_deg", path, design, default=cls.rudder_deg),
-            stern_plane_deg=fin_angle(doc, "stern_plane_deg", path, design, default=cls.stern_plane_deg),
-            hold_depth=flag(doc, "hold_depth", path, cls.hold_depth),
-            hold_heading=flag(doc, "hold_heading", path, cls.hold_heading),
-        )
-
-    def plan(self, gains: Gains, initial_depth_m: float, initial_heading_rad: float) -> ControlPlan:
-        """The fin laws from a start condition.
-
-        Parameters
-        ----------
-        gains : Gains
-            Autopilot gains, for the closed-loop channels.
-        initial_depth_m : float
-            Depth at t = 0 [m], held when ``hold_depth``.
-        initial_heading_rad : float
-            Heading at t = 0 [rad], held when ``hold_heading``.
-
-        Returns
-        -------
-        ControlPlan
-            The two fins' laws, in radians.
-        """
+    def _fins(self, initial_depth_m: float, initial_heading_rad: float) -> tuple[Channel, Channel]:
+        # the initial depth and heading are held when hold_depth and hold_heading
         rudder = (
             hold_heading(initial_heading_rad)
             if self.hold_heading
@@ -94,15 +58,4 @@ class Straight:
         stern = (
             hold_depth(initial_depth_m) if self.hold_depth else constant(math.radians(self.stern_plane_deg))
         )
-        return gains.apply(rudder, stern)
-
-    def to_dict(self) -> dict[str, Any]:
-        """The maneuver as the scenario document writes it, defaults filled in.
-
-        Returns
-        -------
-        dict
-            ``type`` and ``rudder_deg``, ``stern_plane_deg``, ``hold_depth``, ``hold_heading``.
-        """
-        return {"type": self.kind, "rudder_deg": self.rudder_deg, "stern_plane_deg": self.stern_plane_deg,
-                "hold_depth": self.hold_depth, "hold_heading": self.hold_heading}  # fmt: skip
+        return rudder, stern

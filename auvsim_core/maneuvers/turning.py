@@ -7,13 +7,13 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
-from auvsim_core.control.controllers import ControlPlan
+from auvsim_core.control.controllers import Channel
 from auvsim_core.design import Design
-from auvsim_core.maneuvers.base import Gains, constant, fin_angle, flag, hold_depth, start_time, step
+from auvsim_core.maneuvers.base import Maneuver, constant, fin_angle, flag, hold_depth, start_time, step
 
 
 @dataclass(frozen=True)
-class Turning:
+class Turning(Maneuver):
     """The rudder stepped at ``start_s`` and held; the stern planes fixed or holding depth.
 
     Parameters
@@ -35,64 +35,17 @@ class Turning:
     hold_depth: bool = False
 
     @classmethod
-    def from_document(cls, doc: Mapping[str, Any], path: str, design: Design) -> Turning:
-        """The maneuver of a scenario's ``maneuver`` object, each absent key at its field default.
+    def _read(cls, doc: Mapping[str, Any], path: str, design: Design) -> dict[str, Any]:
+        return {
+            "rudder_deg": fin_angle(doc, "rudder_deg", path, design, default=cls.rudder_deg),
+            "start_s": start_time(doc, path, cls.start_s),
+            "stern_plane_deg": fin_angle(doc, "stern_plane_deg", path, design, default=cls.stern_plane_deg),
+            "hold_depth": flag(doc, "hold_depth", path, cls.hold_depth),
+        }
 
-        Parameters
-        ----------
-        doc : mapping
-            The ``maneuver`` object.
-        path : str
-            Its dotted path, for messages.
-        design : Design
-            The vehicle (its fins' ``max_deflection_deg`` bounds the angles).
-
-        Returns
-        -------
-        Turning
-            The validated maneuver.
-
-        Raises
-        ------
-        DesignError
-            A value out of its range, naming the field.
-        """
-        return cls(
-            rudder_deg=fin_angle(doc, "rudder_deg", path, design, default=cls.rudder_deg),
-            start_s=start_time(doc, path, cls.start_s),
-            stern_plane_deg=fin_angle(doc, "stern_plane_deg", path, design, default=cls.stern_plane_deg),
-            hold_depth=flag(doc, "hold_depth", path, cls.hold_depth),
-        )
-
-    def plan(self, gains: Gains, initial_depth_m: float, initial_heading_rad: float) -> ControlPlan:
-        """The fin laws from a start condition.
-
-        Parameters
-        ----------
-        gains : Gains
-            Autopilot gains, for the closed-loop channels.
-        initial_depth_m : float
-            Depth at t = 0 [m], held when ``hold_depth``.
-        initial_heading_rad : float
-            Heading at t = 0 [rad], unused.
-
-        Returns
-        -------
-        ControlPlan
-            The rudder step and the stern planes' law, in radians.
-        """
+    def _fins(self, initial_depth_m: float, initial_heading_rad: float) -> tuple[Channel, Channel]:
+        # the initial depth is held when hold_depth; the heading is not held
         stern = (
             hold_depth(initial_depth_m) if self.hold_depth else constant(math.radians(self.stern_plane_deg))
         )
-        return gains.apply(step(self.start_s, math.radians(self.rudder_deg)), stern)
-
-    def to_dict(self) -> dict[str, Any]:
-        """The maneuver as the scenario document writes it, defaults filled in.
-
-        Returns
-        -------
-        dict
-            ``type`` and ``rudder_deg``, ``start_s``, ``stern_plane_deg``, ``hold_depth``.
-        """
-        return {"type": self.kind, "rudder_deg": self.rudder_deg, "start_s": self.start_s,
-                "stern_plane_deg": self.stern_plane_deg, "hold_depth": self.hold_depth}  # fmt: skip
+        return step(self.start_s, math.radians(self.rudder_deg)), stern

@@ -13,10 +13,10 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from auvsim_core.control.controllers import HOLD, ZIGZAG, Channel, ControlPlan
+from auvsim_core.control.controllers import HOLD, ZIGZAG, Channel
 from auvsim_core.design import Design
 from auvsim_core.errors import DesignError
-from auvsim_core.maneuvers.base import Gains, fin_angle, hold_depth, hold_heading, start_time
+from auvsim_core.maneuvers.base import Maneuver, fin_angle, hold_depth, hold_heading, start_time
 from auvsim_core.validate import choice, number
 
 PLANES = ("horizontal", "vertical")
@@ -24,7 +24,7 @@ DEFLECTION_DEG = 20.0  # the default deflection (and so switch), capped at the d
 
 
 @dataclass(frozen=True)
-class Zigzag:
+class Zigzag(Maneuver):
     """±deflection on the rudder (horizontal) or stern planes (vertical), reversed at ±switch.
 
     Parameters
@@ -48,28 +48,7 @@ class Zigzag:
     start_s: float = 5.0
 
     @classmethod
-    def from_document(cls, doc: Mapping[str, Any], path: str, design: Design) -> Zigzag:
-        """The maneuver of a scenario's ``maneuver`` object, each absent key at its field default.
-
-        Parameters
-        ----------
-        doc : mapping
-            The ``maneuver`` object.
-        path : str
-            Its dotted path, for messages.
-        design : Design
-            The vehicle (its fins' ``max_deflection_deg`` bounds the angles).
-
-        Returns
-        -------
-        Zigzag
-            The validated maneuver.
-
-        Raises
-        ------
-        DesignError
-            A value out of its range, naming the field.
-        """
+    def _read(cls, doc: Mapping[str, Any], path: str, design: Design) -> dict[str, Any]:
         deflection = fin_angle(
             doc,
             "deflection_deg",
@@ -79,43 +58,21 @@ class Zigzag:
         )
         if deflection <= 0.0:
             raise DesignError(f"{path}.deflection_deg", deflection, "> 0")
-        return cls(
-            plane=choice(doc, "plane", PLANES, path, default=cls.plane),
-            deflection_deg=deflection,
-            switch_deg=float(number(doc, "switch_deg", path, default=deflection, gt=0.0, le=60.0)),
-            start_s=start_time(doc, path, cls.start_s),
-        )
+        return {
+            "plane": choice(doc, "plane", PLANES, path, default=cls.plane),
+            "deflection_deg": deflection,
+            "switch_deg": float(number(doc, "switch_deg", path, default=deflection, gt=0.0, le=60.0)),
+            "start_s": start_time(doc, path, cls.start_s),
+        }
 
-    def plan(self, gains: Gains, initial_depth_m: float, initial_heading_rad: float) -> ControlPlan:
-        """The fin laws from a start condition.
-
-        Parameters
-        ----------
-        gains : Gains
-            Autopilot gains, for the closed-loop channels.
-        initial_depth_m : float
-            Depth at t = 0 [m], held in a horizontal zigzag.
-        initial_heading_rad : float
-            Heading at t = 0 [rad], held in a vertical zigzag.
-
-        Returns
-        -------
-        ControlPlan
-            The zigzag law on one fin pair and the autopilot on the other, in radians.
-        """
+    def _fins(self, initial_depth_m: float, initial_heading_rad: float) -> tuple[Channel, Channel]:
+        # the zigzag on one fin pair, the autopilot holding the initial depth (horizontal zigzag)
+        # or heading (vertical) on the other
         zig = Channel(ZIGZAG, np.zeros(1), np.zeros(1), HOLD)
-        law = (math.radians(self.deflection_deg), math.radians(self.switch_deg), self.start_s)
         if self.plane == "horizontal":
-            return gains.apply(zig, hold_depth(initial_depth_m), zigzag_rudder=law)
-        return gains.apply(hold_heading(initial_heading_rad), zig, zigzag_stern=law)
+            return zig, hold_depth(initial_depth_m)
+        return hold_heading(initial_heading_rad), zig
 
-    def to_dict(self) -> dict[str, Any]:
-        """The maneuver as the scenario document writes it, defaults filled in.
-
-        Returns
-        -------
-        dict
-            ``type`` and ``plane``, ``deflection_deg``, ``switch_deg``, ``start_s``.
-        """
-        return {"type": self.kind, "plane": self.plane, "deflection_deg": self.deflection_deg,
-                "switch_deg": self.switch_deg, "start_s": self.start_s}  # fmt: skip
+    def _zigzag(self) -> dict[str, tuple[float, float, float]]:
+        law = (math.radians(self.deflection_deg), math.radians(self.switch_deg), self.start_s)
+        return {"zigzag_rudder" if self.plane == "horizontal" else "zigzag_stern": law}
