@@ -51,8 +51,9 @@ class Hull(ABC):
     def from_document(cls, doc: Mapping[str, Any], path: str) -> Self:
         """The hull of the design's ``hull`` object (its ``family`` already read).
 
-        ``length_m`` and ``diameter_m`` with L > D, then the family's parameters from its sub-object
-        (defaults and ranges as the fields declare them), then the family's constraints.
+        The length and diameter (``length_m`` and ``diameter_m``, or what the family's own table
+        gives) with L > D, then the family's parameters from its sub-object (defaults and ranges as
+        the fields declare them), then the family's constraints.
 
         Parameters
         ----------
@@ -71,11 +72,9 @@ class Hull(ABC):
         DesignError
             A value out of its range or a constraint of the family not met, naming the field.
         """
-        length = number(doc, "length_m", path, gt=0.0, le=1e3)
-        diameter = number(doc, "diameter_m", path, gt=0.0, le=1e2)
+        length, diameter, values = cls._dimensions(doc, path)
         if length <= diameter:
             raise DesignError(join(path, "length_m"), length, f"> diameter_m ({diameter:g} m)")
-        values: dict[str, float] = {}
         declared = family_parameters(cls)
         if declared:
             sub = section(doc, cls.family, path, required=False)
@@ -86,6 +85,16 @@ class Hull(ABC):
         hull = cls(length, diameter, **values)
         hull._check(path)
         return hull
+
+    @classmethod
+    def _dimensions(cls, doc: Mapping[str, Any], path: str) -> tuple[float, float, dict[str, Any]]:
+        """``length_m`` and ``diameter_m`` of :meth:`from_document` [m], and the fields that gave them.
+
+        Here the document's two numbers and no fields; a family whose own table gives them reads it.
+        """
+        length = number(doc, "length_m", path, gt=0.0, le=1e3)
+        diameter = number(doc, "diameter_m", path, gt=0.0, le=1e2)
+        return length, diameter, {}
 
     def _check(self, path: str) -> None:
         """Raise :class:`DesignError` where the family's ``CONSTRAINTS`` do not hold (none here)."""

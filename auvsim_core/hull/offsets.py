@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any, ClassVar, Self
+from typing import Any, ClassVar
 
 import numpy as np
 
@@ -28,6 +28,9 @@ class OffsetsHull(Hull):
         Axial positions from the nose tip, strictly increasing from 0 to L [m].
     r_m : tuple of float
         Radii at ``x_m``, each >= 0 [m].
+
+    A design gives the table as ``hull.offsets``; ``length_m`` and ``diameter_m`` may be given
+    beside it, and must then agree with it within 1 %.
     """
 
     x_m: tuple[float, ...] = ()
@@ -42,29 +45,8 @@ class OffsetsHull(Hull):
     )
 
     @classmethod
-    def from_document(cls, doc: Mapping[str, Any], path: str) -> Self:
-        """The hull of the design's ``hull`` object: its ``offsets`` table gives L and D.
-
-        ``length_m`` and ``diameter_m`` may be given beside the table; they must then agree with
-        it within 1 %.
-
-        Parameters
-        ----------
-        doc : Mapping[str, Any]
-            The ``hull`` object of the design document.
-        path : str
-            Its path in the document, for the messages (``hull``).
-
-        Returns
-        -------
-        OffsetsHull
-            The hull of the table.
-
-        Raises
-        ------
-        DesignError
-            A table that is not a profile (``CONSTRAINTS``), naming the entry.
-        """
+    def _dimensions(cls, doc: Mapping[str, Any], path: str) -> tuple[float, float, dict[str, Any]]:
+        """L and D of the ``offsets`` table, and the table; ``length_m``, ``diameter_m`` agree within 1 %."""
         sub = section(doc, "offsets", path)
         sub_path = join(path, "offsets")
         xs = number_list(sub, "x_m", sub_path, min_length=3)
@@ -93,9 +75,7 @@ class OffsetsHull(Hull):
                     raise DesignError(
                         join(path, key), given, f"{derived:g} m as the offsets give (within 1 %)"
                     )
-        if length <= diameter:
-            raise DesignError(join(path, "length_m"), length, f"> diameter_m ({diameter:g} m)")
-        return cls(length, diameter, x_m=tuple(xs), r_m=tuple(rs))
+        return length, diameter, {"x_m": tuple(xs), "r_m": tuple(rs)}
 
     def _radius(self, x: FloatArray) -> FloatArray:
         # Fritsch–Carlson monotone cubic (PCHIP): between two offsets r stays within their range.
