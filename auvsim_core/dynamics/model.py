@@ -416,10 +416,14 @@ def residual_coefficients(
     dict[str, float]
         The residual of every name of :data:`TERMS`, 0 where the derivatives give none [SI].
     """
-    return {
-        name: float(values.get(name, 0.0)) - float(coupling.get(name, 0.0)) - float(incidence.get(name, 0.0))
-        for name in TERMS
-    }
+    return {name: _residual(name, values, coupling, incidence) for name in TERMS}
+
+
+def _residual(
+    name: str, values: Mapping[str, float], coupling: Mapping[str, float], incidence: Mapping[str, float]
+) -> float:
+    """The derivative ``name`` less its coupling and fin-incidence parts, 0 for each one absent [SI]."""
+    return float(values.get(name, 0.0)) - float(coupling.get(name, 0.0)) - float(incidence.get(name, 0.0))
 
 
 def unmodelled_residuals(
@@ -445,7 +449,7 @@ def unmodelled_residuals(
     for name, value in values.items():
         if name in TERMS or name.endswith("dot"):
             continue
-        rest = float(value) - float(coupling.get(name, 0.0)) - float(incidence.get(name, 0.0))
+        rest = _residual(name, values, coupling, incidence)
         if abs(rest) > 1e-9 * max(1.0, abs(float(value))):
             out[name] = rest
     return out
