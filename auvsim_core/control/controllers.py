@@ -227,6 +227,36 @@ def _clip(x: float, lo: float, hi: float) -> float:
 
 
 @njit(cache=True)
+def _zigzag(
+    t: float,
+    angle: float,
+    sense: float,
+    amp: float,
+    switch: float,
+    start: float,
+    mem: FloatArray,
+    m_sign: int,
+    m_ref: int,
+    m_on: int,
+) -> float:
+    """One fin pair's zigzag (Kempf): 0 before ``start`` [s], then ±``amp`` [rad], reversed each time
+    ``sense`` × (``angle`` − its value at ``start``) passes ±``switch`` [rad]; ``sense`` is +1 where
+    the fin's positive angle raises ``angle`` (rudder, heading), −1 where it lowers it (stern planes,
+    pitch). Its state is ``mem[m_sign]``, ``mem[m_ref]``, ``mem[m_on]`` (the ``M_*`` layout)."""
+    if t < start:
+        return 0.0
+    if mem[m_on] == 0.0:
+        mem[m_on] = 1.0
+        mem[m_ref] = angle
+    dev = sense * (angle - mem[m_ref])
+    if mem[m_sign] > 0.0 and dev >= switch:
+        mem[m_sign] = -1.0
+    elif mem[m_sign] < 0.0 and dev <= -switch:
+        mem[m_sign] = 1.0
+    return mem[m_sign] * amp
+
+
+@njit(cache=True)
 def commands(t: float, y: FloatArray, plan: PlanArrays, mem: FloatArray) -> tuple[float, float]:
     """Commanded rudder and stern-plane angles at time ``t`` for state ``y`` (module doc's laws).
 
@@ -270,17 +300,8 @@ def commands(t: float, y: FloatArray, plan: PlanArrays, mem: FloatArray) -> tupl
         err = (ref - psi + math.pi) % (2.0 * math.pi) - math.pi
         dr = gains[G_HEADING_KP] * err - gains[G_HEADING_KD] * r
     elif mode == ZIGZAG:
-        dr = 0.0
-        if t >= gains[G_ZIG_R_START]:
-            if mem[M_ZIG_R_ON] == 0.0:
-                mem[M_ZIG_R_ON] = 1.0
-                mem[M_ZIG_R_REF] = psi
-            dev = psi - mem[M_ZIG_R_REF]
-            if mem[M_ZIG_R_SIGN] > 0.0 and dev >= gains[G_ZIG_R_SWITCH]:
-                mem[M_ZIG_R_SIGN] = -1.0
-            elif mem[M_ZIG_R_SIGN] < 0.0 and dev <= -gains[G_ZIG_R_SWITCH]:
-                mem[M_ZIG_R_SIGN] = 1.0
-            dr = mem[M_ZIG_R_SIGN] * gains[G_ZIG_R_AMP]
+        amp, switch, start = gains[G_ZIG_R_AMP], gains[G_ZIG_R_SWITCH], gains[G_ZIG_R_START]
+        dr = _zigzag(t, psi, 1.0, amp, switch, start, mem, M_ZIG_R_SIGN, M_ZIG_R_REF, M_ZIG_R_ON)
     else:
         dr = schedule_value(r_times, r_values, t, modes[2])
     # --- stern planes
@@ -293,18 +314,9 @@ def commands(t: float, y: FloatArray, plan: PlanArrays, mem: FloatArray) -> tupl
         theta_ref = -_clip(gains[G_DEPTH_KP] * (ref - y[8]) - gains[G_DEPTH_KD] * zdot, -lim, lim)
         ds = gains[G_PITCH_KP] * (theta - theta_ref) + gains[G_PITCH_KD] * q
     elif mode == ZIGZAG:
-        ds = 0.0
-        if t >= gains[G_ZIG_S_START]:
-            if mem[M_ZIG_S_ON] == 0.0:
-                mem[M_ZIG_S_ON] = 1.0
-                mem[M_ZIG_S_REF] = theta
-            dev = theta - mem[M_ZIG_S_REF]
-            # δs > 0 pitches the nose down: reverse when the pitch has fallen by `switch`
-            if mem[M_ZIG_S_SIGN] > 0.0 and dev <= -gains[G_ZIG_S_SWITCH]:
-                mem[M_ZIG_S_SIGN] = -1.0
-            elif mem[M_ZIG_S_SIGN] < 0.0 and dev >= gains[G_ZIG_S_SWITCH]:
-                mem[M_ZIG_S_SIGN] = 1.0
-            ds = mem[M_ZIG_S_SIGN] * gains[G_ZIG_S_AMP]
+        # δs > 0 pitches the nose down: reverse when the pitch has fallen by `switch`
+        amp, switch, start = gains[G_ZIG_S_AMP], gains[G_ZIG_S_SWITCH], gains[G_ZIG_S_START]
+        ds = _zigzag(t, theta, -1.0, amp, switch, start, mem, M_ZIG_S_SIGN, M_ZIG_S_REF, M_ZIG_S_ON)
     else:
         ds = schedule_value(s_times, s_values, t, modes[3])
     return dr, ds

@@ -25,6 +25,8 @@ from auvsim_core.dynamics.model import TERMS, VehicleModel
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
+Vec3 = tuple[float, float, float]
+Vec6 = tuple[float, float, float, float, float, float]
 
 # coefficient vector C[] layout: model.TERMS order, each index looked up by its name (numba reads
 # module-level ints as compile-time constants)
@@ -229,16 +231,24 @@ def _lift(fin: FloatArray, alpha: float) -> float:
 
 
 @njit(cache=True)
-def _coriolis(
-    m: FloatArray, v0: float, v1: float, v2: float, w0: float, w1: float, w2: float
-) -> tuple[float, float, float, float, float, float]:
-    """C(ν)ν = (ω × a, v × a + ω × b), (a, b) = M ν (Fossen 2011, Theorem 3.2)."""
+def _coriolis(m: FloatArray, v0: float, v1: float, v2: float, w0: float, w1: float, w2: float) -> Vec6:
+    """C(ν)ν of a full 6×6 M: the momenta (a, b) = M ν, then :func:`_momentum_coriolis`."""
     a0 = m[0, 0] * v0 + m[0, 1] * v1 + m[0, 2] * v2 + m[0, 3] * w0 + m[0, 4] * w1 + m[0, 5] * w2
     a1 = m[1, 0] * v0 + m[1, 1] * v1 + m[1, 2] * v2 + m[1, 3] * w0 + m[1, 4] * w1 + m[1, 5] * w2
     a2 = m[2, 0] * v0 + m[2, 1] * v1 + m[2, 2] * v2 + m[2, 3] * w0 + m[2, 4] * w1 + m[2, 5] * w2
     b0 = m[3, 0] * v0 + m[3, 1] * v1 + m[3, 2] * v2 + m[3, 3] * w0 + m[3, 4] * w1 + m[3, 5] * w2
     b1 = m[4, 0] * v0 + m[4, 1] * v1 + m[4, 2] * v2 + m[4, 3] * w0 + m[4, 4] * w1 + m[4, 5] * w2
     b2 = m[5, 0] * v0 + m[5, 1] * v1 + m[5, 2] * v2 + m[5, 3] * w0 + m[5, 4] * w1 + m[5, 5] * w2
+    return _momentum_coriolis((v0, v1, v2), (w0, w1, w2), (a0, a1, a2), (b0, b1, b2))
+
+
+@njit(cache=True, inline="always")
+def _momentum_coriolis(v: Vec3, w: Vec3, a: Vec3, b: Vec3) -> Vec6:
+    """C(ν)ν = (ω × a, v × a + ω × b) for ν = (v, ω) and its momenta (a, b) = M ν (Fossen 2011, Thm 3.2)."""
+    v0, v1, v2 = v
+    w0, w1, w2 = w
+    a0, a1, a2 = a
+    b0, b1, b2 = b
     c0 = w1 * a2 - w2 * a1
     c1 = w2 * a0 - w0 * a2
     c2 = w0 * a1 - w1 * a0
@@ -365,7 +375,7 @@ def rhs(y: FloatArray, dr: float, ds: float, m: ModelArrays, out: FloatArray, au
         Z += fz
         N += xi * fy
         M -= xi * fz
-    # Coriolis C_RB(ν)ν = (ω × c, v × c + ω × d) with (c, d) = M_RB ν = (m (v + ω × r_g), m r_g × v + I ω),
+    # Coriolis C_RB(ν)ν of the momenta (c, d) = M_RB ν = (m (v + ω × r_g), m r_g × v + I ω),
     # r_g = (x_g, 0, z_g) (Fossen 2011, Theorem 3.2 and Eq. 3.44), written out: M_RB is sparse
     mass = P[P_MASS]
     c0 = mass * (u + q * zg)
@@ -374,12 +384,7 @@ def rhs(y: FloatArray, dr: float, ds: float, m: ModelArrays, out: FloatArray, au
     d0 = -mass * zg * v + P[P_IXX] * p
     d1 = mass * (zg * u - xg * w) + P[P_IYY] * q
     d2 = mass * xg * v + P[P_IZZ] * r
-    b0 = q * c2 - r * c1
-    b1 = r * c0 - p * c2
-    b2 = p * c1 - q * c0
-    b3 = v * c2 - w * c1 + q * d2 - r * d1
-    b4 = w * c0 - u * c2 + r * d0 - p * d2
-    b5 = u * c1 - v * c0 + p * d1 - q * d0
+    b0, b1, b2, b3, b4, b5 = _momentum_coriolis((u, v, w), (p, q, r), (c0, c1, c2), (d0, d1, d2))
     a0, a1, a2, a3, a4, a5 = _coriolis(MA, ur, vr, wr, p, q, r)  # C_A(ν_r)ν_r (Fossen 2011, Eq. 6.43)
     f0 = X - g0 - b0 - a0
     f1 = Y - g1 - b1 - a1
