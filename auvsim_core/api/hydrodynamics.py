@@ -63,7 +63,7 @@ def stability(design: Design, speed_m_s: float = 1.0) -> Stability:
     """Open-loop stability of the straight level run of ``design``.
 
     The linearised sway–yaw and heave–pitch models, their eigenvalues, the stability indices, the
-    neutral points and a verdict per plane (``auvsim_core/stability.py``, docs/stability.md).
+    neutral points and a verdict per plane (``auvsim_core/stability/``, docs/stability.md).
 
     Parameters
     ----------
