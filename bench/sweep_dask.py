@@ -42,7 +42,7 @@ from dask_support import start_cluster, stop_cluster  # noqa: E402
 from sweep_service import run_sweep, study_document  # noqa: E402
 
 from auvsim_core import api  # noqa: E402
-from service.jobs import cluster, study_runner, study_worker  # noqa: E402
+from service.jobs import cluster, study_chunks, study_worker  # noqa: E402
 
 
 def sweep_through_service(data_dir: Path, doc: dict[str, Any], workers: int, **settings: str) -> float:
@@ -103,7 +103,7 @@ def main() -> None:
     record.add_arguments(parser)
     args = parser.parse_args()
     doc = study_document()
-    n_chunks = len(study_runner.chunks(api.parse_study(doc, "sweep").points(), args.workers))
+    n_chunks = len(study_chunks.chunks(api.parse_study(doc, "sweep").points(), args.workers))
     with tempfile.TemporaryDirectory() as folder:
         local_s = sweep_through_service(Path(folder) / "local", doc, args.workers)
         (Path(folder) / "dask").mkdir()

@@ -22,7 +22,7 @@ from sqlmodel import col, select
 
 from service.db import Database
 from service.models import Design, Job
-from service.problems import Problem
+from service.problems import Problem, invalid_field
 
 MAX_DEPTH = 32
 """Most levels of nested objects / arrays in a document (the body itself is level 1)."""
@@ -33,26 +33,13 @@ def _field(path: tuple[str, ...]) -> str:
 
 
 def too_deep(path: tuple[str, ...]) -> Problem:
-    field = _field(path)
-    return Problem(
-        422,
-        "too-deep",
-        "Document nested too deeply",
-        f"{field}: objects and arrays are nested deeper than {MAX_DEPTH} levels",
-        field=field,
-        limit=MAX_DEPTH,
-    )
+    what = f"objects and arrays are nested deeper than {MAX_DEPTH} levels"
+    return invalid_field(_field(path), what, "too-deep", "Document nested too deeply", limit=MAX_DEPTH)
 
 
 def not_unicode(path: tuple[str, ...]) -> Problem:
-    field = _field(path)
-    return Problem(
-        422,
-        "invalid-string",
-        "Invalid string",
-        f"{field}: holds a lone surrogate (e.g. \\ud800), which is not a Unicode character",
-        field=field,
-    )
+    what = "holds a lone surrogate (e.g. \\ud800), which is not a Unicode character"
+    return invalid_field(_field(path), what, "invalid-string", "Invalid string")
 
 
 def _encodable(text: str) -> bool:
@@ -93,38 +80,18 @@ def check_size(text: str, field: str, limit: int) -> None:
     """422 when the stored JSON ``text`` of a document is larger than ``limit`` bytes."""
     size = len(text.encode("utf-8"))
     if size > limit:
-        raise Problem(
-            422,
-            "document-too-large",
-            "Document too large",
-            f"{field}: {size} bytes once composed, more than the limit of {limit} bytes "
-            "(AUVSIM_MAX_BODY_BYTES)",
-            field=field,
-            limit=limit,
-        )
+        what = f"{size} bytes once composed, more than the limit of {limit} bytes (AUVSIM_MAX_BODY_BYTES)"
+        raise invalid_field(field, what, "document-too-large", "Document too large", limit=limit)
 
 
 def check_name(name: str, field: str = "name") -> None:
     """422 for an empty or blank name, or one holding control characters (CR, LF, TAB, …)."""
     if not name.strip():
-        raise Problem(
-            422,
-            "invalid-field",
-            "Invalid field",
-            f"{field}: must not be empty",
-            field=field,
-            allowed="non-empty",
-        )
+        raise invalid_field(field, "must not be empty", allowed="non-empty")
     bad = next((c for c in name if unicodedata.category(c) in ("Cc", "Zl", "Zp")), None)
     if bad is not None:
-        raise Problem(
-            422,
-            "invalid-field",
-            "Invalid field",
-            f"{field}: holds the control character U+{ord(bad):04X}; names are one line of printable text",
-            field=field,
-            allowed="printable characters, no control characters",
-        )
+        what = f"holds the control character U+{ord(bad):04X}; names are one line of printable text"
+        raise invalid_field(field, what, allowed="printable characters, no control characters")
 
 
 def _breaks_bounds(text: str, limit: int) -> bool:

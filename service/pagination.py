@@ -8,7 +8,9 @@ from typing import Annotated
 from fastapi import Query
 
 from service.problems import Problem
-from service.schemas import DEFAULT_PAGE, MAX_PAGE
+
+MAX_PAGE = 200  # the largest page a list serves (`limit`)
+DEFAULT_PAGE = 50
 
 Limit = Annotated[int, Query(ge=1, le=MAX_PAGE, description=f"page size, 1 to {MAX_PAGE}")]
 MAX_PK = 2**63 - 1  # the largest row id a database stores (SQLite, PostgreSQL bigint)

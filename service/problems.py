@@ -80,6 +80,18 @@ def not_found(kind: str, ident: str) -> Problem:
     return Problem(404, "not-found", "Not found", f"no {kind} with id {ident!r}")
 
 
+def invalid_field(
+    field: str, what: str, slug: str = "invalid-field", title: str = "Invalid field", **extra: Any
+) -> Problem:
+    """The 422 naming ``field``: its detail is ``field: what``, ``extra`` are members after ``field``."""
+    return Problem(422, slug, title, f"{field}: {what}", field=field, **extra)
+
+
+def no_result(detail: str, status_now: str) -> Problem:
+    """The 409 of a result asked for before it exists (``detail``: when it will; ``status_now``)."""
+    return Problem(409, "no-result", "No result", detail, status_now=status_now)
+
+
 def design_problem(exc: DesignError, prefix: str = "") -> Problem:
     """422 naming the field of a :class:`DesignError` (under ``prefix``, e.g. ``scenario.``)."""
     doc = design_problem_document(exc, prefix)

@@ -9,7 +9,7 @@ import pytest
 
 from auvsim_core import api, library
 from service.openapi_export import document
-from service.schemas import Derivatives, Geometry, Metrics, PlotData
+from service.schemas.reports import Derivatives, Geometry, Metrics, PlotData
 
 
 @pytest.mark.parametrize("name", library.names("designs"))

@@ -14,7 +14,7 @@ from fastapi.testclient import TestClient
 
 from auvsim_core import api
 from service.app import create_app
-from service.jobs import study_queue, study_runner, study_worker
+from service.jobs import study_outcome, study_queue, study_worker
 from service.models import JobStatus
 from service.settings import Settings
 
@@ -247,7 +247,7 @@ def test_a_sensitivity_summary_while_it_runs_and_at_its_end(tmp_path: Path) -> N
         assert bars["speed_m_s"]["delta"] is not None and bars["design.fins.rudder.area_m2"]["delta"] is None
         assert c.get(study["links"]["self"]).json()["n_done"] == 3
         run_chunk(c, claim, range(3, 5))
-        result = study_runner.summary(
+        result = study_outcome.summary(
             db, claim.pk, api.parse_study(json.loads(claim.document), "sensitivity"), None
         )
         assert study_queue.finish(db, claim, JobStatus.succeeded, result=result)

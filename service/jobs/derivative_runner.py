@@ -22,14 +22,12 @@ kept), fed by one dispatcher thread.
 from __future__ import annotations
 
 import logging
-import multiprocessing
-import os
 import threading
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 
 from service.db import Database
-from service.jobs import cluster, derivative_queue, derivative_worker
+from service.jobs import cluster, derivative_queue, derivative_worker, lifeline
 from service.jobs.lease import Lease
 from service.jobs.outcomes import TableOutcome
 from service.jobs.worker import failure
@@ -85,14 +83,7 @@ class DerivativeRunner:
     def _new_pool(self) -> ProcessPoolExecutor | cluster.Slot:
         if self.dask is not None:
             return self.dask.slot()
-        pool = ProcessPoolExecutor(
-            max_workers=1,
-            mp_context=multiprocessing.get_context("spawn"),
-            initializer=derivative_worker.init_worker,
-            initargs=(os.getpid(),),
-        )
-        pool.submit(derivative_worker.ready)
-        return pool
+        return lifeline.spawn_worker(derivative_worker.init_worker, derivative_worker.ready)
 
     def stop(self, timeout_s: float = 10.0) -> None:
         """Stop taking jobs; let the run in progress end within ``timeout_s`` (else queue it again)."""

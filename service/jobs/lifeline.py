@@ -18,13 +18,14 @@ the server's thread pool, for one), so it would kill healthy workers.
 
 from __future__ import annotations
 
+import multiprocessing
 import os
 import signal
 import threading
 import time
-from collections.abc import Iterable
-from concurrent.futures import ThreadPoolExecutor
-from typing import Protocol
+from collections.abc import Callable, Iterable
+from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
+from typing import Any, Protocol
 
 WATCH_EVERY_S = 0.2
 
@@ -46,6 +47,22 @@ def watch_parent(parent_pid: int) -> None:
         os._exit(70)  # EX_SOFTWARE: nothing to flush; the parent that would read a result is gone
 
     threading.Thread(target=watch, name="auvsim-lifeline", daemon=True).start()
+
+
+def spawn_worker(
+    initializer: Callable[..., None], ready: Callable[[], object], *initargs: Any, context: Any = None
+) -> ProcessPoolExecutor:
+    """One worker process in a one-process pool, spawned (``context``: a spawn context by default)
+    and warmed now: the no-op task ``ready`` makes the executor start it, which runs
+    ``initializer(this process's pid, *initargs)`` (it calls :func:`adopt`)."""
+    pool = ProcessPoolExecutor(
+        max_workers=1,
+        mp_context=context or multiprocessing.get_context("spawn"),
+        initializer=initializer,
+        initargs=(os.getpid(), *initargs),
+    )
+    pool.submit(ready)
+    return pool
 
 
 class Pool(Protocol):

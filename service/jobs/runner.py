@@ -117,14 +117,7 @@ class JobRunner:
         or a slot on the cluster (its workers are warm)."""
         if self.dask is not None:
             return self.dask.slot()
-        slot = ProcessPoolExecutor(
-            max_workers=1,
-            mp_context=multiprocessing.get_context("spawn"),
-            initializer=worker.init_worker,
-            initargs=(os.getpid(),),
-        )
-        slot.submit(worker.ready)
-        return slot
+        return lifeline.spawn_worker(worker.init_worker, worker.ready)
 
     def stop(self, timeout_s: float = 10.0) -> None:
         """Stop taking jobs; tell running ones to stop (they are queued again); shut the pool."""

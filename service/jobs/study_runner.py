@@ -6,12 +6,12 @@
   a worker that dies loses one chunk, never a job. ``0`` keeps studies queued (a paused service).
 - **Claims.** A dispatcher thread claims queued studies (:func:`study_queue.claim_next`, asking the
   ``held`` hook before each claim: a dispatcher lease) while fewer than one per slot run. Each
-  claimed study gets a driver thread (:class:`StudyRun`): it parses the document, lists its points
-  (``Study.points()``), skips the indices stored by an earlier run, cuts the rest in chunks that
-  shrink as they go (:func:`chunks`: 50 points at most, 5 at least) and hands them to the runner.
-  An optimisation's driver runs ``api.optimize``, whose ``evaluate_batch`` first looks up the
-  generation's points stored by an earlier run (same index, same values) and evaluates only the
-  others.
+  claimed study gets a driver thread (:class:`study_run.StudyRun`): it parses the document, lists
+  its points (``Study.points()``), skips the indices stored by an earlier run, cuts the rest in
+  chunks that shrink as they go (:func:`study_chunks.chunks`: 50 points at most, 5 at least) and
+  hands them to the runner. An optimisation's driver runs ``api.optimize``, whose ``evaluate_batch``
+  first looks up the generation's points stored by an earlier run (same index, same values) and
+  evaluates only the others.
 - **Slots.** Chunks wait per study and go to free slots in turn, one study after the other, so two
   running studies share the workers. A chunk's rows are stored as soon as it returns, in one
   transaction under the study's claim (:func:`study_queue.store_points`): partial results are
@@ -33,68 +33,27 @@
 from __future__ import annotations
 
 import functools
-import json
 import logging
-import math
 import multiprocessing
-import os
 import threading
-from collections import deque
 from collections.abc import Callable, Sequence
-from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from concurrent.futures import Future, ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
 from typing import Any
 
 from auvsim_core import api
-from auvsim_core.api import DesignError, SimulationCancelled
 from service.db import Database
 from service.jobs import cluster, lifeline, study_queue, study_worker
 from service.jobs.outcomes import StoredPoint
-from service.jobs.study_queue import Claim
-from service.jobs.study_sizes import sizes
-from service.jobs.worker import failure
-from service.models import JobStatus
-from service.problems import design_problem
+from service.jobs.study_run import USER, StudyRun, WorkerDied
 
 log = logging.getLogger("auvsim.studies")
 
-CHUNKS_PER_WORKER = 4
-MAX_CHUNK = 50
-MIN_CHUNK = 5
-"""Chunk sizes (:func:`chunks`): at most 50 points, and no fewer than 5 but for the last."""
-KEPT_ROWS_PER_CHUNK = 250_000
-"""A study that keeps its trajectories has chunks of at most this many rows (a chunk's trajectories
-are in the parent's memory while it is stored: about 25 MB of compressed npz)."""
 MONITOR_S = 0.5
 """How often progress is written and cancels are looked up [s]."""
-USER = "cancelled"
-"""The reason of a user's cancel; any other reason of :meth:`StudyRun.interrupt` queues the study again."""
+
 SHUTDOWN = "the service stopped during the run"
-WORKER_DIED = "the worker process died evaluating this point (killed, or out of memory)"
-
-
-class WorkerDied(Exception):
-    """The slot's process died while it evaluated the chunk."""
-
-
-def chunks(points: Sequence[api.Point], workers: int, most: int = MAX_CHUNK) -> list[list[api.Point]]:
-    """``points`` cut in chunks that shrink as they go (guided self-scheduling, Polychronopoulos &
-    Kuck 1987): each is 1 / (:data:`CHUNKS_PER_WORKER` × workers) of the points still to cut,
-    between :data:`MIN_CHUNK` and ``most`` points. Few large chunks first (a store and a message
-    each), small ones last, so that no worker idles long while another ends a big chunk."""
-    cut, start = [], 0
-    while start < len(points):
-        size = math.ceil((len(points) - start) / (CHUNKS_PER_WORKER * max(1, workers)))
-        size = max(1, min(most, max(MIN_CHUNK, size)))
-        cut.append(list(points[start : start + size]))
-        start += size
-    return cut
-
-
-def finite_json(doc: Any) -> Any:
-    """``doc`` with NaN and infinities as None (a summary the core built from the points)."""
-    return json.loads(json.dumps(doc), parse_constant=lambda _: None)
 
 
 @dataclass(eq=False)
@@ -189,13 +148,9 @@ class StudyRunner:
             return Slot(self.dask.slot(study_worker.use_slot, (flag, counter), rerun=True), flag, counter)
         cancel = old.cancel if old else self._context.Event()
         done = old.done if old else self._context.Value("i", 0, lock=False)
-        executor = ProcessPoolExecutor(
-            max_workers=1,
-            mp_context=self._context,
-            initializer=study_worker.init_worker,
-            initargs=(os.getpid(), cancel, done),
+        executor = lifeline.spawn_worker(
+            study_worker.init_worker, study_worker.ready, cancel, done, context=self._context
         )
-        executor.submit(study_worker.ready)
         return Slot(executor, cancel, done)
 
     def stop(self, timeout_s: float = 10.0) -> None:
@@ -393,225 +348,3 @@ class StudyRunner:
         for run in runs:
             if run.claim.pk in asked:
                 run.interrupt(USER)
-
-
-class StudyRun:
-    """The driver of one claimed study, in its own thread (see the module's docstring)."""
-
-    def __init__(self, runner: StudyRunner, claim: Claim) -> None:
-        self.runner = runner
-        self.db = runner.db
-        self.claim = claim
-        self.waiting: deque[Chunk] = deque()
-        self.stop_reason: str | None = None
-        self.lost = False  # the study was claimed again meanwhile (this run is stale)
-        self.n_done = 0
-        self.n_points = max(1, claim.n_points)
-        self.evaluated = 0
-        self.reused = 0
-        self._checked_metrics = False
-        self._most = MAX_CHUNK
-        self.thread = threading.Thread(target=self._main, name=f"auvsim-study-{claim.id[:8]}", daemon=True)
-
-    @property
-    def interrupted(self) -> bool:
-        return self.stop_reason is not None or self.lost
-
-    def interrupt(self, reason: str) -> None:
-        """Stop the run: :data:`USER`, it ends cancelled; any other ``reason``, it is queued again
-        (``reason`` says why, in the log)."""
-        if self.stop_reason is None:
-            self.stop_reason = reason
-        self.runner.withdraw(self)
-
-    def progress(self) -> float:
-        """(Stored points + those done in the running chunks) / n_points."""
-        return min(1.0, (self.n_done + self.runner.in_flight(self)) / self.n_points)
-
-    # -- the run ----------------------------------------------------------------------------------
-
-    def _main(self) -> None:
-        claim = self.claim
-        try:
-            study = api.parse_study(json.loads(claim.document), claim.kind)
-            if study.keep_trajectories:
-                rows = max((size.rows for size in sizes(study)), default=1)
-                self._most = max(1, min(MAX_CHUNK, KEPT_ROWS_PER_CHUNK // rows))
-            stored = study_queue.stored_indices(self.db, claim.pk)
-            self.n_done = len(stored)
-            if self.n_done:
-                log.warning(
-                    "study %s: run %d resumes it with %d of %d points stored",
-                    claim.id,
-                    claim.attempt,
-                    self.n_done,
-                    claim.n_points,
-                )
-            outcome = None
-            if claim.kind == "optimization":
-                outcome = self._optimize(study)
-            else:
-                self.evaluate([p for p in study.points() if p.index not in stored], study)
-            self._end(study, outcome)
-        except DesignError as exc:  # e.g. an objective metric the maneuver does not have
-            self._fail(design_problem(exc).document())
-        except ReplayMismatch as exc:
-            self._fail(failure("study-replay", "Study cannot resume", str(exc), 500))
-        except Exception as exc:
-            log.exception("study %s: run %d failed", claim.id, claim.attempt)
-            self._fail(failure("internal-error", "Study error", f"{type(exc).__name__}: {exc}", 500))
-        finally:
-            self.runner.forget(self)
-
-    def _optimize(self, study: api.Study) -> api.OptimizationResult | None:
-        def evaluate_batch(batch: list[api.Point]) -> list[api.PointResult]:
-            found = study_queue.points(self.db, self.claim.pk, [p.index for p in batch])
-            for p in batch:
-                if p.index in found and found[p.index].values != p.assignments:
-                    raise ReplayMismatch(p, found[p.index])
-            missing = [p for p in batch if p.index not in found]
-            self.reused += len(batch) - len(missing)
-            if missing:
-                self.evaluate(missing, study)
-                found |= study_queue.points(self.db, self.claim.pk, [p.index for p in missing])
-            answered = []
-            for p in batch:  # in order, up to the first missing one (cancelled: fewer)
-                if p.index not in found or self.interrupted:
-                    break
-                answered.append(found[p.index])
-            return answered
-
-        try:
-            return api.optimize(study, evaluate_batch)
-        except SimulationCancelled:
-            return None
-
-    def evaluate(self, points: list[api.Point], study: api.Study) -> None:
-        """Evaluate ``points`` in chunks on the slots, storing each chunk's rows as it returns."""
-        if not points or self.interrupted:
-            return
-        cut = chunks(points, self.runner.size, self._most)
-        pending = {self.runner.submit(self, chunk): chunk for chunk in cut}
-        while pending:
-            done, _ = wait(pending, return_when=FIRST_COMPLETED)
-            for future in done:
-                chunk = pending.pop(future)
-                try:
-                    rows = future.result()
-                except WorkerDied:
-                    if self.interrupted:
-                        continue
-                    if len(chunk) > 1:  # again, one point per chunk: only the culprit is lost
-                        pending |= {self.runner.submit(self, [p]): [p] for p in chunk}
-                        continue
-                    rows = [died(chunk[0])]
-                self._store(rows, study)
-
-    def _store(self, rows: list[StoredPoint], study: api.Study) -> None:
-        if not rows or self.lost:
-            return
-        counted = study_queue.store_points(self.db, self.claim, rows, self.n_points)
-        if counted is None:
-            log.warning("study %s: run %d no longer owns the study; stops", self.claim.id, self.claim.attempt)
-            self.lost = True
-            self.runner.withdraw(self)
-            return
-        self.n_done = counted
-        self.evaluated += len(rows)
-        if not self._checked_metrics and study.kind == "sensitivity":
-            self._check_metrics(study, rows)
-
-    def _check_metrics(self, study: api.Study, rows: list[StoredPoint]) -> None:
-        """A sensitivity's metric names, checked on the base point (index 0) as soon as it is in."""
-        base = study_queue.points(self.db, self.claim.pk, [0]).get(0)
-        if base is None:
-            return
-        self._checked_metrics = True
-        try:
-            api.StudyResult(study, (base,)).tornado()
-        except DesignError:
-            self.interrupt(USER)
-            raise
-
-    # -- the end ----------------------------------------------------------------------------------
-
-    def _end(self, study: api.Study, outcome: api.OptimizationResult | None) -> None:
-        claim = self.claim
-        if self.lost:
-            return
-        if self.stop_reason not in (None, USER):
-            self.requeue(self.stop_reason)
-            return
-        status = JobStatus.cancelled if self.stop_reason == USER else JobStatus.succeeded
-        if outcome is not None and len(outcome.history) != claim.n_points:
-            study_queue.set_points(self.db, claim, len(outcome.history))  # DE stopped early
-        result = summary(self.db, claim.pk, study, outcome)
-        if not study_queue.finish(self.db, claim, status, result=result):
-            log.warning("study %s: run %d no longer owns the study; outcome dropped", claim.id, claim.attempt)
-            return
-        if self.n_done > self.evaluated:  # a resumed run: what it reused, in the log
-            log.warning(
-                "study %s: run %d ended %s: %d points evaluated, %d stored by earlier runs (%d of them "
-                "reused by the optimiser)",
-                claim.id,
-                claim.attempt,
-                status.value,
-                self.evaluated,
-                self.n_done - self.evaluated,
-                self.reused,
-            )
-
-    def _fail(self, problem: dict[str, Any]) -> None:
-        self.runner.withdraw(self)
-        if not self.lost and not study_queue.finish(self.db, self.claim, JobStatus.failed, error=problem):
-            log.warning("study %s: run %d no longer owns the study", self.claim.id, self.claim.attempt)
-
-    def requeue(self, why: str) -> None:
-        """Put the study back in the queue (its stored points stay) and log what became of it."""
-        status = study_queue.requeue(self.db, self.claim, why, self.runner.max_attempts)
-        log.warning(
-            "study %s: %s (run %d of at most %d, %d points stored); the study is now %s",
-            self.claim.id,
-            why,
-            self.claim.attempt,
-            self.runner.max_attempts,
-            self.n_done,
-            status.value if status else "run by another claim",
-        )
-
-
-class ReplayMismatch(Exception):
-    """A resumed optimisation asks for a point whose stored values differ: the run is not replayed."""
-
-    def __init__(self, point: api.Point, stored: api.PointResult) -> None:
-        super().__init__(
-            f"point {point.index}: the optimiser asks for {point.assignments}, but the earlier run "
-            f"stored {stored.values}; the optimisation does not replay the same way (a changed "
-            "scipy?) and cannot resume"
-        )
-
-
-def died(point: api.Point) -> StoredPoint:
-    """The row of a point whose worker process died twice under it."""
-    values = json.dumps(point.assignments, allow_nan=False)
-    return StoredPoint(point.index, "failed", values, "{}", "{}", None, WORKER_DIED, 0.0)
-
-
-def summary(
-    db: Database, study_pk: int, study: api.Study, outcome: api.OptimizationResult | None
-) -> dict[str, Any] | None:
-    """The kind's table from the stored points: a sensitivity's tornado (with its plot data), a
-    comparison's side-by-side table (the runs' plot data stay with the points), an optimisation's
-    outcome; a sweep has none."""
-    if study.kind == "optimization":
-        return None if outcome is None else finite_json(outcome.to_dict())
-    if study.kind not in ("sensitivity", "comparison"):
-        return None
-    points = tuple(p for page in study_queue.pages(db, study_pk) for p in page)
-    result = api.StudyResult(study, points)
-    if study.kind == "sensitivity":
-        table = result.tornado()
-        return finite_json({"tornado": table.to_dict(), "plot_data": table.plot_data()})
-    doc = result.comparison().to_dict()
-    doc.pop("plot_data")
-    return finite_json({"comparison": doc})

@@ -19,15 +19,10 @@ from service.disposition import content_disposition
 from service.jobs import derivative_queue
 from service.limits import StrictJSONRoute
 from service.models import DerivativeJob, JobStatus, as_utc
-from service.problems import Problem, links, not_found, problem_responses
+from service.problems import Problem, ProblemDocument, links, no_result, not_found, problem_responses
 from service.routes.designs import MEDIA, find
-from service.schemas import (
-    DerivativeJobLinks,
-    DerivativeJobPublic,
-    Derivatives,
-    DerivativesFormat,
-    ProblemDocument,
-)
+from service.schemas.jobs import DerivativeJobLinks, DerivativeJobPublic
+from service.schemas.reports import Derivatives, DerivativesFormat
 
 router = APIRouter(
     tags=["derivative jobs"], route_class=StrictJSONRoute, responses=problem_responses(401, 404, 422)
@@ -129,12 +124,8 @@ def get_derivative_job_result(
         row = find_job(session, team, job_id)
     text = {"json": row.json_text, "txt": row.txt_text, "csv": row.csv_text}[format]
     if row.status != JobStatus.succeeded.value or text is None:
-        raise Problem(
-            409,
-            "no-result",
-            "No result",
-            f"derivative job {job_id} is {row.status}: its table exists once it has succeeded",
-            status_now=row.status,
+        raise no_result(
+            f"derivative job {job_id} is {row.status}: its table exists once it has succeeded", row.status
         )
     headers = {}
     if format != "json":

@@ -19,16 +19,8 @@ from service.limits import StrictJSONRoute
 from service.models import Design, DesignDerivatives, as_utc, utcnow
 from service.pagination import DEFAULT_PAGE, Cursor, Limit, decode, encode
 from service.problems import Problem, links, not_found, problem_responses
-from service.schemas import (
-    Derivatives,
-    DerivativesFormat,
-    DesignCreate,
-    DesignPage,
-    DesignPublic,
-    DesignSummary,
-    Geometry,
-    StabilityPublic,
-)
+from service.schemas.designs import DesignCreate, DesignPage, DesignPublic, DesignSummary
+from service.schemas.reports import Derivatives, DerivativesFormat, Geometry, StabilityPublic
 
 if TYPE_CHECKING:
     from auvsim_core.design import Design as CoreDesign

@@ -11,7 +11,7 @@ from sqlmodel import select
 from auvsim_core import __version__
 from service.auth import has_active_keys
 from service.deps import ServicesDep, TeamDep
-from service.schemas import Health, Version
+from service.schemas.health import Health, Version
 
 router = APIRouter(tags=["service"])
 

@@ -15,9 +15,9 @@ from service.downloads import WRITERS
 from service.jobs.blocks import Head, InMemoryRows, Rows
 from service.jobs.stored_rows import StoredRows
 from service.models import Job, JobResult, JobStatus
-from service.problems import Problem, problem_responses
+from service.problems import no_result, problem_responses
 from service.routes.jobs import find_job
-from service.schemas import Metrics, PlotData, TrajectoryFormat
+from service.schemas.reports import Metrics, PlotData, TrajectoryFormat
 
 router = APIRouter(prefix="/jobs", tags=["results"], responses=problem_responses(401, 404, 422))
 MEDIA = {"txt": "text/plain; charset=utf-8", "csv": "text/csv; charset=utf-8", "json": "application/json"}
@@ -29,13 +29,7 @@ def load_result(services: ServicesDep, team: TeamDep, job_id: str) -> tuple[Job,
         job = find_job(session, team, job_id)
         result = session.exec(select(JobResult).where(JobResult.job_pk == job.pk)).first()
     if job.status != JobStatus.succeeded.value or result is None:
-        raise Problem(
-            409,
-            "no-result",
-            "No result",
-            f"job {job_id} is {job.status}: results exist once it has succeeded",
-            status_now=job.status,
-        )
+        raise no_result(f"job {job_id} is {job.status}: results exist once it has succeeded", job.status)
     return job, result
 
 

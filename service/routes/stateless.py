@@ -17,7 +17,8 @@ from service.deps import TeamDep
 from service.documents import check_name
 from service.limits import StrictJSONRoute
 from service.problems import Problem, problem_responses
-from service.schemas import Derivatives, DerivativesFormat, DesignCreate, GeometryReport, StabilityReport
+from service.schemas.designs import DesignCreate
+from service.schemas.reports import Derivatives, DerivativesFormat, GeometryReport, StabilityReport
 
 if TYPE_CHECKING:
     from auvsim_core.design import Design as CoreDesign
