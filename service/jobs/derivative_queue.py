@@ -20,7 +20,7 @@ from sqlmodel import Session, col, func, select
 
 from service.db import Database
 from service.jobs.outcomes import TableOutcome
-from service.jobs.queue import cancel_if_queued, claim_oldest, interrupted_problem
+from service.jobs.queue import cancel_if_queued, claim_oldest, interrupted_problem, owned
 from service.models import DerivativeJob, Design, DesignDerivatives, JobStatus, utcnow
 from service.problem_documents import problem_document
 
@@ -44,11 +44,7 @@ def claim_next(db: Database) -> Claim | None:
 
 
 def _owned(claim: Claim) -> tuple[Any, ...]:
-    return (
-        col(DerivativeJob.pk) == claim.pk,
-        col(DerivativeJob.status) == JobStatus.running.value,
-        col(DerivativeJob.attempts) == claim.attempt,
-    )
+    return owned(DerivativeJob, claim.pk, claim.attempt)
 
 
 def finish(db: Database, claim: Claim, outcome: TableOutcome) -> bool:

@@ -37,6 +37,13 @@ def state(row: Followed) -> tuple[str, float, int]:
     return row.status, round(row.progress, 4), getattr(row, "n_done", 0)
 
 
+def _too_many_streams(status: int, title: str, detail: str, limit: int) -> Problem:
+    """A stream refused at a bound (the process's: 503, the team's: 429), to retry later."""
+    return Problem(
+        status, "too-many-streams", title, detail, headers={"Retry-After": str(RETRY_AFTER_S)}, limit=limit
+    )
+
+
 @dataclass(eq=False)
 class Subscription:
     """One open stream of one job or study (``key``: its table and pk): the feed puts its row here
@@ -78,24 +85,20 @@ class ChangeFeed:
         bound, 429 past the team's."""
         assert job.pk is not None
         if self.open_streams >= self.max_streams:
-            raise Problem(
+            raise _too_many_streams(
                 503,
-                "too-many-streams",
                 "Service Unavailable",
                 f"this service has {self.max_streams} open event streams, its limit "
                 "(AUVSIM_MAX_STREAMS); poll GET /jobs/{id} or retry later",
-                headers={"Retry-After": str(RETRY_AFTER_S)},
-                limit=self.max_streams,
+                self.max_streams,
             )
         if self._per_team[job.team_pk] >= self.max_streams_per_team:
-            raise Problem(
+            raise _too_many_streams(
                 429,
-                "too-many-streams",
                 "Too many event streams",
                 f"the team has {self.max_streams_per_team} open event streams, its limit "
                 "(AUVSIM_MAX_STREAMS_PER_TEAM); close some or poll GET /jobs/{id}",
-                headers={"Retry-After": str(RETRY_AFTER_S)},
-                limit=self.max_streams_per_team,
+                self.max_streams_per_team,
             )
         subscription = Subscription((type(job), job.pk), job.team_pk, state(job))
         self._subscribers[subscription.key].add(subscription)

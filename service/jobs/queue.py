@@ -61,6 +61,33 @@ def claim_oldest(db: Database, table: Any, payload: Any, **values: Any) -> tuple
                 return pk, ident, content, attempts + 1
 
 
+def owned(table: Any, pk: int, attempt: int) -> tuple[Any, ...]:
+    """The conditions of row ``pk`` of a job table (``job``, ``derivative_job``, ``study``) that the
+    run which claimed it as ``attempt`` still owns: running, its attempts not bumped since."""
+    return (
+        col(table.pk) == pk,
+        col(table.status) == JobStatus.running.value,
+        col(table.attempts) == attempt,
+    )
+
+
+def clipped(fraction: float) -> float:
+    """A progress ``fraction`` within 0–1."""
+    return min(max(float(fraction), 0.0), 1.0)
+
+
+def write_progress(db: Database, table: Any, key: Any, progress: Mapping[Any, Any]) -> None:
+    """Set the progress of the running rows of ``table`` (``job``, ``study``) whose column ``key``
+    (``Job.id``, ``Study.pk``) holds one of ``progress``'s keys, to its value."""
+    with db.write() as session:
+        for ident, value in progress.items():
+            session.exec(
+                update(table)
+                .where(col(key) == ident, col(table.status) == JobStatus.running.value)
+                .values(progress=value)
+            )
+
+
 def claim_next(db: Database) -> Claim | None:
     """Take the oldest queued job (running, attempt + 1), or None when there is none."""
     taken = claim_oldest(db, Job, Job.scenario, progress=0.0)
@@ -72,13 +99,7 @@ def claim_next(db: Database) -> Claim | None:
 
 def record_progress(db: Database, progress: Mapping[str, float]) -> None:
     """Store the latest progress (0–1) of running jobs, by job id."""
-    with db.write() as session:
-        for ident, fraction in progress.items():
-            session.exec(
-                update(Job)
-                .where(col(Job.id) == ident, col(Job.status) == JobStatus.running.value)
-                .values(progress=min(max(float(fraction), 0.0), 1.0))
-            )
+    write_progress(db, Job, Job.id, {ident: clipped(fraction) for ident, fraction in progress.items()})
 
 
 def finish(db: Database, claim: Claim, outcome: Outcome) -> bool:
@@ -89,15 +110,7 @@ def finish(db: Database, claim: Claim, outcome: Outcome) -> bool:
             values["progress"] = 1.0
         if outcome.error is not None:
             values["error"] = json.dumps(outcome.error)
-        done = session.exec(
-            update(Job)
-            .where(
-                col(Job.pk) == claim.pk,
-                col(Job.status) == JobStatus.running.value,
-                col(Job.attempts) == claim.attempt,
-            )
-            .values(**values)
-        )
+        done = session.exec(update(Job).where(*owned(Job, claim.pk, claim.attempt)).values(**values))
         if done.rowcount != 1:
             return False
         if outcome.kind is JobStatus.succeeded:
@@ -129,15 +142,11 @@ def requeue_row(
 ) -> JobStatus | None:
     """:func:`requeue` for a row of a job table with ``cancel_requested`` (``job``, ``study``):
     ``reset`` holds the columns a queued row starts again with."""
-    owned = (
-        col(table.pk) == pk,
-        col(table.status) == JobStatus.running.value,
-        col(table.attempts) == attempt,
-    )
+    condition = owned(table, pk, attempt)
     with db.write() as session:
         cancelled = session.exec(
             update(table)
-            .where(*owned, col(table.cancel_requested).is_(True))
+            .where(*condition, col(table.cancel_requested).is_(True))
             .values(status=JobStatus.cancelled.value, finished_at=utcnow())
         )
         if cancelled.rowcount == 1:
@@ -146,12 +155,12 @@ def requeue_row(
             error = json.dumps(interrupted_problem(reason, attempt))
             failed = session.exec(
                 update(table)
-                .where(*owned)
+                .where(*condition)
                 .values(status=JobStatus.failed.value, finished_at=utcnow(), error=error)
             )
             return JobStatus.failed if failed.rowcount == 1 else None
         done = session.exec(
-            update(table).where(*owned).values(status=JobStatus.queued.value, started_at=None, **reset)
+            update(table).where(*condition).values(status=JobStatus.queued.value, started_at=None, **reset)
         )
         return JobStatus.queued if done.rowcount == 1 else None
 

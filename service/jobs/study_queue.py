@@ -30,9 +30,12 @@ from service.jobs.outcomes import StoredPoint
 from service.jobs.queue import (
     cancel_if_queued,
     claim_oldest,
+    clipped,
     flag_cancel_if_running,
+    owned,
     recover_rows,
     requeue_row,
+    write_progress,
 )
 from service.models import JobStatus, Study, StudyPoint, utcnow
 
@@ -64,11 +67,7 @@ def claim_next(db: Database) -> Claim | None:
 
 
 def _owned(claim: Claim) -> tuple[Any, ...]:
-    return (
-        col(Study.pk) == claim.pk,
-        col(Study.status) == JobStatus.running.value,
-        col(Study.attempts) == claim.attempt,
-    )
+    return owned(Study, claim.pk, claim.attempt)
 
 
 def _insert_ignoring_duplicates(session: Session, rows: list[dict[str, Any]]) -> None:
@@ -138,7 +137,7 @@ def _row(claim: Claim, p: StoredPoint) -> dict[str, Any]:
 
 def _at_least(fraction: float) -> Any:
     """The progress column set to ``fraction`` (clipped to 0–1) unless it is higher already."""
-    value = min(max(float(fraction), 0.0), 1.0)
+    value = clipped(fraction)
     return case((col(Study.progress) > value, col(Study.progress)), else_=value)
 
 
@@ -150,13 +149,7 @@ def set_points(db: Database, claim: Claim, n_points: int) -> None:
 
 def record_progress(db: Database, progress: Mapping[int, float]) -> None:
     """The latest progress (0–1, never going back) of running studies, by study pk."""
-    with db.write() as session:
-        for pk, fraction in progress.items():
-            session.exec(
-                update(Study)
-                .where(col(Study.pk) == pk, col(Study.status) == JobStatus.running.value)
-                .values(progress=_at_least(fraction))
-            )
+    write_progress(db, Study, Study.pk, {pk: _at_least(fraction) for pk, fraction in progress.items()})
 
 
 def finish(

@@ -16,6 +16,7 @@ from auvsim_core.api import DesignError
 from service.auth import TeamRef
 from service.deps import Services, ServicesDep, TeamDep
 from service.documents import check_document, check_name, check_size
+from service.jobs import queue
 from service.jobs.feed import Subscription
 from service.limits import StrictJSONRoute
 from service.models import Design, Job, JobStatus
@@ -205,7 +206,9 @@ def get_job_scenario(job_id: str, services: ServicesDep, team: TeamDep) -> Respo
 )
 def cancel_job(job_id: str, services: ServicesDep, team: TeamDep) -> JobPublic:
     """Cancel: a queued job at once, a running one within a moment (follow its status)."""
-    return public(cancel(services, partial(load, services, team, job_id), "job", services.runner.cancel))
+    return public(
+        cancel(services, partial(load, services, team, job_id), "job", queue, services.runner.cancel)
+    )
 
 
 def _event(row: Job, retry_ms: int | None = None) -> ServerSentEvent:

@@ -9,7 +9,7 @@ import json
 from collections.abc import AsyncIterator, Callable, Sequence
 from contextlib import asynccontextmanager
 from datetime import datetime
-from typing import Any, TypeVar
+from typing import Any, Protocol, TypeVar
 
 from fastapi import Response
 from fastapi.sse import ServerSentEvent
@@ -17,9 +17,9 @@ from sqlmodel import col, select
 from starlette.concurrency import run_in_threadpool
 
 from service.auth import TeamRef
+from service.db import Database
 from service.deps import Services
 from service.jobs.feed import Subscription
-from service.jobs.queue import cancel_if_queued, flag_cancel_if_running
 from service.limits import add_within_team_bound
 from service.models import Design, Job, JobStatus, Study, as_utc, utcnow
 from service.pagination import decode, encode
@@ -151,9 +151,19 @@ def queue_once(
 # -- cancelling and following -----------------------------------------------------------------------
 
 
-def cancel(services: Services, load: Callable[[], Run], noun: str, stop: Callable[[str], None]) -> Run:
-    """Cancel the row ``load()`` reads: a queued one at once, a running one flagged and ``stop``-ped
-    by id (its runner); 409 when it has ended. Returns the row as it is then."""
+class Cancels(Protocol):
+    """A queue module's cancels (:mod:`service.jobs.queue`, :mod:`service.jobs.study_queue`)."""
+
+    def cancel_queued(self, db: Database, pk: int) -> bool: ...
+
+    def flag_cancel_running(self, db: Database, pk: int) -> bool: ...
+
+
+def cancel(
+    services: Services, load: Callable[[], Run], noun: str, queue: Cancels, stop: Callable[[str], None]
+) -> Run:
+    """Cancel the row ``load()`` reads: a queued one at once, a running one flagged in ``queue`` and
+    ``stop``-ped by id (its runner); 409 when it has ended. Returns the row as it is then."""
     for _ in range(3):  # the row may change state between the read and the write
         row = load()
         if JobStatus(row.status).is_final:
@@ -165,10 +175,7 @@ def cancel(services: Services, load: Callable[[], Run], noun: str, stop: Callabl
                 status_now=row.status,
             )
         assert row.pk is not None
-        table = type(row)
-        if cancel_if_queued(services.db, table, row.pk, cancel_requested=True) or flag_cancel_if_running(
-            services.db, table, row.pk
-        ):
+        if queue.cancel_queued(services.db, row.pk) or queue.flag_cancel_running(services.db, row.pk):
             stop(row.id)
             break
     return load()

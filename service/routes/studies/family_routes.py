@@ -72,10 +72,8 @@ def family_router(family: Family) -> APIRouter:
         return Response(load(services, team, family, study_id).document, media_type="application/json")
 
     def cancel(study_id: str, services: ServicesDep, team: TeamDep) -> StudyPublic:
-        row = cancel_run(
-            services, partial(load, services, team, family, study_id), one, services.study_runner.cancel
-        )
-        return public(row)
+        reread = partial(load, services, team, family, study_id)
+        return public(cancel_run(services, reread, one, study_queue, services.study_runner.cancel))
 
     async def event_slot(
         study_id: str, services: ServicesDep, team: TeamDep
