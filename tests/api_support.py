@@ -201,6 +201,31 @@ def running(data_dir: Path, *args: str, **settings: str) -> Iterator[Server]:
         server.stop()
 
 
+def make_key(data_dir: Path, team: str) -> str:
+    """A new API key of ``team``, made by ``auvsim keys create`` on ``data_dir``."""
+    made = cli(data_dir, "keys", "create", "--team", team)
+    assert made.returncode == 0, made.stderr
+    return made.stdout.strip()
+
+
+@dataclass
+class Teams:
+    """A server whose data holds a key of each of the teams alpha and beta."""
+
+    server: Server
+    alpha: str
+    beta: str
+    data_dir: Path
+
+
+@contextmanager
+def two_teams(data_dir: Path, *args: str, **settings: str) -> Iterator[Teams]:
+    """:func:`running` on ``data_dir`` once a key of the teams alpha and beta is made there."""
+    alpha, beta = make_key(data_dir, "alpha"), make_key(data_dir, "beta")
+    with running(data_dir, *args, **settings) as server:
+        yield Teams(server, alpha, beta, data_dir)
+
+
 def wait_for(check: Callable[[], Any], timeout_s: float, what: str, every_s: float = 0.1) -> Any:
     """Call ``check`` until it returns something truthy, at most ``timeout_s``."""
     deadline = time.monotonic() + timeout_s

@@ -2,7 +2,8 @@
 
 Playwright's own browser download is not used: the system browser is launched by its path. When it
 cannot start, the tests fail with the command that installs it (``make browser``). :class:`Page` is
-a page of the GUI with its console errors recorded, for every GUI test file."""
+a page of the GUI with its console errors recorded, for every GUI test file; the fixtures
+``server`` and ``browser`` are the module's (import :func:`gui_server` and :func:`launched_browser`)."""
 
 from __future__ import annotations
 
@@ -12,6 +13,9 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
+
+import pytest
+from api_support import Server, running
 
 CHROMIUM = os.environ.get("AUVSIM_CHROMIUM", "/usr/bin/chromium")
 ARGS = [
@@ -44,6 +48,23 @@ def chromium() -> Iterator[Any]:
             yield browser
         finally:
             browser.close()
+
+
+@pytest.fixture(scope="module", name="server")
+def gui_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Server]:
+    """The module's ``auvsim serve``: one worker, room for a job (or a study's point) long enough
+    to cancel (2e6 steps, about a minute)."""
+    with running(
+        tmp_path_factory.mktemp("gui"), AUVSIM_WORKERS="1", AUVSIM_MAX_STEPS_PER_JOB="2000000"
+    ) as srv:
+        yield srv
+
+
+@pytest.fixture(scope="module", name="browser")
+def launched_browser() -> Iterator[Any]:
+    """The module's browser (:func:`chromium`)."""
+    with chromium() as browser:
+        yield browser
 
 
 def screenshot(page: Any, name: str, selector: str | None = None) -> Path:

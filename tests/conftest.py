@@ -5,18 +5,22 @@ from __future__ import annotations
 
 import threading
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 from contextlib import AbstractContextManager, contextmanager
 from pathlib import Path
 from typing import Any
 
+import httpx
 import pytest
+from api_support import Server
 from dask_support import dask_cluster  # noqa: F401  (the session's Dask cluster, a fixture for every module)
 from pg_support import Cluster, start_cluster
 from sqlalchemy import text
 
 from auvsim_core import library
 from auvsim_core.design import Design, parse_design
+from service import migrations
+from service.db import Database
 
 
 @pytest.fixture(params=library.names("designs"))
@@ -33,6 +37,13 @@ def load_design(name: str) -> Design:
 def design_doc(name: str = "fig5-myring") -> dict[str, Any]:
     """A fresh copy of a shipped design document."""
     return library.load("designs", name)
+
+
+@pytest.fixture
+def client(server: Server) -> Iterator[httpx.Client]:
+    """A client of the module's ``server`` (a module that runs one defines that fixture)."""
+    with server.client() as c:
+        yield c
 
 
 # -- the two databases the service runs on ---------------------------------------------------------
@@ -80,6 +91,15 @@ def db_url(backend: str, request: pytest.FixtureRequest, tmp_path: Path) -> Iter
         yield url
 
 
+@pytest.fixture
+def db(db_url: str) -> Iterator[Database]:
+    """A fresh database of each backend (SQLite, PostgreSQL), at head; its engine disposed after."""
+    database = Database(db_url)
+    migrations.upgrade(database.engine)
+    yield database
+    database.dispose()
+
+
 def stack_settings(db_url: str, request: pytest.FixtureRequest) -> dict[str, str]:
     """A server's settings on ``db_url`` in one of the two stacks the service runs on: SQLite with
     its local process pools, or PostgreSQL with the session's Dask cluster (``dask_cluster``)."""
@@ -113,6 +133,27 @@ def module_pg_url(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempP
     """As ``pg_url``, shared by a module's tests."""
     with database_url("postgresql", request, tmp_path_factory.mktemp("pg")) as url:
         yield url
+
+
+def at_once(targets: Sequence[Callable[[], object]], timeout_s: float = 60.0) -> list[BaseException]:
+    """Run ``targets`` in threads of their own released together (a barrier), each joined within
+    ``timeout_s`` [s]; the errors they raised."""
+    start = threading.Barrier(len(targets))
+    errors: list[BaseException] = []
+
+    def run(target: Callable[[], object]) -> None:
+        start.wait()
+        try:
+            target()
+        except BaseException as exc:
+            errors.append(exc)
+
+    threads = [threading.Thread(target=run, args=(target,)) for target in targets]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join(timeout=timeout_s)
+    return errors
 
 
 @contextmanager

@@ -10,7 +10,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from api_support import Server, assert_problem, cli, running
+from api_support import Server, assert_problem, running, two_teams
 from conftest import design_doc
 from test_api_openapi import COMMITTED
 
@@ -75,13 +75,9 @@ KEYS: dict[str, str] = {}
 
 @pytest.fixture(scope="module")
 def keyed(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Server]:
-    data_dir = tmp_path_factory.mktemp("contract")
-    for team in ("alpha", "beta"):
-        made = cli(data_dir, "keys", "create", "--team", team)
-        assert made.returncode == 0, made.stderr
-        KEYS[team] = made.stdout.strip()
-    with running(data_dir, AUVSIM_WORKERS="0") as server:
-        yield server
+    with two_teams(tmp_path_factory.mktemp("contract"), AUVSIM_WORKERS="0") as teams:
+        KEYS.update(alpha=teams.alpha, beta=teams.beta)
+        yield teams.server
 
 
 def test_another_teams_ids_are_404_on_every_route(keyed: Server) -> None:

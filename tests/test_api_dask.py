@@ -17,7 +17,7 @@ import pytest
 from api_support import Server, running, wait_final, wait_for
 from dask_support import DaskCluster, kill_scheduler, restart_cluster, start_cluster, stop_cluster
 from test_api_derivative_jobs import BEM_YVDOT_KG, bem_design
-from test_api_studies import GRID, LONG_TURN, TURN, csv_rows, point_rows, submit, wait_study
+from test_api_studies import GRID, TURN, csv_rows, long_sweep, point_rows, submit, wait_stored, wait_study
 
 pytestmark = pytest.mark.server  # starts real `auvsim serve` and dask processes
 
@@ -67,12 +67,9 @@ def test_a_sweep_on_dask_equals_the_local_pools(client: httpx.Client, local: Ser
 
 
 def test_cancel_a_running_sweep_on_dask(client: httpx.Client, on_dask: Server) -> None:
-    body = {
-        "scenario": LONG_TURN,
-        "axes": [{"path": "maneuver.rudder_deg", "start": 3.0, "stop": 15.0, "num": 200}],
-    }
+    body = long_sweep(200)
     sweep = submit(client, "/sweeps", body)
-    wait_for(lambda: client.get(sweep["links"]["self"]).json()["n_done"] >= 5, 60, "points stored")
+    wait_stored(client, sweep, 5)
     asked = time.monotonic()
     assert client.post(sweep["links"]["cancel"]).status_code == 202
     ended = wait_study(client, sweep, timeout_s=10)
@@ -86,12 +83,9 @@ def test_cancel_a_running_sweep_on_dask(client: httpx.Client, on_dask: Server) -
 def test_a_dask_worker_killed_mid_sweep_costs_its_chunk_only(
     client: httpx.Client, on_dask: Server, dask_cluster: DaskCluster
 ) -> None:
-    body = {
-        "scenario": LONG_TURN,
-        "axes": [{"path": "maneuver.rudder_deg", "start": 3.0, "stop": 15.0, "num": 60}],
-    }
+    body = long_sweep(60)
     sweep = submit(client, "/sweeps", body)
-    wait_for(lambda: client.get(sweep["links"]["self"]).json()["n_done"] >= 5, 60, "points stored")
+    wait_stored(client, sweep, 5)
     victim = wait_for(lambda: dask_cluster.busy_worker_pid("evaluate_chunk-"), 30, "a worker mid-chunk")
     os.kill(victim, signal.SIGKILL)  # its nanny starts a new worker process; the scheduler reruns the chunk
     ended = wait_study(client, sweep, timeout_s=120)

@@ -9,14 +9,13 @@ import io
 import json
 import sqlite3
 from collections.abc import Iterator
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import api_support
 import httpx
 import pytest
-from api_support import Server, assert_problem, cli, running, start_server, wait_for
+from api_support import Teams, assert_problem, running, start_server, two_teams, wait_for
 from conftest import design_doc
 
 from service.problems import TYPE_PREFIX
@@ -35,28 +34,10 @@ def bem_design(name: str = "fig5-bem") -> dict[str, Any]:
     return doc
 
 
-@dataclass
-class Teams:
-    server: Server
-    alpha: str
-    beta: str
-
-
-def make_keys(data_dir: Path) -> list[str]:
-    keys = []
-    for team in ("alpha", "beta"):
-        made = cli(data_dir, "keys", "create", "--team", team)
-        assert made.returncode == 0, made.stderr
-        keys.append(made.stdout.strip())
-    return keys
-
-
 @pytest.fixture(scope="module")
 def teams(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Teams]:
-    data_dir = tmp_path_factory.mktemp("derivative-jobs")
-    keys = make_keys(data_dir)
-    with running(data_dir, AUVSIM_WORKERS="1") as server:
-        yield Teams(server, *keys)
+    with two_teams(tmp_path_factory.mktemp("derivative-jobs"), AUVSIM_WORKERS="1") as teams:
+        yield teams
 
 
 def submit(client: httpx.Client, design_id: str) -> dict[str, Any]:

@@ -21,12 +21,6 @@ def server(tmp_path_factory: pytest.TempPathFactory, module_db_url: str) -> Iter
         yield srv
 
 
-@pytest.fixture
-def client(server: Server) -> Iterator[httpx.Client]:
-    with server.client() as c:
-        yield c
-
-
 def test_create_read_replace_delete_with_etags(client: httpx.Client) -> None:
     doc = design_doc("fig5-myring") | {"name": "crud-test"}
     created = client.post("/designs", json=doc)

@@ -28,12 +28,6 @@ def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Server]:
         yield srv
 
 
-@pytest.fixture
-def client(server: Server) -> Iterator[httpx.Client]:
-    with server.client() as c:
-        yield c
-
-
 def nested(levels: int) -> dict[str, Any]:
     """``{"a": {"a": … {}}}``: ``levels`` objects, the outermost included."""
     doc: dict[str, Any] = {}

@@ -48,12 +48,6 @@ def server(
         yield srv
 
 
-@pytest.fixture
-def client(server: Server) -> Iterator[httpx.Client]:
-    with server.client() as c:
-        yield c
-
-
 @pytest.fixture(scope="module")
 def design_id(server: Server) -> str:
     with server.client() as c:

@@ -3,10 +3,9 @@
 from __future__ import annotations
 
 from collections.abc import Iterator
-from dataclasses import dataclass
 
 import pytest
-from api_support import Server, assert_problem, cli, running
+from api_support import Teams, assert_problem, two_teams
 from conftest import design_doc, load_design
 
 from auvsim_core import api
@@ -14,23 +13,10 @@ from auvsim_core import api
 pytestmark = pytest.mark.server  # starts real `auvsim serve` processes
 
 
-@dataclass
-class Teams:
-    server: Server
-    alpha: str
-    beta: str
-
-
 @pytest.fixture(scope="module")
 def teams(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Teams]:
-    data_dir = tmp_path_factory.mktemp("stability")
-    keys = []
-    for team in ("alpha", "beta"):
-        made = cli(data_dir, "keys", "create", "--team", team)
-        assert made.returncode == 0, made.stderr
-        keys.append(made.stdout.strip())
-    with running(data_dir, AUVSIM_WORKERS="0") as server:
-        yield Teams(server, *keys)
+    with two_teams(tmp_path_factory.mktemp("stability"), AUVSIM_WORKERS="0") as teams:
+        yield teams
 
 
 def test_stability_is_the_cores_answer_at_the_requested_speed(teams: Teams) -> None:

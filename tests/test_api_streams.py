@@ -13,7 +13,7 @@ from typing import Any
 
 import httpx
 import pytest
-from api_support import Server, assert_problem, cli, running, wait_for
+from api_support import Server, assert_problem, running, two_teams, wait_for
 
 from service.jobs.feed import ChangeFeed
 from service.models import Job
@@ -65,15 +65,9 @@ def submit(server: Server, key: str) -> str:
 
 @pytest.fixture(scope="module")
 def bounded(tmp_path_factory: pytest.TempPathFactory) -> Iterator[tuple[Server, str, str]]:
-    data_dir = tmp_path_factory.mktemp("streams")
-    keys = []
-    for team in ("alpha", "beta"):
-        made = cli(data_dir, "keys", "create", "--team", team)
-        assert made.returncode == 0, made.stderr
-        keys.append(made.stdout.strip())
     settings = {"AUVSIM_WORKERS": "0", "AUVSIM_MAX_STREAMS": "3", "AUVSIM_MAX_STREAMS_PER_TEAM": "2"}
-    with running(data_dir, **settings) as server:  # no workers: the jobs stay queued, streams open
-        yield server, keys[0], keys[1]
+    with two_teams(tmp_path_factory.mktemp("streams"), **settings) as teams:  # no workers: jobs stay queued
+        yield teams.server, teams.alpha, teams.beta
 
 
 def test_streams_are_bounded_per_team_and_per_process(bounded: tuple[Server, str, str]) -> None:

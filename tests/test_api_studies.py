@@ -19,7 +19,7 @@ from typing import Any
 
 import httpx
 import pytest
-from api_support import Server, assert_problem, cli, running, start_server, wait_final, wait_for
+from api_support import Server, assert_problem, make_key, running, start_server, wait_final, wait_for
 from conftest import SQLITE_ONLY, stack_settings
 from test_api_restart import children, cpu_ticks
 
@@ -55,17 +55,25 @@ def server(
         yield srv
 
 
-@pytest.fixture
-def client(server: Server) -> Iterator[httpx.Client]:
-    with server.client() as c:
-        yield c
-
-
 def submit(client: httpx.Client, path: str, body: dict[str, Any]) -> dict[str, Any]:
     response = client.post(path, json=body)
     assert response.status_code == 202, response.text
     study: dict[str, Any] = response.json()
     return study
+
+
+def long_sweep(num: int) -> dict[str, Any]:
+    """A sweep of ``num`` rudder angles (3° to 15°) through :data:`LONG_TURN`: long enough to watch
+    its points come in, to cancel it or to kill a worker under it."""
+    return {
+        "scenario": LONG_TURN,
+        "axes": [{"path": "maneuver.rudder_deg", "start": 3.0, "stop": 15.0, "num": num}],
+    }
+
+
+def wait_stored(client: httpx.Client, study: dict[str, Any], n_done: int) -> None:
+    """Until ``study`` has at least ``n_done`` points stored (60 s at most)."""
+    wait_for(lambda: client.get(study["links"]["self"]).json()["n_done"] >= n_done, 60, "points stored")
 
 
 def wait_study(client: httpx.Client, study: dict[str, Any], timeout_s: float = 60.0) -> dict[str, Any]:
@@ -181,10 +189,7 @@ def test_kept_trajectories_are_read_as_a_jobs(client: httpx.Client) -> None:
 
 
 def test_results_while_it_runs_then_cancel(client: httpx.Client, server: Server) -> None:
-    body = {
-        "scenario": LONG_TURN,
-        "axes": [{"path": "maneuver.rudder_deg", "start": 3.0, "stop": 15.0, "num": 400}],
-    }
+    body = long_sweep(400)
     sweep = submit(client, "/sweeps", body)
 
     def partway() -> dict[str, Any] | None:
@@ -213,10 +218,7 @@ def test_results_while_it_runs_then_cancel(client: httpx.Client, server: Server)
 
 
 def test_events_follow_the_sweep_to_its_end(client: httpx.Client, server: Server) -> None:
-    body = {
-        "scenario": LONG_TURN,
-        "axes": [{"path": "maneuver.rudder_deg", "start": 3.0, "stop": 15.0, "num": 40}],
-    }
+    body = long_sweep(40)
     sweep = submit(client, "/sweeps", body)
     events: list[tuple[str, dict[str, Any]]] = []
     with httpx.stream("GET", f"{server.url}{sweep['links']['events']}", timeout=60) as stream:
@@ -235,12 +237,9 @@ def test_events_follow_the_sweep_to_its_end(client: httpx.Client, server: Server
 
 @SQLITE_ONLY  # a local worker process is killed (on Dask: tests/test_api_dask.py)
 def test_a_worker_that_dies_loses_no_point(client: httpx.Client, server: Server) -> None:
-    body = {
-        "scenario": LONG_TURN,
-        "axes": [{"path": "maneuver.rudder_deg", "start": 3.0, "stop": 15.0, "num": 150}],
-    }
+    body = long_sweep(150)
     sweep = submit(client, "/sweeps", body)
-    wait_for(lambda: client.get(sweep["links"]["self"]).json()["n_done"] >= 10, 60, "points stored")
+    wait_stored(client, sweep, 10)
     before = {pid: cpu_ticks(pid) for pid in children(server.process.pid)}
     time.sleep(0.5)
     busy = max(before, key=lambda pid: cpu_ticks(pid) - before[pid])  # a study worker evaluating a chunk
@@ -264,15 +263,12 @@ def test_a_metric_the_maneuver_has_not_fails_the_study_naming_it(client: httpx.C
 
 @pytest.mark.parametrize("how", ["stop", "crash"])
 def test_a_restarted_service_resumes_the_sweep_each_point_once(tmp_path: Path, how: str) -> None:
-    body = {
-        "scenario": LONG_TURN,
-        "axes": [{"path": "maneuver.rudder_deg", "start": 3.0, "stop": 15.0, "num": 200}],
-    }
+    body = long_sweep(200)
     first = start_server(tmp_path, **SETTINGS)
     try:
         with first.client() as client:
             sweep = submit(client, "/sweeps", body)
-            wait_for(lambda: client.get(sweep["links"]["self"]).json()["n_done"] >= 20, 60, "points stored")
+            wait_stored(client, sweep, 20)
     finally:
         if how == "stop":
             assert first.stop() == 0  # SIGTERM: the chunks running stop, their points are stored
@@ -302,11 +298,7 @@ def test_a_restarted_service_resumes_the_sweep_each_point_once(tmp_path: Path, h
 
 
 def test_another_team_sees_nothing(tmp_path: Path) -> None:
-    keys = []
-    for team in ("alpha", "beta"):
-        made = cli(tmp_path, "keys", "create", "--team", team)
-        assert made.returncode == 0, made.stderr
-        keys.append(made.stdout.strip())
+    keys = [make_key(tmp_path, "alpha"), make_key(tmp_path, "beta")]
     server = start_server(tmp_path, "--demo", AUVSIM_WORKERS="0")  # the studies stay queued
     try:
         with server.client(keys[0]) as alpha, server.client(keys[1]) as beta:

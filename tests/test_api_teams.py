@@ -3,38 +3,28 @@
 from __future__ import annotations
 
 from collections.abc import Iterator
-from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
-from api_support import Server, assert_problem, cli, running, start_server, wait_for
+from api_support import (
+    Teams,
+    assert_problem,
+    cli,
+    make_key,
+    start_server,
+    two_teams,
+    wait_for,
+)
 from conftest import design_doc
 
 pytestmark = pytest.mark.server  # starts real `auvsim serve` processes
 
 
-@dataclass
-class Teams:
-    server: Server
-    alpha: str
-    beta: str
-    data_dir: Path
-
-
-def make_key(data_dir: Path, team: str) -> str:
-    made = cli(data_dir, "keys", "create", "--team", team)
-    assert made.returncode == 0, made.stderr
-    key = made.stdout.strip()
-    assert key.startswith("auvsim_") and len(key) > 40
-    return key
-
-
 @pytest.fixture(scope="module")
 def teams(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Teams]:
-    data_dir = tmp_path_factory.mktemp("teams")
-    alpha, beta = make_key(data_dir, "alpha"), make_key(data_dir, "beta")
-    with running(data_dir, "--demo", AUVSIM_WORKERS="0") as server:
-        yield Teams(server, alpha, beta, data_dir)
+    with two_teams(tmp_path_factory.mktemp("teams"), "--demo", AUVSIM_WORKERS="0") as teams:
+        assert all(key.startswith("auvsim_") and len(key) > 40 for key in (teams.alpha, teams.beta))
+        yield teams
 
 
 def test_only_the_hash_is_stored(teams: Teams) -> None:

@@ -12,8 +12,8 @@ from collections.abc import Iterator
 from typing import Any
 
 import pytest
-from api_support import Server, cli, running, start_server, wait_final
-from browser_support import TIMEOUT_MS, Page, chromium, screenshot
+from api_support import Server, make_key, running, start_server, wait_final
+from browser_support import TIMEOUT_MS, Page, gui_server, launched_browser, screenshot  # noqa: F401 (fixtures)
 
 from auvsim_core import library
 
@@ -21,20 +21,6 @@ pytestmark = pytest.mark.server  # starts real `auvsim serve` processes and a br
 
 RUN_TIMEOUT_MS = 120_000
 RESULT_SHOWN = "#tab-results:not([hidden]) #result-body:not([hidden])"
-
-
-@pytest.fixture(scope="module")
-def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Server]:
-    # room for a job long enough to cancel (2e6 steps, about a minute)
-    data_dir = tmp_path_factory.mktemp("gui")
-    with running(data_dir, AUVSIM_WORKERS="1", AUVSIM_MAX_STEPS_PER_JOB="2000000") as srv:
-        yield srv
-
-
-@pytest.fixture(scope="module")
-def browser() -> Iterator[Any]:
-    with chromium() as b:
-        yield b
 
 
 @pytest.fixture
@@ -201,9 +187,7 @@ def test_with_api_keys_the_page_asks_for_the_key_once(
     browser: Any, tmp_path_factory: pytest.TempPathFactory
 ) -> None:
     data_dir = tmp_path_factory.mktemp("gui-keys")
-    made = cli(data_dir, "keys", "create", "--team", "gui")
-    assert made.returncode == 0, made.stderr
-    key = made.stdout.strip()
+    key = make_key(data_dir, "gui")
     with running(data_dir, AUVSIM_WORKERS="0") as srv:
         context = browser.new_context()
         page = context.new_page()

@@ -16,8 +16,8 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from api_support import Server, running
-from browser_support import Page, chromium, screenshot
+from api_support import Server
+from browser_support import Page, gui_server, launched_browser, screenshot  # noqa: F401 (fixtures)
 
 from auvsim_core import library
 
@@ -27,20 +27,6 @@ STUDY_TIMEOUT_MS = 120_000  # the first study of a fresh server waits for its wo
 AREA = "design.fins.rudder.area_m2"
 RUDDER = "maneuver.rudder_deg"
 VIRIDIS_ENDS = ((0x44, 0x01, 0x54), (0xFD, 0xE7, 0x25))  # the map's colours of its lowest and highest value
-
-
-@pytest.fixture(scope="module")
-def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Server]:
-    # one study worker; points of 200,000 steps for a sweep that runs long enough to cancel
-    data_dir = tmp_path_factory.mktemp("gui-studies")
-    with running(data_dir, AUVSIM_WORKERS="1", AUVSIM_MAX_STEPS_PER_JOB="2000000") as srv:
-        yield srv
-
-
-@pytest.fixture(scope="module")
-def browser() -> Iterator[Any]:
-    with chromium() as b:
-        yield b
 
 
 @pytest.fixture

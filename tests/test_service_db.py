@@ -4,15 +4,15 @@ schema as the models, and safe when several replicas start at once."""
 
 from __future__ import annotations
 
+import functools
 import sqlite3
-import threading
 from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
 from alembic import command
 from alembic.config import Config
-from conftest import database_url, paused_inside
+from conftest import at_once, database_url, paused_inside
 from sqlalchemy import inspect, text
 from sqlmodel import SQLModel
 
@@ -38,14 +38,6 @@ TABLES = {
     "study",
     "study_point",
 }
-
-
-@pytest.fixture
-def db(db_url: str) -> Iterator[Database]:
-    database = Database(db_url)
-    migrations.upgrade(database.engine)
-    yield database
-    database.dispose()
 
 
 @pytest.fixture
@@ -131,21 +123,7 @@ def test_migrations_go_down_and_up_again(blank: Database) -> None:
 @pytest.mark.parametrize("backend", ["postgresql"])
 def test_replicas_starting_at_once_migrate_one_after_the_other(blank: Database) -> None:
     replicas = [Database(blank.url) for _ in range(3)]
-    start = threading.Barrier(len(replicas))
-    errors: list[BaseException] = []
-
-    def replica(db: Database) -> None:
-        start.wait()
-        try:
-            migrations.upgrade(db.engine)
-        except BaseException as exc:
-            errors.append(exc)
-
-    threads = [threading.Thread(target=replica, args=(db,)) for db in replicas]
-    for thread in threads:
-        thread.start()
-    for thread in threads:
-        thread.join(timeout=60)
+    errors = at_once([functools.partial(migrations.upgrade, db.engine) for db in replicas])
     for db in replicas:
         db.dispose()
     assert not errors
@@ -157,24 +135,13 @@ def test_a_read_then_write_sees_every_writer_before_it(db: Database) -> None:
     there, as ``POST /jobs`` checks ``AUVSIM_MAX_JOBS_PER_TEAM``: 5 are added, not one more, the
     writers being replicas or threads alike."""
     team = ensure_team(db, "local")
-    start = threading.Barrier(12)
-    errors: list[BaseException] = []
 
     def writer() -> None:
-        start.wait()
-        try:
-            with db.write() as session:
-                if queue.active_count(session, team.pk) < 5:
-                    session.add(Job(team_pk=team.pk, scenario="{}", request_hash="x" * 64))
-        except BaseException as exc:
-            errors.append(exc)
+        with db.write() as session:
+            if queue.active_count(session, team.pk) < 5:
+                session.add(Job(team_pk=team.pk, scenario="{}", request_hash="x" * 64))
 
-    threads = [threading.Thread(target=writer) for _ in range(12)]
-    for thread in threads:
-        thread.start()
-    for thread in threads:
-        thread.join(timeout=60)
-    assert not errors
+    assert not at_once([writer] * 12)
     with db.read() as session:
         assert queue.active_count(session, team.pk) == 5
 

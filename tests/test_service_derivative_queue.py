@@ -4,13 +4,10 @@ recovery after a restart, orphans of a deleted design, and the migration that ma
 from __future__ import annotations
 
 import json
-from collections.abc import Iterator
 
-import pytest
 from sqlalchemy import inspect
 from sqlmodel import select
 
-from service import migrations
 from service.auth import ensure_team
 from service.db import Database
 from service.jobs import derivative_queue as dq
@@ -19,15 +16,6 @@ from service.models import DerivativeJob, Design, DesignDerivatives, JobStatus
 from service.problems import TYPE_PREFIX
 
 TABLES = {"json": "{}", "txt": "# table", "csv": "name,value"}
-
-
-@pytest.fixture
-def db(db_url: str) -> Iterator[Database]:
-    """A fresh database of each backend (SQLite, PostgreSQL), at head."""
-    database = Database(db_url)
-    migrations.upgrade(database.engine)
-    yield database
-    database.dispose()
 
 
 def add_job(db: Database) -> tuple[Design, str]:

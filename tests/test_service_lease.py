@@ -6,26 +6,16 @@ PostgreSQL; a SQLite service is the sole dispatcher of its file)."""
 from __future__ import annotations
 
 import time
-from collections.abc import Iterator
 
 import pytest
 from conftest import paused_inside
 from sqlalchemy import text
 
-from service import migrations
 from service.db import Database
 from service.jobs import lease as leases
 from service.jobs.lease import DatabaseLease, Lease, SoleLease
 
 LEASE_S = 1.0
-
-
-@pytest.fixture
-def db(db_url: str) -> Iterator[Database]:
-    database = Database(db_url)
-    migrations.upgrade(database.engine)
-    yield database
-    database.dispose()
 
 
 def replica(db: Database, name: str, events: list[str]) -> DatabaseLease:

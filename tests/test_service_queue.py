@@ -2,30 +2,20 @@
 
 from __future__ import annotations
 
+import functools
 import json
-import threading
-from collections.abc import Iterator
 from typing import Any
 
 import pytest
+from conftest import at_once
 from sqlalchemy import event
 from sqlmodel import select
 
-from service import migrations
 from service.auth import ensure_team
 from service.db import Database
 from service.jobs import queue
 from service.models import Job, JobResult, JobStatus
 from service.problems import TYPE_PREFIX
-
-
-@pytest.fixture
-def db(db_url: str) -> Iterator[Database]:
-    """A fresh database of each backend (SQLite, PostgreSQL), at head."""
-    database = Database(db_url)
-    migrations.upgrade(database.engine)
-    yield database
-    database.dispose()
 
 
 def add_job(db: Database) -> str:
@@ -133,25 +123,13 @@ def race(db: Database, writers_queue: bool) -> None:
     with db.write() as session:
         for _ in range(120):
             session.add(Job(team_pk=team.pk, scenario="{}", request_hash="x" * 64))
-    start = threading.Barrier(8)
     taken: list[list[queue.Claim]] = [[] for _ in range(8)]
 
-    errors: list[BaseException] = []
-
     def dispatcher(mine: list[queue.Claim]) -> None:
-        start.wait()
-        try:
-            while (claim := queue.claim_next(db)) is not None:
-                mine.append(claim)
-        except BaseException as exc:
-            errors.append(exc)
+        while (claim := queue.claim_next(db)) is not None:
+            mine.append(claim)
 
-    threads = [threading.Thread(target=dispatcher, args=(mine,)) for mine in taken]
-    for thread in threads:
-        thread.start()
-    for thread in threads:
-        thread.join(timeout=60)
-    assert not errors
+    assert not at_once([functools.partial(dispatcher, mine) for mine in taken])
     claims = [claim for mine in taken for claim in mine]
     assert len(claims) == 120
     assert len({claim.pk for claim in claims}) == 120
