@@ -77,17 +77,24 @@ def percentile(values: list[float], q: float) -> float:
     return ordered[min(len(ordered) - 1, round(q * (len(ordered) - 1)))]
 
 
-def summary(
-    latencies: list[float], wall: float, clients: int, errors: int, server_cpu: float
-) -> dict[str, float]:
+def throughput(latencies: list[float], wall: float, errors: int) -> dict[str, float]:
+    """Requests (their ``latencies`` [s]) answered in ``wall`` [s]: counts, rate, p50 and p99 [ms]."""
     return {
-        "clients": clients,
         "requests": len(latencies),
         "errors": errors,
         "wall_s": round(wall, 2),
         "requests_per_s": round(len(latencies) / wall, 1),
         "p50_ms": round(1e3 * percentile(latencies, 0.50), 2),
         "p99_ms": round(1e3 * percentile(latencies, 0.99), 2),
+    }
+
+
+def summary(
+    latencies: list[float], wall: float, clients: int, errors: int, server_cpu: float
+) -> dict[str, float]:
+    return {
+        "clients": clients,
+        **throughput(latencies, wall, errors),
         "server_cpu_ms_per_request": round(1e3 * server_cpu / len(latencies), 2),
     }
 

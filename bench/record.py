@@ -2,7 +2,7 @@
 
 ``--json`` prints the record; ``--save`` writes it to ``bench/results/<script>.json``, which
 ``bench/report.py`` turns into ``docs/performance.md``. The sweep benches keep their own ``--json``
-(the figures on one line) and take ``--save`` alone: ``record.save(record.record(figures))``.
+(the figures on one line) and take ``--save`` alone (:func:`emit_line`).
 """
 
 from __future__ import annotations
@@ -72,6 +72,21 @@ def emit(args: argparse.Namespace, figures: dict[str, Any]) -> bool:
     if args.json:
         print(json.dumps(done, indent=2, ensure_ascii=False))
     return bool(args.json)
+
+
+def emit_line(args: argparse.Namespace, figures: dict[str, Any]) -> bool:
+    """A sweep bench's ``--save`` (the record) and ``--json`` (the figures alone, on one line); True
+    when they were printed (the script then prints nothing else)."""
+    if args.save:
+        save(record(figures))
+    if args.json:
+        print(json.dumps(figures))
+    return bool(args.json)
+
+
+def one_line_machine() -> str:
+    """The machine and its load now, in the sweep benches' one line."""
+    return f"{platform.machine()}, {os.cpu_count()} logical CPUs, load {os.getloadavg()[0]:.2f}"
 
 
 def save(done: dict[str, Any]) -> None:

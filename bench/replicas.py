@@ -35,17 +35,13 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))  # the on
 import api_support
 import pg_support
 from api_support import Server, wait_final
+from load import throughput
 
 SHORT = {
     "design": "fig5-myring",
     "maneuver": {"type": "turning", "rudder_deg": 15.0, "start_s": 1.0, "hold_depth": True},
     "duration_s": 5.0,
 }
-
-
-def percentile(values: list[float], q: float) -> float:
-    ordered = sorted(values)
-    return ordered[min(len(ordered) - 1, round(q * (len(ordered) - 1)))]
 
 
 async def reads(urls: list[str], path: str, clients: int, seconds: float) -> dict[str, float]:
@@ -77,16 +73,7 @@ async def reads(urls: list[str], path: str, clients: int, seconds: float) -> dic
         asyncio.gather(*(one_client(urls[i % len(urls)]) for i in range(clients))), seconds + 60
     )
     wall = time.perf_counter() - began
-    return {
-        "replicas": len(urls),
-        "clients": clients,
-        "requests": len(latencies),
-        "errors": errors,
-        "wall_s": round(wall, 2),
-        "requests_per_s": round(len(latencies) / wall, 1),
-        "p50_ms": round(1e3 * percentile(latencies, 0.50), 2),
-        "p99_ms": round(1e3 * percentile(latencies, 0.99), 2),
-    }
+    return {"replicas": len(urls), "clients": clients, **throughput(latencies, wall, errors)}
 
 
 def measured(urls: list[str], path: str, clients: int, seconds: float) -> dict[str, float]:

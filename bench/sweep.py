@@ -23,7 +23,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
 import resource
 import statistics
 import threading
@@ -243,11 +242,8 @@ def main() -> None:
     figures = MODES[args.mode](args)
     if args.breakdown:
         figures["breakdown"] = breakdown(args.output_every)
-    figures["machine"] = f"{platform.machine()}, {os.cpu_count()} logical CPUs, load {os.getloadavg()[0]:.2f}"
-    if args.save:
-        record.save(record.record(figures))
-    if args.json:
-        print(json.dumps(figures))
+    figures["machine"] = record.one_line_machine()
+    if record.emit_line(args, figures):
         return
     print(
         f"{figures['points']} points ({figures['failed']} failed) in {figures['wall_s']} s: "

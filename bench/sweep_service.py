@@ -19,9 +19,7 @@ bench/results/sweep_service.json, figures of docs/performance.md (bench/record.p
 from __future__ import annotations
 
 import argparse
-import json
 import os
-import platform
 import sys
 import tempfile
 import threading
@@ -176,12 +174,9 @@ def main() -> None:
         "output_every": args.output_every,
         "results_csv": {"bytes": csv_bytes, "s": round(csv_s, 3)},
         "results_json": {"bytes": json_bytes, "s": round(json_s, 3)},
-        "machine": f"{platform.machine()}, {os.cpu_count()} logical CPUs, load {os.getloadavg()[0]:.2f}",
+        "machine": record.one_line_machine(),
     }
-    if args.save:
-        record.save(record.record(figures))
-    if args.json:
-        print(json.dumps(figures))
+    if record.emit_line(args, figures):
         return
     print(
         f"{figures['points']} points ({figures['failed']} failed) in {figures['wall_s']} s through the "
