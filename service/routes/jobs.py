@@ -28,9 +28,9 @@ from service.routes.runs import (
     follow,
     newest_first,
     queue_once,
-    run_fields,
     stored_design,
     subscribed,
+    summary_of,
 )
 from service.schemas.jobs import JobCreate, JobLinks, JobPage, JobPublic, JobStatusName, JobSummary
 
@@ -61,16 +61,7 @@ def load(services: Services, team: TeamRef, job_id: str) -> Job:
 
 
 def summary(row: Job) -> JobSummary:
-    return JobSummary(
-        id=row.id,
-        status=row.status,  # type: ignore[arg-type]
-        progress=row.progress,
-        maneuver=row.maneuver,
-        n_steps=row.n_steps,
-        design_id=row.design_id,
-        design_version=row.design_version,
-        **run_fields(row, f"/jobs/{row.id}"),
-    )
+    return summary_of(JobSummary, row, f"/jobs/{row.id}")
 
 
 def public(row: Job) -> JobPublic:

@@ -13,6 +13,7 @@ from typing import Any, Protocol, TypeVar
 
 from fastapi import Response
 from fastapi.sse import ServerSentEvent
+from pydantic import BaseModel
 from sqlmodel import col, select
 from starlette.concurrency import run_in_threadpool
 
@@ -26,6 +27,7 @@ from service.pagination import decode, encode
 from service.problems import Problem, ProblemDocument, invalid_field
 
 Run = TypeVar("Run", Job, Study)
+Summary = TypeVar("Summary", bound=BaseModel)
 RETRY_MS = 2000  # the client's reconnection delay after a dropped stream
 
 
@@ -35,9 +37,18 @@ def _seconds(start: datetime | None, end: datetime | None) -> float | None:
     return round((end - start).total_seconds(), 3)
 
 
-def run_fields(row: Job | Study, instance: str) -> dict[str, Any]:
-    """The members a job's and a study's summary share: its times (UTC), how long it queued and ran
-    (so far, while running), its attempts and cancel flag, and its stored problem (``instance``: its URL)."""
+def summary_of(model: type[Summary], row: Job | Study, instance: str) -> Summary:
+    """``model`` (a job's or a study's summary) of ``row``: the run fields (:func:`_run_fields`), and
+    the row's columns of the same names for the others."""
+    run = _run_fields(row, instance)
+    own = {name: getattr(row, name) for name in model.model_fields if name not in run}
+    return model(**own, **run)
+
+
+def _run_fields(row: Job | Study, instance: str) -> dict[str, Any]:
+    """The members a job's and a study's summary share that are not a column as it is: its times
+    (UTC), how long it queued and ran (so far, while running), its attempts and cancel flag, and its
+    stored problem (``instance``: its URL)."""
     created, started, finished = as_utc(row.created_at), as_utc(row.started_at), as_utc(row.finished_at)
     assert created is not None
     running_until = finished or (utcnow() if row.status == JobStatus.running.value else None)

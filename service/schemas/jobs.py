@@ -25,14 +25,16 @@ def _example_scenario() -> dict[str, Any]:
 SCENARIO_EXAMPLE = _example_scenario()
 
 
+def strict_with_example(example: dict[str, Any]) -> ConfigDict:
+    """A body's config: a member it does not declare is refused (422); ``example`` is its schema's."""
+    return ConfigDict(extra="forbid", json_schema_extra={"examples": [example]})
+
+
 class JobCreate(BaseModel):
     """A simulation job: a scenario with its design inline (``scenario.design``) or by ``design_id``."""
 
-    model_config = ConfigDict(
-        extra="forbid",
-        json_schema_extra={
-            "examples": [{"design_id": "6f1c0e7e8a9b4c3d2e1f00112233aabb", "scenario": SCENARIO_EXAMPLE}]
-        },
+    model_config = strict_with_example(
+        {"design_id": "6f1c0e7e8a9b4c3d2e1f00112233aabb", "scenario": SCENARIO_EXAMPLE}
     )
     design_id: str | None = Field(
         default=None, description="a stored design of the team (its current version)"
@@ -50,7 +52,7 @@ class JobLinks(BaseModel):
 
 
 class RunFields(BaseModel):
-    """The members a job's and a study's summary share (``routes.runs.run_fields``): the stored design
+    """The members a job's and a study's summary share (``routes.runs.summary_of``): the stored design
     it runs, its times, attempts, cancel flag and error. A summary lists them after its own, which
     come from its second base (pydantic orders fields from the last base to the first)."""
 

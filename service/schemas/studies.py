@@ -8,7 +8,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field
 
 from service.problems import ProblemDocument
-from service.schemas.jobs import JobStatusName, RunFields
+from service.schemas.jobs import JobStatusName, RunFields, strict_with_example
 from service.schemas.reports import PlotData
 
 # -- studies (issue 11): sweeps, sensitivities, comparisons, optimisations ---------------------------
@@ -50,20 +50,15 @@ class StudyCreate(BaseModel):
 class SweepCreate(StudyCreate):
     """A sweep: the scenario once per combination of the axes' values (docs/exploration-service.md)."""
 
-    model_config = ConfigDict(
-        extra="forbid",
-        json_schema_extra={
-            "examples": [
-                {
-                    "scenario": _SHORT_TURN,
-                    "axes": [
-                        {"path": "maneuver.rudder_deg", "values": [10.0, 15.0]},
-                        {"path": "design.fins.rudder.area_m2", "start": 0.006, "stop": 0.01, "num": 2},
-                    ],
-                    "mode": "grid",
-                }
-            ]
-        },
+    model_config = strict_with_example(
+        {
+            "scenario": _SHORT_TURN,
+            "axes": [
+                {"path": "maneuver.rudder_deg", "values": [10.0, 15.0]},
+                {"path": "design.fins.rudder.area_m2", "start": 0.006, "stop": 0.01, "num": 2},
+            ],
+            "mode": "grid",
+        }
     )
     design_id: str | None = DESIGN_ID_FIELD
     axes: list[dict[str, Any]] = Field(
@@ -83,18 +78,13 @@ class SweepCreate(StudyCreate):
 class SensitivityCreate(StudyCreate):
     """A one-at-a-time sensitivity: the base, then each parameter at × (1 − p) and × (1 + p)."""
 
-    model_config = ConfigDict(
-        extra="forbid",
-        json_schema_extra={
-            "examples": [
-                {
-                    "scenario": _SHORT_TURN,
-                    "parameters": ["design.fins.rudder.area_m2", "speed_m_s"],
-                    "step_percent": 10.0,
-                    "metrics": ["advance_m", "transfer_m"],
-                }
-            ]
-        },
+    model_config = strict_with_example(
+        {
+            "scenario": _SHORT_TURN,
+            "parameters": ["design.fins.rudder.area_m2", "speed_m_s"],
+            "step_percent": 10.0,
+            "metrics": ["advance_m", "transfer_m"],
+        }
     )
     design_id: str | None = DESIGN_ID_FIELD
     parameters: list[str] = Field(
@@ -112,16 +102,11 @@ class SensitivityCreate(StudyCreate):
 class ComparisonCreate(StudyCreate):
     """Designs side by side through the same scenario (the scenario's own design is replaced)."""
 
-    model_config = ConfigDict(
-        extra="forbid",
-        json_schema_extra={
-            "examples": [
-                {
-                    "scenario": {k: v for k, v in _SHORT_TURN.items() if k != "design"},
-                    "designs": ["fig5-myring", "remus100"],
-                }
-            ]
-        },
+    model_config = strict_with_example(
+        {
+            "scenario": {k: v for k, v in _SHORT_TURN.items() if k != "design"},
+            "designs": ["fig5-myring", "remus100"],
+        }
     )
     designs: list[dict[str, Any] | str] = Field(
         description='2 to 20 designs, each a design document, a shipped design\'s name or {"design_id": '
@@ -135,21 +120,16 @@ class ComparisonCreate(StudyCreate):
 class OptimizationCreate(StudyCreate):
     """A bounded optimisation by differential evolution, with constraints (docs/exploration-service.md)."""
 
-    model_config = ConfigDict(
-        extra="forbid",
-        json_schema_extra={
-            "examples": [
-                {
-                    "scenario": _SHORT_TURN,
-                    "variables": [{"path": "design.fins.rudder.area_m2", "lower": 0.005, "upper": 0.012}],
-                    "objective": {"metric": "advance_m", "sense": "min"},
-                    "constraints": [{"kind": "fin_area", "max_m2": 0.04}],
-                    "max_evaluations": 10,
-                    "popsize": 5,
-                    "seed": 1,
-                }
-            ]
-        },
+    model_config = strict_with_example(
+        {
+            "scenario": _SHORT_TURN,
+            "variables": [{"path": "design.fins.rudder.area_m2", "lower": 0.005, "upper": 0.012}],
+            "objective": {"metric": "advance_m", "sense": "min"},
+            "constraints": [{"kind": "fin_area", "max_m2": 0.04}],
+            "max_evaluations": 10,
+            "popsize": 5,
+            "seed": 1,
+        }
     )
     design_id: str | None = DESIGN_ID_FIELD
     variables: list[dict[str, Any]] = Field(description='1 to 10 variables {"path", "lower", "upper"}')

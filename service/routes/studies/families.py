@@ -13,7 +13,7 @@ from service.auth import TeamRef
 from service.deps import Services
 from service.models import Study
 from service.problems import not_found
-from service.routes.runs import run_fields
+from service.routes.runs import summary_of
 from service.schemas.studies import StudyLinks, StudyPublic, StudySummary
 
 
@@ -70,19 +70,7 @@ def load(services: Services, team: TeamRef, family: Family, study_id: str) -> St
 
 
 def summary(row: Study) -> StudySummary:
-    return StudySummary(
-        id=row.id,
-        kind=row.kind,  # type: ignore[arg-type]
-        name=row.name,
-        status=row.status,  # type: ignore[arg-type]
-        progress=row.progress,
-        n_points=row.n_points,
-        n_done=row.n_done,
-        n_failed=row.n_failed,
-        design_id=row.design_id,
-        design_version=row.design_version,
-        **run_fields(row, f"{BY_KIND[row.kind].path}/{row.id}"),
-    )
+    return summary_of(StudySummary, row, f"{BY_KIND[row.kind].path}/{row.id}")
 
 
 def public(row: Study) -> StudyPublic:
