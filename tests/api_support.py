@@ -26,6 +26,25 @@ START_TIMEOUT_S = 60.0
 STOP_TIMEOUT_S = 30.0
 
 
+def die_with_this_process(group: int) -> None:
+    """Stop the process group ``group`` (a server started with ``start_new_session``) when this
+    process is gone without stopping it: a test run killed before its teardown (a timeout, a
+    SIGKILL) leaves no server, workers or cluster behind to load the machine. A shell loop
+    watches both once a second and ends as soon as the group is gone by itself."""
+    me = os.getpid()
+    watch = (
+        f"while kill -0 {me} 2>/dev/null && kill -0 -{group} 2>/dev/null; do sleep 1; done; "
+        f"kill -0 {me} 2>/dev/null || {{ kill -TERM -{group}; sleep 10; kill -KILL -{group}; }} 2>/dev/null"
+    )
+    subprocess.Popen(
+        ["sh", "-c", watch],
+        stdin=subprocess.DEVNULL,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
+
+
 def free_port() -> int:
     with socket.socket() as sock:
         sock.bind(("127.0.0.1", 0))
@@ -150,6 +169,7 @@ def _start(data_dir: Path, args: tuple[str, ...], port: int, settings: dict[str,
         text=True,
         start_new_session=True,
     )
+    die_with_this_process(process.pid)
     server = Server(data_dir, port, process, log_path, dict(settings))
     deadline = time.monotonic() + START_TIMEOUT_S
     while time.monotonic() < deadline:

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
-from api_support import free_port
+from api_support import die_with_this_process, free_port
 
 ROOT = Path(__file__).resolve().parents[1]
 DASK = Path(sys.executable).with_name("dask")
@@ -67,11 +67,11 @@ def start_cluster(log_dir: Path, workers: int = 2, nthreads: int = 1, port: int 
 
     def launch(name: str, *args: str) -> None:
         log = (log_dir / f"{name}.log").open("ab")
-        processes.append(
-            subprocess.Popen(
-                [str(DASK), *args], env=env(), stdout=log, stderr=subprocess.STDOUT, start_new_session=True
-            )
+        process = subprocess.Popen(
+            [str(DASK), *args], env=env(), stdout=log, stderr=subprocess.STDOUT, start_new_session=True
         )
+        die_with_this_process(process.pid)
+        processes.append(process)
 
     launch("scheduler", "scheduler", "--host", "127.0.0.1", "--port", str(port), "--dashboard-address", ":0")
     for i in range(workers):
