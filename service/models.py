@@ -158,7 +158,7 @@ class TrajectoryBlock(SQLModel, table=True):
 
 
 class Study(SQLModel, table=True):
-    """A sweep, sensitivity, comparison or optimisation run in the background (issue 11).
+    """A sweep, sensitivity, comparison or optimisation run in the background.
 
     ``document`` is the normalised study document (its designs inline: a ``design_id`` or a shipped
     name replaced by the document), so a resumed run reads the same study whatever changed since.

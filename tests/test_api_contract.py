@@ -1,4 +1,4 @@
-"""The contract (issue 9, item 9): what the OpenAPI document says and what the server does agree —
+"""The contract: what the OpenAPI document says and what the server does agree —
 400 documented, a design schema that refuses ``{}``, If-Match required, typed result bodies, every
 method in a 405's Allow, and which routes answer without a key (/health and the API description)."""
 

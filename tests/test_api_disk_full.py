@@ -1,4 +1,4 @@
-"""A full data disk (issue 9): a write that finds no room is a clear 507 problem, nothing half
+"""A full data disk: a write that finds no room is a clear 507 problem, nothing half
 stored; the service goes on answering reads, and the database stays intact. The data folder is a
 small tmpfs, so the test needs root (it is skipped elsewhere)."""
 

@@ -1,4 +1,4 @@
-"""Documents that could be stored but not read back (issue 9, items 1, 2 and 4), against a real server:
+"""Documents that could be stored but not read back, against a real server:
 nesting depth, lone surrogates, names in download headers, tiny dt_s, cursors beyond 2^63."""
 
 from __future__ import annotations

@@ -1,5 +1,5 @@
 """A 500 is an ordinary problem response: the keep-alive connection it came on serves the next
-request (issue 9, item 7). The 500 is a real one: a job row no version of the service writes."""
+request. The 500 is a real one: a job row no version of the service writes."""
 
 from __future__ import annotations
 

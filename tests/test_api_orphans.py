@@ -1,4 +1,4 @@
-"""Kill -9 of the service leaves no process behind (issue 9, item 3): its pool workers (one of them
+"""Kill -9 of the service leaves no process behind: its pool workers (one of them
 mid-job), the multiprocessing manager and the resource tracker end with it; the restarted service
 runs the interrupted job once more, and the database is intact."""
 

@@ -1,4 +1,4 @@
-"""Event streams (issue 9, item 6): one change feed per process reads the followed jobs once per
+"""Event streams: one change feed per process reads the followed jobs once per
 tick whatever the number of streams; streams are bounded per team (429) and per process (503),
 each with Retry-After and the bound; a closed stream gives its place back."""
 

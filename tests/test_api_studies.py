@@ -1,4 +1,4 @@
-"""Studies through a real ``auvsim serve`` (issue 11): a sweep to its CSV, a point equal to the job
+"""Studies through a real ``auvsim serve``: a sweep to its CSV, a point equal to the job
 of its scenario, a failed point that does not fail the sweep, results while it runs, cancel, a kill
 -9 and a restart (each point stored once), team isolation, and a sensitivity, a comparison and an
 optimisation end to end (its resume after a kill reusing the stored points)."""

@@ -1,4 +1,4 @@
-"""One dead worker costs one job (issue 9, item 8): of two running jobs only the one whose worker
+"""One dead worker costs one job: of two running jobs only the one whose worker
 was killed runs again (attempts 2), the other runs on undisturbed (attempts 1); both end with one
 result each, and the lost run and the new worker process are logged."""
 

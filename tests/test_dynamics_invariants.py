@@ -1,4 +1,4 @@
-"""Physics invariants of the simulator (issue 3): trim, energy, mirror symmetry, U = rR, current, order 4."""
+"""Physics invariants of the simulator: trim, energy, mirror symmetry, U = rR, current, order 4."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""A download stops being made when the client hangs up (issue 9, item 5): the blocks read are counted.
+"""A download stops being made when the client hangs up: the blocks read are counted.
 
 In process, on Starlette's ``StreamingResponse`` as the route builds it, for the two ways a server
 tells the app that the client left: ASGI ≥ 2.4 (uvicorn: ``send`` raises ``OSError`` on a closed

@@ -1,4 +1,4 @@
-"""Trajectory downloads made block by block (issue 9, item 5): the bytes are the core's txt, csv
+"""Trajectory downloads made block by block: the bytes are the core's txt, csv
 and json exactly, from blocks in the database and from a result stored whole (npz) alike, and no
 piece holds more than one block of rows."""
 

@@ -1,4 +1,4 @@
-"""The response models of geometry, derivatives, metrics and plot data (issue 9, item 9) accept what
+"""The response models of geometry, derivatives, metrics and plot data accept what
 the core makes for every shipped design and scenario, and are in the OpenAPI document (no ``{}``)."""
 
 from __future__ import annotations

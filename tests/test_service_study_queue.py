@@ -1,4 +1,4 @@
-"""The study table as a queue (issue 11): a claim token on every write, each point stored once, the
+"""The study table as a queue: a claim token on every write, each point stored once, the
 stored points kept across a restart, a study counting as one job toward the team's bound."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""The scenario document (issue 3): a design, a maneuver, the start condition, current and solver.
+"""The scenario document: a design, a maneuver, the start condition, current and solver.
 
 ```json
 {"design": "fig5-myring" | {...design document...},

@@ -1,4 +1,4 @@
-"""The study queue is the ``study`` table, its results the ``study_point`` rows (issue 11).
+"""The study queue is the ``study`` table, its results the ``study_point`` rows.
 
 A study moves queued → running → succeeded | failed | cancelled, or running → queued when its run
 is interrupted, by the conditional updates of :mod:`service.jobs.queue` (claiming bumps

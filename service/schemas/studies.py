@@ -1,4 +1,4 @@
-"""A study's bodies (issue 11): the submission of each kind (sweep, sensitivity, comparison,
+"""A study's bodies: the submission of each kind (sweep, sensitivity, comparison,
 optimisation), the public views, the results and the kinds' tables."""
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ from service.problems import ProblemDocument
 from service.schemas.jobs import JobStatusName, RunFields, strict_with_example
 from service.schemas.reports import PlotData
 
-# -- studies (issue 11): sweeps, sensitivities, comparisons, optimisations ---------------------------
+# -- studies: sweeps, sensitivities, comparisons, optimisations ---------------------------
 
 StudyKind = Literal["sweep", "sensitivity", "comparison", "optimization"]
 ResultsFormat = Literal["csv", "json"]

@@ -1,4 +1,4 @@
-"""``/sweeps``, ``/sensitivities``, ``/comparisons``, ``/optimizations``: studies as durable jobs (issue 11).
+"""``/sweeps``, ``/sensitivities``, ``/comparisons``, ``/optimizations``: studies as durable jobs.
 
 One table (``study``), one runner (:mod:`service.jobs.study_runner`), four families of routes
 (:mod:`.families`), the routes they all have made by one function (:mod:`.family_routes`): submit
