@@ -13,13 +13,17 @@ runs in chunks so that the caller can report progress and honour a cancel betwee
 from __future__ import annotations
 
 import math
+import sys
+from pathlib import Path
 from typing import NamedTuple
 
 import numpy as np
 from numba import njit
+from numba.core.dispatcher import Dispatcher
 from numpy.typing import NDArray
 
 from auvsim_core.control.controllers import M_RUDDER, M_STERN, PlanArrays, actuate, commands
+from auvsim_core.dynamics.cache import keep_fresh
 from auvsim_core.dynamics.current import current_ned
 from auvsim_core.dynamics.model import TERMS, VehicleModel
 
@@ -654,3 +658,15 @@ def time_rhs(y: FloatArray, n: int, m: ModelArrays) -> float:
         rhs(y, 0.1 * (i % 3), 0.0, m, out, aux)
         s += out[5]
     return s
+
+
+# Every module whose compiled functions or constants the functions above are compiled with: numba
+# sees only this file's changes, so a change to one of them flushes the cache (dynamics/cache.py).
+SOURCES = tuple(
+    Path(sys.modules[name].__file__ or "")
+    for name in (__name__, actuate.__module__, current_ned.__module__, VehicleModel.__module__)
+)
+COMPILED = [
+    f for f in list(globals().values()) if isinstance(f, Dispatcher) and f.py_func.__module__ == __name__
+]
+keep_fresh("kernel", COMPILED, SOURCES)
