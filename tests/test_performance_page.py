@@ -43,15 +43,23 @@ def test_every_record_says_how_where_and_when_it_was_measured() -> None:
 
 def test_the_readme_quotes_the_measured_figures() -> None:
     records = report().load_records()
+    text = " ".join((ROOT / "README.md").read_text().split())
     derivatives_ms = records["derivatives"]["figures"]["median_of_medians_ms"]
     turning_ms = records["simulate"]["figures"]["turning_250s_ms"]
-    text = " ".join((ROOT / "README.md").read_text().split())
     quoted = re.search(r"derivative set in about ([0-9.]+) ms.*?turning circle in about ([0-9.]+) ms", text)
     assert quoted is not None, "README.md no longer quotes the derivative and turning-circle times"
     want = (f"{derivatives_ms:.2g}", f"{turning_ms:.2g}")
     assert quoted.groups() == want, (
         f"README.md quotes {quoted.groups()} ms, the stored records give {want} ms: update its first "
         "paragraph to the figures of docs/performance.md"
+    )
+    sweep = re.search(r"1,000-point sweep of 100 s turning circles runs in about ([0-9.]+) s", text)
+    assert sweep is not None, "README.md no longer quotes the service's 1,000-point sweep"
+    assert sweep[1] == f"{records['sweep_service']['figures']['wall_s']:.2g}", "README.md's sweep time"
+    suite = re.search(r"pytest about ([0-9.]+) min on 2 cores", text)
+    assert suite is not None, "README.md no longer quotes the suite's time"
+    assert suite[1] == f"{records['ci']['figures']['pytest_s'] / 60:.1f}", (
+        "README.md's suite time (bench/ci.py)"
     )
 
 
