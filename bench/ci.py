@@ -37,13 +37,19 @@ PHASES = (
     ("container_test", re.compile(r"^bash scripts/container-test\.sh")),
 )
 SUMMARY = re.compile(r"^=*\s*(?P<counts>\d+ (?:passed|failed).*?) in (?P<s>[0-9.]+)s")
+# what scripts/container-test.sh prints: the image's size, then its phases' times at the end
+IMAGE = re.compile(r"^\[container-test +\d+s\] built \S+: (?P<mb>\d+) MB")
+PHASE = re.compile(r"^  (?P<name>\S.*?) +(?P<s>\d+) s$")
 
 
-def run(clone: Path, log: Path) -> tuple[int, dict[str, float], str]:
-    """``bash .ci/run`` in ``clone``: its exit status, when each phase began [s], pytest's summary."""
+def run(clone: Path, log: Path) -> tuple[int, dict[str, float], str, dict[str, Any]]:
+    """``bash .ci/run`` in ``clone``: its exit status, when each phase began [s], pytest's summary,
+    and what the container test printed of itself (the image's size [MB], its phases [s])."""
     began = time.monotonic()
     starts: dict[str, float] = {}
     summary = ""
+    container: dict[str, Any] = {"phases_s": {}}
+    in_timings = False
     env = os.environ | {"CI": "true"}
     with log.open("w") as out:
         proc = subprocess.Popen(
@@ -62,9 +68,14 @@ def run(clone: Path, log: Path) -> tuple[int, dict[str, float], str]:
                     starts[name] = time.monotonic() - began
             if SUMMARY.match(line):
                 summary = line.strip("= \n")
+            if image := IMAGE.match(line):
+                container["image_mb"] = int(image["mb"])
+            in_timings = in_timings or line.startswith("timings:")
+            if in_timings and (phase := PHASE.match(line.rstrip("\n"))):
+                container["phases_s"][phase["name"]] = int(phase["s"])
         status = proc.wait()
     starts["end"] = time.monotonic() - began
-    return status, starts, summary
+    return status, starts, summary, container
 
 
 def figures_of(starts: dict[str, float], summary: str) -> dict[str, Any]:
@@ -94,8 +105,9 @@ def main() -> int:
     head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True, check=True)
     subprocess.run(["git", "clone", "-q", str(ROOT), str(clone)], check=True)
     try:
-        status, starts, summary = run(clone, folder / "ci.log")
-        figures = figures_of(starts, summary) | {"commit": head.stdout.strip()[:12], "status": status}
+        status, starts, summary, container = run(clone, folder / "ci.log")
+        figures = figures_of(starts, summary) | {"container": container}
+        figures |= {"commit": head.stdout.strip()[:12], "status": status}
         if status != 0:
             print(f"the run failed ({status}): see {folder / 'ci.log'}; nothing saved", file=sys.stderr)
             args.keep = True

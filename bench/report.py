@@ -261,7 +261,22 @@ def ci_rows(ci: Record) -> list[str]:
         f"| pytest on 2 processes ({f['pytest_summary']}) | {f['pytest_s']:.0f} s | same |",
         "| the container test (the image built and run with podman) | "
         f"{f['container_test_s']:.0f} s | same |",
+        *container_rows(f.get("container", {})),
     ]
+
+
+def container_rows(c: dict[str, Any]) -> list[str]:
+    """What the container test printed of itself: the image's size, each phase's time."""
+    rows = (
+        [f"| the image's size (`podman image inspect`) | {c['image_mb']} MB | same |"]
+        if "image_mb" in c
+        else []
+    )
+    phases = {name: s for name, s in c.get("phases_s", {}).items() if name != "total"}
+    if phases:
+        cells = ", ".join(f"{name} {s} s" for name, s in phases.items())
+        rows.append(f"| the container test's phases, as it prints them | {cells} | same |")
+    return rows
 
 
 TABLE = "| figure | value | command |\n|---|---|---|\n"

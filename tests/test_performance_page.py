@@ -103,6 +103,7 @@ CI_FIGURES = {  # the keys bench/ci.py writes (the test's values)
     "install_s": 95.0, "lint_s": 6.0, "typecheck_s": 25.0, "pytest_s": 280.0, "container_test_s": 29.0,
     "total_s": 435.0, "pytest_summary": "935 passed, 2 warnings", "pytest_own_s": 279.5, "passed": 935,
     "failed": 0, "commit": "0123456789ab", "status": 0,
+    "container": {"image_mb": 781, "phases_s": {"podman build": 12, "server start, /health": 3, "total": 29}},
 }  # fmt: skip
 LATER_FIGURES = {
     "sweep": (SWEEP_FIGURES, "| 11.2 s (89.3 points/s, 0 failed) |"),
@@ -110,7 +111,7 @@ LATER_FIGURES = {
     "streams": (STREAMS_FIGURES, "| 1.6 % of one core |"),
     "downloads": (DOWNLOADS_FIGURES, "| 210 MB → 238 MB (+28.0 MB) |"),
     "mixed": (MIXED_FIGURES, "| GET /jobs/{id} | 1,112 requests, p50 510 ms, p99 3.45 s, 0 errors | same |"),
-    "ci": (CI_FIGURES, "| pytest on 2 processes (935 passed, 2 warnings) | 280 s | same |"),
+    "ci": (CI_FIGURES, "| podman build 12 s, server start, /health 3 s | same |"),
 }
 
 
