@@ -50,3 +50,7 @@ nav:
   - Architecture: architecture.md
   - Development: development.md
   - API reference: reference.md
+
+# a link to a heading that does not exist is a warning, so `--strict` fails on it
+validation:
+  anchors: warn

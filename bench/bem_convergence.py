@@ -1,9 +1,10 @@
 """Mesh convergence of the BEM added mass (capytaine) on prolate spheroids, against Lamb's exact values.
 
-python bench/bem_convergence.py [--ratios 4 8] [--json]
+python bench/bem_convergence.py [--ratios 4 8] [--json] [--save]
 
 For each L/D and mesh (n_axial × n_theta panels): the error of m11, m22 (= m33) and m66 (= m55) against
 Lamb (1932, §373) and the wall time of one 6×6 solution. Ends with one JSON line (all the figures).
+``--save`` writes bench/results/bem_convergence.json, figures of docs/performance.md.
 """
 
 from __future__ import annotations
@@ -12,6 +13,8 @@ import argparse
 import json
 import math
 from typing import Any
+
+import record
 
 from auvsim_core.hull.spheroid import ProlateSpheroid
 from auvsim_core.hydro.added_mass import lamb_coefficients
@@ -52,6 +55,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--ratios", type=float, nargs="+", default=[4.0, 8.0])
     parser.add_argument("--json", action="store_true", help="print only the JSON line")
+    record.add_arguments(parser, json_option=False)
     args = parser.parse_args()
     rows = [row for ratio in args.ratios for row in convergence(ratio)]
     if not args.json:
@@ -64,7 +68,10 @@ def main() -> None:
                 f" {r['time_s']:>7.2f} {100 * r['err_m11']:>+8.3f} {100 * r['err_m22']:>+8.3f}"
                 f" {100 * r['err_m66']:>+8.3f}"
             )
-    print(json.dumps({"bench": "bem_convergence", "rho_kg_m3": RHO, "diameter_m": DIAMETER_M, "rows": rows}))
+    figures = {"rho_kg_m3": RHO, "diameter_m": DIAMETER_M, "rows": rows}
+    if args.save:
+        record.save(record.record(figures))
+    print(json.dumps({"bench": "bem_convergence", **figures}))
 
 
 if __name__ == "__main__":

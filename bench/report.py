@@ -23,7 +23,15 @@ ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "bench" / "results"
 PAGE = ROOT / "docs" / "performance.md"
 SCRIPTS = ("derivatives", "simulate", "load", "replicas", "sweep_dask")  # the records the page needs
-LATER = ("sweep", "sweep_service", "streams", "downloads", "mixed", "ci")  # each with its section once stored
+LATER = (
+    "sweep",
+    "sweep_service",
+    "streams",
+    "downloads",
+    "mixed",
+    "bem_convergence",
+    "ci",
+)  # each with its section once stored
 MEASURE = "\n".join(f"python bench/{name}.py --save" for name in (*SCRIPTS, *LATER))
 COMMAND = "python bench/report.py"
 
@@ -250,14 +258,26 @@ def mixed_rows(mixed: Record) -> list[str]:
     return rows
 
 
+def bem_rows(bem: Record) -> list[str]:
+    out: list[str] = []
+    for r in bem["figures"]["rows"]:
+        errors = ", ".join(f"{k} {100 * r[f'err_{k}']:+.2f} %" for k in ("m11", "m22", "m66"))
+        command = "same" if out else f"`{bem['command']}`"
+        out.append(
+            f"| L/D {r['length_to_diameter']:g}, mesh {r['n_axial']} × {r['n_theta']} (axial × around, "
+            f"{r['n_panels']:,} panels) | {r['time_s']:.2f} s; against Lamb {errors} | {command} |"
+        )
+    return out
+
+
 def ci_rows(ci: Record) -> list[str]:
     f = ci["figures"]
     return [
-        f"| `bash .ci/run` on a fresh clone of {f['commit']}, from the clone to the end | "
+        f"| `bash .ci/run` on a fresh clone of {f['commit']}, start to end | "
         f"{f['total_s'] / 60:.1f} min | `{ci['command']}` |",
         f"| the clone's install (virtual environment from the lock files, the kernels compiled) | "
         f"{f['install_s']:.0f} s | same |",
-        f"| ruff, import-linter / mypy | {f['lint_s']:.0f} s / {f['typecheck_s']:.0f} s | same |",
+        f"| ruff, import-linter and mypy | {f['lint_s'] + f['typecheck_s']:.0f} s | same |",
         f"| pytest on 2 processes ({f['pytest_summary']}) | {f['pytest_s']:.0f} s | same |",
         "| the container test (the image built and run with podman) | "
         f"{f['container_test_s']:.0f} s | same |",
@@ -336,6 +356,13 @@ list, the design list, one design, a job's metrics and (one time in ten) a submi
 turning job, against a fresh `auvsim serve` with the demo designs; the clients, the server and its
 workers share the two CPUs ([The service](service.md)).""",
         mixed_rows,
+    ),
+    "bem_convergence": (
+        "The 3-D added mass (BEM)",
+        """One 6×6 added-mass solution by capytaine (direct method, unbounded fluid) on prolate spheroids
+of 0.2 m diameter, mesh by mesh: its wall time and its errors against Lamb's exact values (1932,
+§373). The default mesh of a design is 80 × 64 ([BEM](bem.md)).""",
+        bem_rows,
     ),
     "ci": (
         "The CI run",

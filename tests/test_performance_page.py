@@ -99,6 +99,11 @@ MIXED_FIGURES = {  # the keys bench/mixed.py writes (the test's values)
     "routes": {"GET /jobs/{id}": {"requests": 1112, "p50_ms": 509.9, "p99_ms": 3452.5, "errors": 0}},
     "server_rss_mb": [[0, 203.0], [60, 243.0]], "server_log_lines_naming_an_error": 0,
 }  # fmt: skip
+BEM_FIGURES = {  # the keys bench/bem_convergence.py writes (the test's values)
+    "rho_kg_m3": 1026.0, "diameter_m": 0.2,
+    "rows": [{"length_to_diameter": 4.0, "n_axial": 80, "n_theta": 64, "n_panels": 5120, "time_s": 2.1,
+              "err_m11": 0.0021, "err_m22": -0.0011, "err_m66": 0.0026, "asymmetry": 1e-6}],
+}  # fmt: skip
 CI_FIGURES = {  # the keys bench/ci.py writes (the test's values)
     "install_s": 95.0, "lint_s": 6.0, "typecheck_s": 25.0, "pytest_s": 280.0, "container_test_s": 29.0,
     "total_s": 435.0, "pytest_summary": "935 passed, 2 warnings", "pytest_own_s": 279.5, "passed": 935,
@@ -111,6 +116,7 @@ LATER_FIGURES = {
     "streams": (STREAMS_FIGURES, "| 1.6 % of one core |"),
     "downloads": (DOWNLOADS_FIGURES, "| 210 MB → 238 MB (+28.0 MB) |"),
     "mixed": (MIXED_FIGURES, "| GET /jobs/{id} | 1,112 requests, p50 510 ms, p99 3.45 s, 0 errors | same |"),
+    "bem_convergence": (BEM_FIGURES, "| 2.10 s; against Lamb m11 +0.21 %, m22 -0.11 %, m66 +0.26 % |"),
     "ci": (CI_FIGURES, "| podman build 12 s, server start, /health 3 s | same |"),
 }
 
