@@ -158,7 +158,7 @@ class StudyResult:
             columns = [*fixed, *(m for m in metrics if m not in fixed), "status", "error"]
         writer.writerow(columns)
         for row in self.rows():
-            writer.writerow([_csv_cell(row[c]) for c in columns])
+            writer.writerow([csv_cell(row[c]) for c in columns])
         return buf.getvalue()
 
     def to_dict(self) -> dict[str, Any]:
@@ -305,7 +305,19 @@ class StudyResult:
         return json_safe(out)
 
 
-def _csv_cell(value: Any) -> Any:
+def csv_cell(value: Any) -> Any:
+    """A value as the results' CSV writes it: nothing for None, ``true``/``false`` for a bool.
+
+    Parameters
+    ----------
+    value : Any
+        A metric, a figure or an assignment of one point.
+
+    Returns
+    -------
+    Any
+        What ``csv.writer`` is given for it (the service streams the same cells a page at a time).
+    """
     if value is None:
         return ""
     if isinstance(value, bool):

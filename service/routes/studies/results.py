@@ -7,7 +7,6 @@ import csv
 import io
 import json
 from collections.abc import Iterator
-from typing import Any
 
 from auvsim_core import api
 from service.deps import Services
@@ -39,14 +38,6 @@ def _columns(study: api.Study, pages: Iterator[list[api.PointResult]]) -> tuple[
     return api.StudyResult(study, stand_ins).columns(), units
 
 
-def _cell(value: Any) -> Any:
-    if value is None:
-        return ""
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    return value
-
-
 def results_csv(services: Services, row: Study) -> Iterator[bytes]:
     """The results' CSV: a header of the columns (units in the names), a line per stored point."""
     assert row.pk is not None
@@ -60,7 +51,7 @@ def results_csv(services: Services, row: Study) -> Iterator[bytes]:
         buf.seek(0)
         buf.truncate()
         for r in api.StudyResult(study, tuple(page)).rows():
-            writer.writerow([_cell(r.get(c)) for c in columns])
+            writer.writerow([api.csv_cell(r.get(c)) for c in columns])
         yield buf.getvalue().encode()
 
 
