@@ -63,8 +63,13 @@ postgres:
 # The suite in a random order (pytest-randomly; the seed is printed, `-p randomly -p "randomly_seed=N"`
 # replays it) on two processes, each test file on one of them (its real servers shared there); the 20
 # slowest tests listed at the end (docs/development.md says why each takes its time).
+# pytest's processes, each given whole files (a module's server is started once), the longest first
+# (tests/conftest.py orders them by the last CI run's times, bench/ci.py); more processes than the
+# 2 cores, since part of the suite's time is spent waiting on real processes (a server's start, a
+# restart, a lease) with a core idle. The JUnit file gives bench/ci.py each file's time.
+TEST_WORKERS ?= 3
 test: install lint typecheck browser postgres
-	$(BIN)/python -m pytest -n 2 --dist loadfile --durations=20
+	$(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadfile --no-loadscope-reorder --durations=20 --junitxml=test-artifacts/junit.xml
 
 # Lock files from pyproject.toml's ranges (pip-tools): base (the image: the service with PostgreSQL's
 # driver, and its Dask scheduler and workers) and test (make, CI).

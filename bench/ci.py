@@ -25,6 +25,7 @@ import tempfile
 import time
 from pathlib import Path
 from typing import Any
+from xml.etree import ElementTree
 
 import record
 
@@ -102,6 +103,17 @@ def figures_of(starts: dict[str, float], summary: str) -> dict[str, Any]:
     }
 
 
+def file_seconds(junit: Path) -> dict[str, float]:
+    """Each test file's summed test time [s] (setup, call and teardown) from pytest's JUnit XML: what
+    the suite's ordering reads (``tests/conftest.py``: the longest files first)."""
+    seconds: dict[str, float] = {}
+    for case in ElementTree.parse(junit).getroot().iter("testcase"):
+        module = case.get("classname", "").removeprefix("tests.").split(".")[0]  # tests.test_x[.Class]
+        path = f"tests/{module}.py"
+        seconds[path] = seconds.get(path, 0.0) + float(case.get("time", 0.0))
+    return {path: round(s, 1) for path, s in sorted(seconds.items(), key=lambda item: -item[1])}
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--keep", action="store_true", help="leave the clone and ci.log in place")
@@ -116,6 +128,8 @@ def main() -> int:
         slowest = container.pop("slowest")
         figures = figures_of(starts, summary) | {"container": container, "slowest_tests": slowest}
         figures |= {"commit": head.stdout.strip()[:12], "status": status}
+        if (junit := clone / "test-artifacts" / "junit.xml").exists():
+            figures["file_seconds"] = file_seconds(junit)
         if status != 0:
             print(f"the run failed ({status}): see {folder / 'ci.log'}; nothing saved", file=sys.stderr)
             args.keep = True

@@ -3,6 +3,7 @@ storage and service tests."""
 
 from __future__ import annotations
 
+import json
 import threading
 import time
 from collections.abc import Callable, Iterator, Sequence
@@ -21,6 +22,21 @@ from auvsim_core import library
 from auvsim_core.design import Design, parse_design
 from service import migrations
 from service.db import Database
+
+# -- the order of the files: the longest first -----------------------------------------------------
+
+RECORD = Path(__file__).parent.parent / "bench" / "results" / "ci.json"
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """The files in the order of their time in the last CI run (``bench/ci.py``), longest first, a
+    file not in it first of all; the tests of a file in their order. pytest-xdist's ``loadfile``
+    gives each process the next file in this order as it becomes free (the Makefile turns off its own
+    reordering by number of tests): the longest files no longer start last, with one process busy
+    for a minute while the other waits."""
+    recorded = json.loads(RECORD.read_text())["figures"].get("file_seconds", {}) if RECORD.exists() else {}
+    unknown = max(recorded.values(), default=0.0) + 1.0
+    items.sort(key=lambda item: -recorded.get(item.nodeid.split("::")[0], unknown))
 
 
 @pytest.fixture(params=library.names("designs"))

@@ -21,7 +21,7 @@ from auvsim_core import api, library
 from service.downloads import WRITERS
 from service.jobs.blocks import BLOCK_ROWS, InMemoryRows
 
-BLOCKS = 40
+BLOCKS = 8  # 32,768 rows: enough blocks that a hang-up after 2 leaves most unread
 
 
 class CountingRows(InMemoryRows):
