@@ -6,6 +6,8 @@ derivatives, simulation) takes the :class:`Design` it returns and trusts its val
 
 from __future__ import annotations
 
+import functools
+import json
 from collections.abc import Mapping
 from dataclasses import dataclass, field, fields, replace
 from typing import Any
@@ -262,7 +264,23 @@ def parse_design(doc: Any) -> Design:
     """Validate a design document and return the :class:`Design` it describes (docs/architecture.md).
 
     Raises :class:`DesignError` naming the first offending field, its value and the allowed range.
+    The same document (its JSON text, in its own key order) gives the same :class:`Design`, read
+    once: a sweep's points share a few designs, and their validation was a third of a point's cost
+    outside its run.
     """
+    try:
+        text_of = json.dumps(doc, separators=(",", ":"))
+    except (TypeError, ValueError):  # not a JSON document (a Python caller's object): read as it is
+        return _parse_design(doc)
+    return _parse_design_text(text_of)
+
+
+@functools.lru_cache(maxsize=64)
+def _parse_design_text(text_of: str) -> Design:
+    return _parse_design(json.loads(text_of))
+
+
+def _parse_design(doc: Any) -> Design:
     if not isinstance(doc, Mapping):
         raise DesignError("design", type(doc).__name__, "a JSON object")
     known_keys(doc, KEYS)
