@@ -37,6 +37,8 @@ PHASES = (
     ("pytest", re.compile(r"^\.venv/bin/python -m pytest")),
     ("container_test", re.compile(r"^bash scripts/container-test\.sh")),
 )
+# make echoes the pytest command with -n expanded
+WORKERS = re.compile(r"^\.venv/bin/python -m pytest .*-n (?P<n>\d+)")
 SUMMARY = re.compile(r"^=*\s*(?P<counts>\d+ (?:passed|failed).*?) in (?P<s>[0-9.]+)s")
 # what scripts/container-test.sh prints: the image's size, then its phases' times at the end
 IMAGE = re.compile(r"^\[container-test +\d+s\] built \S+: (?P<mb>\d+) MB")
@@ -70,6 +72,8 @@ def run(clone: Path, log: Path) -> tuple[int, dict[str, float], str, dict[str, A
             for name, pattern in PHASES:
                 if name not in starts and pattern.match(line):
                     starts[name] = time.monotonic() - began
+            if workers := WORKERS.match(line):
+                container["pytest_workers"] = int(workers["n"])
             if SUMMARY.match(line):
                 summary = line.strip("= \n")
             if slow := SLOW.match(line):
@@ -125,8 +129,9 @@ def main() -> int:
     subprocess.run(["git", "clone", "-q", str(ROOT), str(clone)], check=True)
     try:
         status, starts, summary, container = run(clone, folder / "ci.log")
-        slowest = container.pop("slowest")
-        figures = figures_of(starts, summary) | {"container": container, "slowest_tests": slowest}
+        slowest, workers = container.pop("slowest"), container.pop("pytest_workers", None)
+        figures = figures_of(starts, summary) | {"pytest_workers": workers}
+        figures |= {"container": container, "slowest_tests": slowest}
         figures |= {"commit": head.stdout.strip()[:12], "status": status}
         if (junit := clone / "test-artifacts" / "junit.xml").exists():
             figures["file_seconds"] = file_seconds(junit)
