@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from auvsim_core import api
-from auvsim_core.explore.reading import MAIN_METRICS
 from auvsim_core.explore.specs import Optimization, Sensitivity
+from auvsim_core.maneuvers.catalog import MANEUVERS, metric_names
 
 
 def scenario(**extra: Any) -> dict[str, Any]:
@@ -167,7 +167,7 @@ def test_a_sensitivity_has_the_base_then_each_parameter_low_and_high() -> None:
     )  # fmt: skip
     spec = study.spec
     assert isinstance(spec, Sensitivity)
-    assert spec.metrics == MAIN_METRICS["turning"]
+    assert spec.metrics == MANEUVERS["turning"].SENSITIVITY_METRICS
     assert spec.skipped == {"design.mass.xg_m": "zero in the base: a relative step does not move it"}
     points = study.points()
     assert [p.assignments for p in points] == [
@@ -324,11 +324,10 @@ def test_an_optimisation_variable_outside_its_fields_range_is_refused() -> None:
 
 
 def test_the_metric_names_of_each_maneuver_are_those_its_runs_have() -> None:
-    # METRICS is written out so that studies are checked before any run: it must name what the runs
-    # give, every one of them (the shipped scenarios, in a current and cut short, and a run that stops)
-    from auvsim_core.explore.reading import METRICS
-
-    given: dict[str, set[str]] = {kind: set() for kind in METRICS}
+    # each maneuver declares its metric names so that studies are checked before any run: they must
+    # be what the runs give, every one of them (the shipped scenarios, in a current and cut short,
+    # and a run that stops)
+    given: dict[str, set[str]] = {kind: set() for kind in MANEUVERS}
     for name in library_names():
         doc = api.library.load("scenarios", name)
         for variant in (
@@ -341,9 +340,9 @@ def test_the_metric_names_of_each_maneuver_are_those_its_runs_have() -> None:
     light = api.library.load("scenarios", "straight") | {"initial_depth_m": 0.5, "duration_s": 200.0}
     light["design_patch"] = {"mass": {"mass_kg": 35.0}}  # 2 kg light: it rises and stops at the surface
     stopped = set(api.simulate(api.parse_scenario(light)).metrics)
-    assert {"stop_reason", "stop_time_s"} <= stopped <= METRICS["straight"] | {"maneuver", "undefined"}
+    assert {"stop_reason", "stop_time_s"} <= stopped <= {*metric_names("straight"), "maneuver", "undefined"}
     for kind, names in given.items():
-        assert names | {"stop_reason", "stop_time_s"} == METRICS[kind], kind
+        assert names | {"stop_reason", "stop_time_s"} == set(metric_names(kind)), kind
 
 
 def library_names() -> list[str]:

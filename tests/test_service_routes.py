@@ -99,6 +99,7 @@ def test_health_version_and_catalog(client: TestClient) -> None:
     assert families == ["myring", "suboff", "drdc", "series58", "offsets"]
     assert "NACA0012" in [s["name"] for s in client.get("/catalog/fin-sections").json()]
     assert client.get("/catalog/hydro-switches").json() == api.hydro_switches()
+    assert client.get("/catalog/maneuvers").json() == api.maneuvers()
     for kind in ("designs", "scenarios"):  # the shipped documents, as the core reads them
         shipped = client.get(f"/catalog/{kind}").json()
         assert [d["name"] for d in shipped] == api.library.names(kind)

@@ -1,4 +1,4 @@
-"""One result of a simulation (simulation/result.py), made in one place (metrics.measure): the
+"""One result of a simulation (simulation/result.py), made in one place (simulation.measure): the
 facade's simulate and a study's point measure a run the same way, and the trajectory is built only
 when it is read."""
 

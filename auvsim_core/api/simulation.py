@@ -1,6 +1,6 @@
 """The facade's simulation stage: a scenario document validated, run and measured.
 
-:func:`simulate` is ``metrics.measure``: the run and its metrics as one
+:func:`simulate` is ``simulation.measure``: the run and its metrics as one
 :class:`SimulationResult` (the same composition a study's point uses); the compiled simulator is
 loaded when it is first called, so that reading a scenario does not load it.
 """
@@ -106,9 +106,30 @@ def simulate(
     >>> print(f"advance {result.metrics['advance_m']:.2f} m")
     advance 7.96 m
     """
-    from auvsim_core.metrics import measure
+    from auvsim_core.simulation.measure import measure
 
     return measure(scenario, progress=progress, should_cancel=should_cancel)
+
+
+def maneuvers() -> list[dict[str, Any]]:
+    """The maneuver catalog: each registered maneuver with its settings, metrics and duration.
+
+    Returns
+    -------
+    list of dict
+        One document per maneuver (``straight``, ``turning``, …): ``type``, ``title``,
+        ``reference``, ``duration_s``, ``settings`` (name, kind, label, unit, default, range),
+        ``metrics`` and ``sensitivity_metrics``.
+
+    Examples
+    --------
+    >>> turning = next(m for m in maneuvers() if m["type"] == "turning")
+    >>> [(s["name"], s["unit"], s["default"]) for s in turning["settings"]][:2]
+    [('rudder_deg', 'deg', 15.0), ('start_s', 's', 5.0)]
+    """
+    from auvsim_core.maneuvers.catalog import catalog
+
+    return catalog()
 
 
 def warm_up() -> float:

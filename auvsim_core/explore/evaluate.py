@@ -286,10 +286,10 @@ def _run_point(
     plot_points: int = 0,
     should_cancel: Callable[[], bool] | None = None,
 ) -> tuple[SimulationResult, bytes | None, dict[str, Any] | None]:
-    """The run and its metrics (``metrics.measure``, as ``api.simulate``), with the kept
+    """The run and its metrics (``simulation.measure``, as ``api.simulate``), with the kept
     trajectory's bytes and the plot data when the study asks for them (else never built)."""
     from auvsim_core.export.trajectory import to_npz_bytes
-    from auvsim_core.metrics import measure
+    from auvsim_core.simulation.measure import measure
 
     result = measure(scenario, model=model, should_cancel=should_cancel)
     trajectory = to_npz_bytes(result.trajectory) if keep_trajectory else None

@@ -28,90 +28,13 @@ from auvsim_core.explore.specs import (
     Sweep,
     Variable,
 )
+from auvsim_core.maneuvers.catalog import MANEUVERS, metric_names
 from auvsim_core.sname import NAMES
 from auvsim_core.validate import check_number, choice, integer, join, known_keys, number, number_list
 
 MAX_AXES = 8
 MAX_DESIGNS = 20
 MAX_VARIABLES = 10
-
-MAIN_METRICS: dict[str, tuple[str, ...]] = {
-    "turning": ("tactical_diameter_m", "advance_m", "transfer_m", "steady_turning_diameter_m",
-                "speed_loss_fraction"),
-    "helical": ("helix_diameter_m", "helix_pitch_m", "descent_rate_m_s"),
-    "depth_change": ("rise_time_s", "overshoot_m", "settling_time_s", "max_pitch_deg"),
-    "zigzag": ("first_overshoot_deg", "second_overshoot_deg", "period_s"),
-    "straight": ("mean_speed_m_s", "depth_drift_m", "heading_drift_deg"),
-    "schedule": ("mean_speed_m_s", "depth_drift_m", "heading_drift_deg"),
-}  # fmt: skip
-"""A sensitivity's default metrics, by maneuver type."""
-
-_EVERY_RUN = (
-    "trim_rpm",
-    "trim_thrust_n",
-    "initial_speed_m_s",
-    "min_speed_m_s",
-    "max_roll_deg",
-    "max_pitch_deg",
-    "depth_drift_m",
-    "length_m",
-    "stop_reason",
-    "stop_time_s",
-)
-_TURN = (
-    "advance_m",
-    "transfer_m",
-    "tactical_diameter_m",
-    "tactical_diameter_L",
-    "steady_turning_diameter_m",
-    "steady_turning_diameter_L",
-    "speed_loss_fraction",
-    "steady_speed_m_s",
-    "advance_over_ground_m",
-    "transfer_over_ground_m",
-    "tactical_diameter_over_ground_m",
-    "tactical_diameter_over_ground_L",
-    "steady_turning_diameter_over_ground_m",
-    "steady_turning_diameter_over_ground_L",
-    "speed_loss_over_ground_fraction",
-    "steady_speed_over_ground_m_s",
-    "steady_time_s",
-    "steady_drift_angle_deg",
-    "steady_roll_deg",
-    "steady_yaw_rate_deg_s",
-    "time_to_90deg_s",
-    "time_to_180deg_s",
-    "turn_direction",
-)
-_HELIX = (
-    "helix_diameter_m",
-    "helix_diameter_L",
-    "helix_diameter_over_ground_m",
-    "helix_pitch_m",
-    "descent_rate_m_s",
-    "depth_change_rate_L_per_10s",
-)
-_STEP = ("rise_time_s", "depth_change_rate_L_per_10s", "settling_time_s", "overshoot_m", "depth_error_m")
-_ZIGZAG = (
-    "first_overshoot_deg",
-    "second_overshoot_deg",
-    "overshoot_angles_deg",
-    "period_s",
-    "time_to_first_switch_s",
-)
-_RUN = ("mean_speed_m_s", "heading_drift_deg")
-METRICS: dict[str, frozenset[str]] = {
-    "turning": frozenset((*_EVERY_RUN, *_TURN)),
-    "helical": frozenset((*_EVERY_RUN, *_TURN, *_HELIX)),
-    "depth_change": frozenset((*_EVERY_RUN, *_STEP, *("return_" + name for name in _STEP), "max_depth_m")),
-    "zigzag": frozenset((*_EVERY_RUN, *_ZIGZAG)),
-    "straight": frozenset((*_EVERY_RUN, *_RUN)),
-    "schedule": frozenset((*_EVERY_RUN, *_RUN)),
-}  # fmt: skip
-"""Every metric a run of each maneuver type may have (``metrics.compute_metrics``; which ones a run
-has depends on its scenario: a depth schedule's return, a run that stops early). Written here, not
-read from a run, so that a study is checked before any runs (tests/test_explore_study.py checks it
-against runs of every shipped scenario)."""
 
 OVERRIDE_PREFIX = "design.derivatives_override."
 
@@ -328,7 +251,7 @@ def _sensitivity(doc: Mapping[str, Any], raw: dict[str, Any], normalised: dict[s
         for i, m in enumerate(metrics):
             _metric(f"metrics[{i}]", m, maneuver)
     else:
-        metrics = list(MAIN_METRICS[maneuver])
+        metrics = list(MANEUVERS[maneuver].SENSITIVITY_METRICS)
     return Sensitivity(tuple(parameters), step, tuple(metrics), skipped)
 
 
@@ -440,11 +363,11 @@ def _optimization(doc: Mapping[str, Any], raw: dict[str, Any], normalised: dict[
 
 
 def _metric(field_: str, name: Any, maneuver: str) -> str:
-    """``name`` if it is a metric of the ``maneuver`` type (:data:`METRICS`), else the refusal,
-    with the closest one."""
+    """``name`` if it is a metric of the ``maneuver`` type (``maneuvers.catalog.metric_names``), else
+    the refusal, with the closest one."""
     if not isinstance(name, str) or not name:
         raise DesignError(field_, name, "a metric name, e.g. tactical_diameter_m")
-    known = sorted(METRICS[maneuver])
+    known = sorted(metric_names(maneuver))
     if name not in known:
         close = suggestion(name, known)
         hint = f"did you mean `{close}`? " if close else ""

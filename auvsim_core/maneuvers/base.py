@@ -1,8 +1,13 @@
-"""What every maneuver is: a validated parameter set that yields a :class:`ControlPlan`.
+"""What every maneuver is: one registered class (``maneuvers/catalog.py``) that declares it whole.
 
-Angles are degrees in documents and radians in plans (README, Conventions). Each maneuver's
-defaults are its dataclass's field defaults; its reader (``Maneuver._read``) takes them from the
-class (``cls.rudder_deg``), so that a default is written once.
+A maneuver's class gives its settings (each dataclass field declared with
+:func:`~auvsim_core.maneuvers.setting.setting`: default, unit, range, label), its fin laws
+(``_fins``), its metrics (``measure``, the names it puts in ``METRICS``), the metrics a
+sensitivity study reads by default (``SENSITIVITY_METRICS``), and a title, a reference and a run's
+typical duration for the catalog. The scenario reader, the metrics, the studies, the catalog and
+the GUI's form all read the class: adding a maneuver is one file and one catalog line.
+
+Angles are degrees in documents and radians in plans (README, Conventions).
 """
 
 from __future__ import annotations
@@ -11,26 +16,42 @@ import math
 from abc import ABC, abstractmethod
 from collections.abc import Mapping
 from dataclasses import asdict, dataclass, fields
-from typing import Any, ClassVar, Self
+from typing import TYPE_CHECKING, Any, ClassVar, Self
 
 import numpy as np
 
 from auvsim_core.control.controllers import DEPTH_PD, HEADING_PD, HOLD, SCHEDULE, Channel, ControlPlan
 from auvsim_core.design import Design
-from auvsim_core.errors import DesignError
+from auvsim_core.maneuvers.setting import Setting, read_setting, settings_of, write_setting
 from auvsim_core.validate import join, known_keys, number, section
+
+if TYPE_CHECKING:
+    from auvsim_core.metrics.common import MetricSet
+    from auvsim_core.simulation.trajectory import Columns
 
 
 @dataclass(frozen=True)
 class Maneuver(ABC):
-    """A maneuver type: ``kind``, ``start_s`` (execute time for the metrics), a plan, its JSON.
+    """A maneuver type: ``kind``, ``start_s`` (execute time for the metrics), a plan, its metrics.
 
-    Each maneuver is a frozen dataclass of this class whose fields are its parameters and their
-    defaults the document's; it gives its reader (``_read``) and its fin laws (``_fins``), and the
-    public methods below serve them all.
+    Each maneuver is a frozen dataclass of this class whose fields are its settings; it gives its
+    fin laws (``_fins``) and its metrics (``measure``), and the public methods below serve them
+    all. A setting whose default depends on the design or on another setting overrides
+    ``_default``.
     """
 
     kind: ClassVar[str]
+    """``maneuver.type`` in the scenario document."""
+    TITLE: ClassVar[str]
+    """The maneuver in a few words."""
+    REFERENCE: ClassVar[str]
+    """Where it is defined (the paper's section, a standard)."""
+    DURATION_S: ClassVar[float]
+    """A run long enough to measure it from the execute time [s] (a form's time for it)."""
+    METRICS: ClassVar[tuple[str, ...]]
+    """The metrics that :meth:`measure` puts, beside those of every run."""
+    SENSITIVITY_METRICS: ClassVar[tuple[str, ...]]
+    """The metrics a sensitivity study of this maneuver reads when it names none."""
 
     @property
     @abstractmethod
@@ -39,7 +60,7 @@ class Maneuver(ABC):
 
     @classmethod
     def from_document(cls, doc: Mapping[str, Any], path: str, design: Design) -> Self:
-        """The maneuver of a scenario's ``maneuver`` object, each absent key at its field default.
+        """The maneuver of a scenario's ``maneuver`` object, each absent key at its default.
 
         Parameters
         ----------
@@ -60,23 +81,42 @@ class Maneuver(ABC):
         DesignError
             A value out of its range, naming the field.
         """
-        return cls(**cls._read(doc, path, design))
+        read: dict[str, Any] = {}
+        for spec in cls.settings():  # in the order of the fields: a default may depend on those before
+            read[spec.name] = read_setting(doc, spec, path, design, cls._default(spec, read, design))
+        return cls(**read)
+
+    @classmethod
+    def settings(cls) -> tuple[Setting, ...]:
+        """The settings of this maneuver's document (beside ``type`` and ``gains``).
+
+        Returns
+        -------
+        tuple of Setting
+            One per field, in the order of the fields.
+        """
+        return settings_of(cls)
 
     @classmethod
     def keys(cls) -> tuple[str, ...]:
-        """The keys of this maneuver's document beside ``type`` and ``gains``: its fields' names.
+        """The keys of this maneuver's document beside ``type`` and ``gains``: its settings' names.
 
         Returns
         -------
         tuple of str
-            The parameters, in the order of the fields.
+            The settings' names, in the order of the fields.
         """
-        return tuple(f.name for f in fields(cls))
+        return tuple(s.name for s in cls.settings())
 
     @classmethod
-    @abstractmethod
-    def _read(cls, doc: Mapping[str, Any], path: str, design: Design) -> dict[str, Any]:
-        """The fields of :meth:`from_document`'s maneuver, by name (the defaults: ``cls.<field>``)."""
+    def _default(cls, spec: Setting, read: Mapping[str, Any], design: Design) -> Any:
+        """The value of ``spec`` when the document leaves it out: its field's default (None when
+        required). ``read`` holds the settings read before it."""
+        return None if spec.required else getattr(cls, spec.name)
+
+    def default_initial_depth_m(self) -> float | None:
+        """The scenario's initial depth when its document gives none [m]; None: the scenario's own."""
+        return None
 
     def plan(self, gains: Gains, initial_depth_m: float, initial_heading_rad: float) -> ControlPlan:
         """The fin laws of this maneuver from a start condition.
@@ -106,121 +146,33 @@ class Maneuver(ABC):
         """``Gains.apply``'s zigzag law of a ``ZIGZAG`` channel (none here)."""
         return {}
 
+    @abstractmethod
+    def measure(self, traj: Columns, length_m: float, out: MetricSet) -> None:
+        """Put this maneuver's metrics (:attr:`METRICS`) of a run into ``out``.
+
+        Parameters
+        ----------
+        traj : Columns
+            The run's columns (``simulation.trajectory.COLUMNS``).
+        length_m : float
+            The vehicle's length [m], for the figures in lengths.
+        out : MetricSet
+            Where the metrics are put (every run's are already there).
+        """
+
     def to_dict(self) -> dict[str, Any]:
         """The maneuver as the scenario document writes it, defaults filled in.
 
         Returns
         -------
         dict
-            ``type`` and the maneuver's parameters by their field names (angles [deg], times [s],
-            a list of points as a list of objects).
+            ``type`` and the maneuver's settings by their names, in the order of the fields
+            (angles [deg], times [s], a table as a list of row objects).
         """
-        return {"type": self.kind, **self._document()}
-
-    def _document(self) -> dict[str, Any]:
-        """The parameters of :meth:`to_dict`: every field in its order, as it is."""
-        return {f.name: getattr(self, f.name) for f in fields(self)}
-
-
-def fin_angle(
-    doc: Mapping[str, Any], key: str, path: str, design: Design, default: float | None = None
-) -> float:
-    """A fin angle within the design's ± max_deflection_deg; the default is checked too.
-
-    Parameters
-    ----------
-    doc : mapping
-        The document holding the angle.
-    key : str
-        Its key.
-    path : str
-        The document's dotted path, for messages.
-    design : Design
-        The vehicle (``fins.max_deflection_deg``).
-    default : float or None
-        The angle when ``key`` is absent [deg]; None: the angle is required.
-
-    Returns
-    -------
-    float
-        The angle [deg].
-
-    Raises
-    ------
-    DesignError
-        Not a number, or beyond ± max_deflection_deg.
-    """
-    limit = design.fins.max_deflection_deg
-    kwargs: dict[str, Any] = {} if default is None else {"default": default}
-    value = number(doc, key, path, **kwargs)
-    if abs(value) > limit + 1e-9:
-        raise DesignError(
-            join(path, key), value, f"within ±{limit:g} deg (the design's fins.max_deflection_deg)"
-        )
-    return float(value)
-
-
-def timed_points(
-    raw: Any, field: str, keys: tuple[str, ...], max_points: int
-) -> list[tuple[float, Mapping[str, Any], str]]:
-    """The points of a timed list: 1 to ``max_points`` objects whose ``t_s`` never decreases.
-
-    Parameters
-    ----------
-    raw : Any
-        The list as the document gives it.
-    field : str
-        Its dotted path, for messages.
-    keys : tuple of str
-        The objects' keys (``t_s`` first), e.g. ``("t_s", "depth_m")``; any other is refused.
-    max_points : int
-        The most points allowed.
-
-    Returns
-    -------
-    list of (float, mapping, str)
-        (t_s [s], the point, its path) of each point, in order.
-
-    Raises
-    ------
-    DesignError
-        Not such a list, a point not an object or with another key, a time out of [0, 1e6] s or
-        decreasing.
-    """
-    shown = ", ".join(f'"{k}"' for k in keys)
-    if not isinstance(raw, list) or not 1 <= len(raw) <= max_points:
-        raise DesignError(field, raw, f"a list of 1 to {max_points} {{{shown}}} points")
-    out: list[tuple[float, Mapping[str, Any], str]] = []
-    for i, point in enumerate(raw):
-        p = f"{field}[{i}]"
-        if not isinstance(point, Mapping):
-            raise DesignError(p, point, f"an object {{{shown}}}")
-        known_keys(point, keys, p)
-        t = float(number(point, "t_s", p, ge=0.0, le=1e6))
-        if out and t < out[-1][0]:
-            raise DesignError(join(p, "t_s"), t, f">= {out[-1][0]:g} (times must not decrease)")
-        out.append((t, point, p))
-    return out
-
-
-def start_time(doc: Mapping[str, Any], path: str, default: float) -> float:
-    """The maneuver's execute time ``start_s``.
-
-    Parameters
-    ----------
-    doc : mapping
-        The maneuver document.
-    path : str
-        Its dotted path, for messages.
-    default : float
-        The time when ``start_s`` is absent [s] (the maneuver's field default).
-
-    Returns
-    -------
-    float
-        The time, in [0, 1e6] [s].
-    """
-    return float(number(doc, "start_s", path, default=default, ge=0.0, le=1e6))
+        return {
+            "type": self.kind,
+            **{s.name: write_setting(s, getattr(self, s.name)) for s in self.settings()},
+        }
 
 
 @dataclass(frozen=True)
@@ -393,33 +345,3 @@ def hold_depth(depth_m: float) -> Channel:
         A ``DEPTH_PD`` channel.
     """
     return Channel(DEPTH_PD, np.zeros(1), np.array([depth_m]), HOLD)
-
-
-def flag(doc: Mapping[str, Any], key: str, path: str, default: bool) -> bool:
-    """A boolean ``doc[key]``.
-
-    Parameters
-    ----------
-    doc : mapping
-        The document holding the flag.
-    key : str
-        Its key.
-    path : str
-        The document's dotted path, for messages.
-    default : bool
-        The flag when ``key`` is absent (the maneuver's field default).
-
-    Returns
-    -------
-    bool
-        The flag.
-
-    Raises
-    ------
-    DesignError
-        Not true or false.
-    """
-    value = doc.get(key, default)
-    if not isinstance(value, bool):
-        raise DesignError(join(path, key), value, "true or false")
-    return value

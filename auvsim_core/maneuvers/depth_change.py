@@ -6,16 +6,19 @@ down, README, Conventions). The rudder holds the initial heading.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from dataclasses import dataclass, field
-from typing import Any, ClassVar
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 
 from auvsim_core.control.controllers import DEPTH_PD, HOLD, Channel
-from auvsim_core.design import Design
-from auvsim_core.maneuvers.base import Maneuver, constant, flag, hold_heading, timed_points
-from auvsim_core.validate import join, number
+from auvsim_core.maneuvers.base import Maneuver, constant, hold_heading
+from auvsim_core.maneuvers.setting import TIME_COLUMN, column, setting
+from auvsim_core.metrics.depth import DEPTH_METRICS, depth_metrics
+
+if TYPE_CHECKING:
+    from auvsim_core.metrics.common import MetricSet
+    from auvsim_core.simulation.trajectory import Columns
 
 PAPER_SCHEDULE = ((0.0, 1.0), (5.0, 3.0), (80.0, 1.0))
 
@@ -33,8 +36,22 @@ class DepthChange(Maneuver):
     """
 
     kind: ClassVar[str] = "depth_change"
-    schedule: tuple[tuple[float, float], ...] = field(default=PAPER_SCHEDULE)
-    hold_heading: bool = True
+    TITLE: ClassVar[str] = "depth change"
+    REFERENCE: ClassVar[str] = "the paper §6.2 (1 m → 3 m at 5 s, back at 80 s)"
+    DURATION_S: ClassVar[float] = 150.0
+    METRICS: ClassVar[tuple[str, ...]] = DEPTH_METRICS
+    SENSITIVITY_METRICS: ClassVar[tuple[str, ...]] = (
+        "rise_time_s",
+        "overshoot_m",
+        "settling_time_s",
+        "max_pitch_deg",
+    )
+    schedule: tuple[tuple[float, float], ...] = setting(
+        "table", PAPER_SCHEDULE, "Depth schedule, each depth held from its time on",
+        columns=(TIME_COLUMN, column("depth_m", "number", "Depth", "m", minimum=0.0, maximum=1e4)),
+        max_rows=10_000,
+    )  # fmt: skip
+    hold_heading: bool = setting("flag", True, "Hold heading")
 
     @property
     def start_s(self) -> float:
@@ -45,16 +62,9 @@ class DepthChange(Maneuver):
                 return t
         return self.schedule[0][0]
 
-    @classmethod
-    def _read(cls, doc: Mapping[str, Any], path: str, design: Design) -> dict[str, Any]:
-        raw = doc.get("schedule")
-        schedule = cls.schedule
-        if raw is not None:
-            schedule = tuple(
-                (t, float(number(point, "depth_m", p, ge=0.0, le=1e4)))
-                for t, point, p in timed_points(raw, join(path, "schedule"), ("t_s", "depth_m"), 10_000)
-            )
-        return {"schedule": schedule, "hold_heading": flag(doc, "hold_heading", path, cls.hold_heading)}
+    def default_initial_depth_m(self) -> float:
+        """The schedule's first depth [m]: the run starts where it begins."""
+        return self.schedule[0][1]
 
     def _fins(self, initial_depth_m: float, initial_heading_rad: float) -> tuple[Channel, Channel]:
         # the schedule sets the depths (the initial one is not held); the initial heading is held
@@ -65,8 +75,5 @@ class DepthChange(Maneuver):
         rudder = hold_heading(initial_heading_rad) if self.hold_heading else constant(0.0)
         return rudder, stern
 
-    def _document(self) -> dict[str, Any]:
-        return {
-            "schedule": [{"t_s": t, "depth_m": d} for t, d in self.schedule],
-            "hold_heading": self.hold_heading,
-        }
+    def measure(self, traj: Columns, length_m: float, out: MetricSet) -> None:
+        depth_metrics(traj, self.schedule, length_m, out)

@@ -3,13 +3,17 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, ClassVar
+from typing import TYPE_CHECKING, ClassVar
 
 from auvsim_core.control.controllers import Channel
-from auvsim_core.design import Design
-from auvsim_core.maneuvers.base import Maneuver, fin_angle, start_time, step
+from auvsim_core.maneuvers.base import Maneuver, step
+from auvsim_core.maneuvers.setting import MAX_TIME_S, setting
+from auvsim_core.metrics.helical import HELICAL_METRICS, helical_metrics
+
+if TYPE_CHECKING:
+    from auvsim_core.metrics.common import MetricSet
+    from auvsim_core.simulation.trajectory import Columns
 
 
 @dataclass(frozen=True)
@@ -27,17 +31,14 @@ class Helical(Maneuver):
     """
 
     kind: ClassVar[str] = "helical"
-    rudder_deg: float = 15.0
-    stern_plane_deg: float = 10.0
-    start_s: float = 5.0
-
-    @classmethod
-    def _read(cls, doc: Mapping[str, Any], path: str, design: Design) -> dict[str, Any]:
-        return {
-            "rudder_deg": fin_angle(doc, "rudder_deg", path, design, default=cls.rudder_deg),
-            "stern_plane_deg": fin_angle(doc, "stern_plane_deg", path, design, default=cls.stern_plane_deg),
-            "start_s": start_time(doc, path, cls.start_s),
-        }
+    TITLE: ClassVar[str] = "helical descent"
+    REFERENCE: ClassVar[str] = "the paper §6.3"
+    DURATION_S: ClassVar[float] = 75.0
+    METRICS: ClassVar[tuple[str, ...]] = HELICAL_METRICS
+    SENSITIVITY_METRICS: ClassVar[tuple[str, ...]] = ("helix_diameter_m", "helix_pitch_m", "descent_rate_m_s")
+    rudder_deg: float = setting("angle", 15.0, "Rudder", "deg")
+    stern_plane_deg: float = setting("angle", 10.0, "Stern planes", "deg")
+    start_s: float = setting("number", 5.0, "Start", "s", minimum=0.0, maximum=MAX_TIME_S)
 
     def _fins(self, initial_depth_m: float, initial_heading_rad: float) -> tuple[Channel, Channel]:
         # open loop: the initial depth and heading are not held
@@ -45,3 +46,6 @@ class Helical(Maneuver):
             step(self.start_s, math.radians(self.rudder_deg)),
             step(self.start_s, math.radians(self.stern_plane_deg)),
         )
+
+    def measure(self, traj: Columns, length_m: float, out: MetricSet) -> None:
+        helical_metrics(traj, self.start_s, length_m, out)

@@ -26,17 +26,9 @@ from auvsim_core.dynamics.current import Current
 from auvsim_core.dynamics.integrate import METHODS
 from auvsim_core.errors import DesignError
 from auvsim_core.maneuvers.base import Gains, Maneuver, parse_gains
-from auvsim_core.maneuvers.depth_change import DepthChange
-from auvsim_core.maneuvers.helical import Helical
-from auvsim_core.maneuvers.schedule import Schedule
-from auvsim_core.maneuvers.straight import Straight
-from auvsim_core.maneuvers.turning import Turning
-from auvsim_core.maneuvers.zigzag import Zigzag
+from auvsim_core.maneuvers.catalog import MANEUVERS
 from auvsim_core.validate import choice, integer, join, known_keys, number, section, text
 
-MANEUVERS: dict[str, type[Maneuver]] = {
-    m.kind: m for m in (Straight, Turning, DepthChange, Helical, Zigzag, Schedule)
-}
 KEYS = (
     "name", "description", "design", "design_patch", "maneuver", "speed_m_s", "initial_depth_m",
     "initial_heading_deg", "current", "duration_s", "dt_s", "output_every", "integrator", "rtol",
@@ -227,7 +219,9 @@ def parse_scenario(doc: Any) -> Scenario:
     known_keys(mdoc, ("type", *MANEUVERS[kind].keys(), "gains"), "maneuver")
     maneuver = MANEUVERS[kind].from_document(mdoc, "maneuver", design)
     gains = parse_gains(mdoc, "maneuver")
-    default_depth = maneuver.schedule[0][1] if isinstance(maneuver, DepthChange) else Scenario.initial_depth_m
+    default_depth = maneuver.default_initial_depth_m()
+    if default_depth is None:
+        default_depth = Scenario.initial_depth_m
     dt = number(doc, "dt_s", default=Scenario.dt_s, gt=0.0, le=1.0)
     duration = number(doc, "duration_s", default=Scenario.duration_s, gt=0.0, le=1e6)
     every = integer(doc, "output_every", default=Scenario.output_every, ge=1, le=1_000_000)

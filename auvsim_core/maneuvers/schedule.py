@@ -2,16 +2,19 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, ClassVar
+from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 
 from auvsim_core.control.controllers import HOLD, LINEAR, SCHEDULE, Channel
-from auvsim_core.design import Design
-from auvsim_core.maneuvers.base import Maneuver, fin_angle, timed_points
-from auvsim_core.validate import choice, join
+from auvsim_core.maneuvers.base import Maneuver
+from auvsim_core.maneuvers.setting import TIME_COLUMN, column, setting
+from auvsim_core.metrics.straight import STRAIGHT_METRICS, straight_metrics
+
+if TYPE_CHECKING:
+    from auvsim_core.metrics.common import MetricSet
+    from auvsim_core.simulation.trajectory import Columns
 
 INTERPOLATIONS = {"linear": LINEAR, "hold": HOLD}
 
@@ -22,15 +25,33 @@ class Schedule(Maneuver):
 
     Parameters
     ----------
-    points : tuple[tuple[float, float, float], ...]
-        ((t_s [s], rudder_deg [deg], stern_plane_deg [deg]), …), times non-decreasing.
     interpolation : str
         ``linear`` between the points, or ``hold`` each point's angles until the next.
+    points : tuple[tuple[float, float, float], ...]
+        ((t_s [s], rudder_deg [deg], stern_plane_deg [deg]), …), times non-decreasing (required).
     """
 
     kind: ClassVar[str] = "schedule"
-    points: tuple[tuple[float, float, float], ...]
-    interpolation: str = "linear"
+    TITLE: ClassVar[str] = "deflection schedule"
+    REFERENCE: ClassVar[str] = "the user's time series of fin angles, open loop"
+    DURATION_S: ClassVar[float] = 90.0
+    METRICS: ClassVar[tuple[str, ...]] = STRAIGHT_METRICS
+    SENSITIVITY_METRICS: ClassVar[tuple[str, ...]] = ("mean_speed_m_s", "depth_drift_m", "heading_drift_deg")
+    interpolation: str = setting("choice", "linear", "Interpolation", choices=tuple(INTERPOLATIONS))
+    points: tuple[tuple[float, float, float], ...] = setting(
+        "table", (), "Deflections", required=True, max_rows=100_000,
+        columns=(
+            TIME_COLUMN,
+            column("rudder_deg", "angle", "Rudder", "deg", default=0.0),
+            column("stern_plane_deg", "angle", "Stern planes", "deg", default=0.0),
+        ),
+        example=[
+            {"t_s": 0.0, "rudder_deg": 0.0, "stern_plane_deg": 0.0},
+            {"t_s": 5.0, "rudder_deg": 0.0, "stern_plane_deg": 0.0},
+            {"t_s": 8.0, "rudder_deg": 10.0, "stern_plane_deg": 0.0},
+            {"t_s": 30.0, "rudder_deg": 10.0, "stern_plane_deg": 0.0},
+        ],
+    )  # fmt: skip
 
     @property
     def start_s(self) -> float:
@@ -41,20 +62,6 @@ class Schedule(Maneuver):
                 return self.points[i - 1][0] if self.interpolation == "linear" else t
         return self.points[0][0]
 
-    @classmethod
-    def _read(cls, doc: Mapping[str, Any], path: str, design: Design) -> dict[str, Any]:
-        keys = ("t_s", "rudder_deg", "stern_plane_deg")
-        points = [
-            (
-                t,
-                fin_angle(point, "rudder_deg", p, design, 0.0),
-                fin_angle(point, "stern_plane_deg", p, design, 0.0),
-            )
-            for t, point, p in timed_points(doc.get("points"), join(path, "points"), keys, 100_000)
-        ]
-        interpolation = choice(doc, "interpolation", list(INTERPOLATIONS), path, default=cls.interpolation)
-        return {"points": tuple(points), "interpolation": interpolation}
-
     def _fins(self, initial_depth_m: float, initial_heading_rad: float) -> tuple[Channel, Channel]:
         # open loop: the initial depth and heading are not held
         times = np.array([p[0] for p in self.points])
@@ -63,8 +70,5 @@ class Schedule(Maneuver):
         stern = Channel(SCHEDULE, times.copy(), np.radians([p[2] for p in self.points]), mode)
         return rudder, stern
 
-    def _document(self) -> dict[str, Any]:
-        return {
-            "interpolation": self.interpolation,
-            "points": [{"t_s": t, "rudder_deg": r, "stern_plane_deg": s} for t, r, s in self.points],
-        }
+    def measure(self, traj: Columns, length_m: float, out: MetricSet) -> None:
+        straight_metrics(traj, out)

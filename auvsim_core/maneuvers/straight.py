@@ -3,13 +3,17 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, ClassVar
+from typing import TYPE_CHECKING, ClassVar
 
 from auvsim_core.control.controllers import Channel
-from auvsim_core.design import Design
-from auvsim_core.maneuvers.base import Maneuver, constant, fin_angle, flag, hold_depth, hold_heading
+from auvsim_core.maneuvers.base import Maneuver, constant, hold_depth, hold_heading
+from auvsim_core.maneuvers.setting import setting
+from auvsim_core.metrics.straight import STRAIGHT_METRICS, straight_metrics
+
+if TYPE_CHECKING:
+    from auvsim_core.metrics.common import MetricSet
+    from auvsim_core.simulation.trajectory import Columns
 
 
 @dataclass(frozen=True)
@@ -29,24 +33,20 @@ class Straight(Maneuver):
     """
 
     kind: ClassVar[str] = "straight"
-    rudder_deg: float = 0.0
-    stern_plane_deg: float = 0.0
-    hold_depth: bool = False
-    hold_heading: bool = False
+    TITLE: ClassVar[str] = "straight run"
+    REFERENCE: ClassVar[str] = "a trim run: the fins fixed, or the depth and heading held"
+    DURATION_S: ClassVar[float] = 60.0
+    METRICS: ClassVar[tuple[str, ...]] = STRAIGHT_METRICS
+    SENSITIVITY_METRICS: ClassVar[tuple[str, ...]] = ("mean_speed_m_s", "depth_drift_m", "heading_drift_deg")
+    rudder_deg: float = setting("angle", 0.0, "Rudder", "deg")
+    stern_plane_deg: float = setting("angle", 0.0, "Stern planes", "deg")
+    hold_depth: bool = setting("flag", False, "Hold depth")
+    hold_heading: bool = setting("flag", False, "Hold heading")
 
     @property
     def start_s(self) -> float:
         """t = 0 [s]: a straight run has no execute time."""
         return 0.0
-
-    @classmethod
-    def _read(cls, doc: Mapping[str, Any], path: str, design: Design) -> dict[str, Any]:
-        return {
-            "rudder_deg": fin_angle(doc, "rudder_deg", path, design, default=cls.rudder_deg),
-            "stern_plane_deg": fin_angle(doc, "stern_plane_deg", path, design, default=cls.stern_plane_deg),
-            "hold_depth": flag(doc, "hold_depth", path, cls.hold_depth),
-            "hold_heading": flag(doc, "hold_heading", path, cls.hold_heading),
-        }
 
     def _fins(self, initial_depth_m: float, initial_heading_rad: float) -> tuple[Channel, Channel]:
         # the initial depth and heading are held when hold_depth and hold_heading
@@ -59,3 +59,6 @@ class Straight(Maneuver):
             hold_depth(initial_depth_m) if self.hold_depth else constant(math.radians(self.stern_plane_deg))
         )
         return rudder, stern
+
+    def measure(self, traj: Columns, length_m: float, out: MetricSet) -> None:
+        straight_metrics(traj, out)

@@ -3,13 +3,17 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, ClassVar
+from typing import TYPE_CHECKING, ClassVar
 
 from auvsim_core.control.controllers import Channel
-from auvsim_core.design import Design
-from auvsim_core.maneuvers.base import Maneuver, constant, fin_angle, flag, hold_depth, start_time, step
+from auvsim_core.maneuvers.base import Maneuver, constant, hold_depth, step
+from auvsim_core.maneuvers.setting import MAX_TIME_S, setting
+from auvsim_core.metrics.turning import TURNING_METRICS, turning_metrics
+
+if TYPE_CHECKING:
+    from auvsim_core.metrics.common import MetricSet
+    from auvsim_core.simulation.trajectory import Columns
 
 
 @dataclass(frozen=True)
@@ -29,19 +33,17 @@ class Turning(Maneuver):
     """
 
     kind: ClassVar[str] = "turning"
-    rudder_deg: float = 15.0
-    start_s: float = 5.0
-    stern_plane_deg: float = 0.0
-    hold_depth: bool = False
-
-    @classmethod
-    def _read(cls, doc: Mapping[str, Any], path: str, design: Design) -> dict[str, Any]:
-        return {
-            "rudder_deg": fin_angle(doc, "rudder_deg", path, design, default=cls.rudder_deg),
-            "start_s": start_time(doc, path, cls.start_s),
-            "stern_plane_deg": fin_angle(doc, "stern_plane_deg", path, design, default=cls.stern_plane_deg),
-            "hold_depth": flag(doc, "hold_depth", path, cls.hold_depth),
-        }
+    TITLE: ClassVar[str] = "turning circle"
+    REFERENCE: ClassVar[str] = "the paper §6.1; ITTC 7.5-04-02-01 (turning circle)"
+    DURATION_S: ClassVar[float] = 250.0
+    METRICS: ClassVar[tuple[str, ...]] = TURNING_METRICS
+    SENSITIVITY_METRICS: ClassVar[tuple[str, ...]] = (
+        "tactical_diameter_m", "advance_m", "transfer_m", "steady_turning_diameter_m", "speed_loss_fraction",
+    )  # fmt: skip
+    rudder_deg: float = setting("angle", 15.0, "Rudder", "deg")
+    start_s: float = setting("number", 5.0, "Start", "s", minimum=0.0, maximum=MAX_TIME_S)
+    stern_plane_deg: float = setting("angle", 0.0, "Stern planes", "deg")
+    hold_depth: bool = setting("flag", False, "Hold depth (stern-plane autopilot)")
 
     def _fins(self, initial_depth_m: float, initial_heading_rad: float) -> tuple[Channel, Channel]:
         # the initial depth is held when hold_depth; the heading is not held
@@ -49,3 +51,6 @@ class Turning(Maneuver):
             hold_depth(initial_depth_m) if self.hold_depth else constant(math.radians(self.stern_plane_deg))
         )
         return step(self.start_s, math.radians(self.rudder_deg)), stern
+
+    def measure(self, traj: Columns, length_m: float, out: MetricSet) -> None:
+        turning_metrics(traj, self.start_s, length_m, out)

@@ -9,15 +9,19 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
 from auvsim_core.control.controllers import HOLD, ZIGZAG, Channel
 from auvsim_core.design import Design
-from auvsim_core.errors import DesignError
-from auvsim_core.maneuvers.base import Maneuver, fin_angle, hold_depth, hold_heading, start_time
-from auvsim_core.validate import choice, number
+from auvsim_core.maneuvers.base import Maneuver, hold_depth, hold_heading
+from auvsim_core.maneuvers.setting import MAX_TIME_S, Setting, setting
+from auvsim_core.metrics.zigzag import ZIGZAG_METRICS, zigzag_metrics
+
+if TYPE_CHECKING:
+    from auvsim_core.metrics.common import MetricSet
+    from auvsim_core.simulation.trajectory import Columns
 
 PLANES = ("horizontal", "vertical")
 DEFLECTION_DEG = 20.0  # the default deflection (and so switch), capped at the design's max deflection
@@ -42,28 +46,33 @@ class Zigzag(Maneuver):
     """
 
     kind: ClassVar[str] = "zigzag"
-    plane: str = "horizontal"
-    deflection_deg: float = DEFLECTION_DEG
-    switch_deg: float = DEFLECTION_DEG
-    start_s: float = 5.0
+    TITLE: ClassVar[str] = "zigzag"
+    REFERENCE: ClassVar[str] = "Kempf's zigzag; ITTC 7.5-04-02-01 (zig-zag test)"
+    DURATION_S: ClassVar[float] = 120.0
+    METRICS: ClassVar[tuple[str, ...]] = ZIGZAG_METRICS
+    SENSITIVITY_METRICS: ClassVar[tuple[str, ...]] = (
+        "first_overshoot_deg",
+        "second_overshoot_deg",
+        "period_s",
+    )
+    plane: str = setting("choice", "horizontal", "Plane", choices=PLANES)
+    deflection_deg: float = setting(
+        "angle", DEFLECTION_DEG, "Deflection", "deg", minimum=0.0, exclusive_minimum=True,
+        default_rule=f"{DEFLECTION_DEG:g} deg or the design's fins.max_deflection_deg, the smaller",
+    )  # fmt: skip
+    switch_deg: float = setting(
+        "number", DEFLECTION_DEG, "Switch at", "deg", minimum=0.0, exclusive_minimum=True, maximum=60.0,
+        default_rule="the deflection",
+    )  # fmt: skip
+    start_s: float = setting("number", 5.0, "Start", "s", minimum=0.0, maximum=MAX_TIME_S)
 
     @classmethod
-    def _read(cls, doc: Mapping[str, Any], path: str, design: Design) -> dict[str, Any]:
-        deflection = fin_angle(
-            doc,
-            "deflection_deg",
-            path,
-            design,
-            default=min(cls.deflection_deg, design.fins.max_deflection_deg),
-        )
-        if deflection <= 0.0:
-            raise DesignError(f"{path}.deflection_deg", deflection, "> 0")
-        return {
-            "plane": choice(doc, "plane", PLANES, path, default=cls.plane),
-            "deflection_deg": deflection,
-            "switch_deg": float(number(doc, "switch_deg", path, default=deflection, gt=0.0, le=60.0)),
-            "start_s": start_time(doc, path, cls.start_s),
-        }
+    def _default(cls, spec: Setting, read: Mapping[str, Any], design: Design) -> Any:
+        if spec.name == "deflection_deg":
+            return min(cls.deflection_deg, design.fins.max_deflection_deg)
+        if spec.name == "switch_deg":
+            return read["deflection_deg"]
+        return super()._default(spec, read, design)
 
     def _fins(self, initial_depth_m: float, initial_heading_rad: float) -> tuple[Channel, Channel]:
         # the zigzag on one fin pair, the autopilot holding the initial depth (horizontal zigzag)
@@ -76,3 +85,6 @@ class Zigzag(Maneuver):
     def _zigzag(self) -> dict[str, tuple[float, float, float]]:
         law = (math.radians(self.deflection_deg), math.radians(self.switch_deg), self.start_s)
         return {"zigzag_rudder" if self.plane == "horizontal" else "zigzag_stern": law}
+
+    def measure(self, traj: Columns, length_m: float, out: MetricSet) -> None:
+        zigzag_metrics(traj, self.plane, self.switch_deg, self.start_s, out)

@@ -4,61 +4,24 @@ An undefined metric is null, with the reason."""
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 import numpy as np
 
-from auvsim_core.maneuvers.depth_change import DepthChange
-from auvsim_core.maneuvers.helical import Helical
-from auvsim_core.maneuvers.turning import Turning
-from auvsim_core.maneuvers.zigzag import Zigzag
 from auvsim_core.metrics.common import Metrics, MetricSet
-from auvsim_core.metrics.depth import depth_metrics
-from auvsim_core.metrics.helical import helical_metrics
-from auvsim_core.metrics.turning import turning_metrics
-from auvsim_core.metrics.zigzag import zigzag_metrics
-from auvsim_core.simulation.result import SimulationResult
 
 if TYPE_CHECKING:
-    from auvsim_core.dynamics.model import VehicleModel
-    from auvsim_core.maneuvers.scenario import Scenario
     from auvsim_core.simulation.runner import Run
 
-__all__ = ["MetricSet", "Metrics", "compute_metrics", "measure"]
+__all__ = ["RUN_METRICS", "MetricSet", "Metrics", "compute_metrics"]
 
-
-def measure(
-    scenario: Scenario,
-    *,
-    model: VehicleModel | None = None,
-    progress: Callable[[float], None] | None = None,
-    should_cancel: Callable[[], bool] | None = None,
-) -> SimulationResult:
-    """Run ``scenario`` and measure its maneuver: the one composition of a run and its metrics
-    (``api.simulate``, a study's point).
-
-    Parameters
-    ----------
-    scenario : Scenario
-        A validated scenario (``maneuvers.scenario.parse_scenario``).
-    model : VehicleModel or None
-        The vehicle model, if already made (a study's design cache); None: made from the design.
-    progress : callable or None
-        Told the fraction done [-] about every 1 % of the run.
-    should_cancel : callable or None
-        Asked as often; True stops the run with SimulationCancelled.
-
-    Returns
-    -------
-    SimulationResult
-        The run and its metrics (which read only the columns they need; the whole trajectory is
-        built when it is first read).
-    """
-    from auvsim_core.simulation.runner import run  # the compiled simulator, loaded when first run
-
-    done = run(scenario, progress=progress, should_cancel=should_cancel, model=model)
-    return SimulationResult(done, compute_metrics(done))
+RUN_METRICS = (
+    "trim_rpm", "trim_thrust_n", "initial_speed_m_s", "min_speed_m_s", "max_roll_deg", "max_pitch_deg",
+    "depth_drift_m", "length_m",
+)  # fmt: skip
+"""The metrics of every run, whatever its maneuver (:func:`compute_metrics`)."""
+STOP_METRICS = ("stop_reason", "stop_time_s")
+"""The metrics of a run that ended before its duration."""
 
 
 def compute_metrics(run: Run) -> Metrics:
@@ -95,19 +58,8 @@ def compute_metrics(run: Run) -> Metrics:
     out.put("max_pitch_deg", float(np.max(np.abs(traj["theta_deg"]))))
     out.put("depth_drift_m", float(z[-1] - z[0]))
     out.put("length_m", length_m)
-    if isinstance(m, Turning):
-        turning_metrics(traj, m.start_s, length_m, out)
-    elif isinstance(m, Helical):
-        helical_metrics(traj, m.start_s, length_m, out)
-    elif isinstance(m, DepthChange):
-        depth_metrics(traj, m.schedule, length_m, out)
-    elif isinstance(m, Zigzag):
-        zigzag_metrics(traj, m.plane, m.switch_deg, m.start_s, out)
-    else:  # straight run, user schedule
-        out.put("mean_speed_m_s", float(np.mean(speed)))
-        out.put("heading_drift_deg", float(traj["psi_deg"][-1] - traj["psi_deg"][0]))
+    m.measure(traj, length_m, out)  # the maneuver's own (maneuvers/catalog.py)
     metrics = out.to_dict()
     if run.stop_reason is not None:
-        metrics["stop_reason"] = run.stop_reason
-        metrics["stop_time_s"] = run.stop_time_s
+        metrics.update(zip(STOP_METRICS, (run.stop_reason, run.stop_time_s), strict=True))
     return metrics

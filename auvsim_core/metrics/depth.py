@@ -8,13 +8,25 @@ rate over the rise in hull lengths per 10 s, and the largest pitch of the whole 
 from __future__ import annotations
 
 import itertools
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from auvsim_core.metrics.common import FloatArray, MetricSet, crossing_time, settle_index
-from auvsim_core.simulation.trajectory import Columns
+
+if TYPE_CHECKING:
+    from auvsim_core.simulation.trajectory import Columns
 
 BAND = 0.05
+STEP_METRICS = (
+    "rise_time_s",
+    "depth_change_rate_L_per_10s",
+    "settling_time_s",
+    "overshoot_m",
+    "depth_error_m",
+)
+DEPTH_METRICS = (*STEP_METRICS, *("return_" + name for name in STEP_METRICS), "max_depth_m")
+"""Every metric :func:`depth_metrics` puts: those of the first step, of the return, the deepest."""
 
 
 def depth_metrics(

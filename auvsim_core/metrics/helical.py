@@ -7,11 +7,21 @@ slope of depth against time over it, the pitch the depth gained per turn.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from auvsim_core.metrics.common import MetricSet, fit_circle, steady_window
-from auvsim_core.metrics.turning import turning_metrics
-from auvsim_core.simulation.trajectory import Columns
+from auvsim_core.metrics.turning import TURNING_METRICS, turning_metrics
+
+if TYPE_CHECKING:
+    from auvsim_core.simulation.trajectory import Columns
+
+HELICAL_METRICS = (
+    *TURNING_METRICS, "helix_diameter_m", "helix_diameter_L", "helix_diameter_over_ground_m", "helix_pitch_m",
+    "descent_rate_m_s", "depth_change_rate_L_per_10s",
+)  # fmt: skip
+"""Every metric :func:`helical_metrics` puts (the turning ones too)."""
 
 
 def helical_metrics(traj: Columns, start_s: float, length_m: float, out: MetricSet) -> None:

@@ -13,11 +13,14 @@ Positions and speeds are those through the water (the current's drift removed, s
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from auvsim_core.metrics.common import MetricSet, crossing_time, fit_circle, steady_window, value_at
-from auvsim_core.simulation.trajectory import Columns
+
+if TYPE_CHECKING:
+    from auvsim_core.simulation.trajectory import Columns
 
 FRAMES = {"": ("x_water_m", "y_water_m", "speed_water_m_s"), "_over_ground": ("x_m", "y_m", "speed_m_s")}
 """Frame → (x, y, speed) columns: through the water (no suffix) and over the ground."""
@@ -33,6 +36,12 @@ PATH_KEYS = {
     "steady_speed_m_s": "steady_speed_over_ground_m_s",
 }
 """The metrics of the path, through the water → their names over the ground."""
+
+TURNING_METRICS = (
+    *PATH_KEYS, *PATH_KEYS.values(), "steady_time_s", "steady_drift_angle_deg", "steady_roll_deg",
+    "steady_yaw_rate_deg_s", "time_to_90deg_s", "time_to_180deg_s", "turn_direction",
+)  # fmt: skip
+"""Every metric :func:`turning_metrics` puts."""
 
 
 def turning_metrics(traj: Columns, start_s: float, length_m: float, out: MetricSet) -> None:

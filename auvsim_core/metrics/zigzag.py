@@ -7,10 +7,20 @@ reversal, before the next one.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from auvsim_core.metrics.common import MetricSet
-from auvsim_core.simulation.trajectory import Columns
+
+if TYPE_CHECKING:
+    from auvsim_core.simulation.trajectory import Columns
+
+ZIGZAG_METRICS = (
+    "first_overshoot_deg", "second_overshoot_deg", "overshoot_angles_deg", "period_s",
+    "time_to_first_switch_s",
+)  # fmt: skip
+"""Every metric :func:`zigzag_metrics` puts."""
 
 
 def zigzag_metrics(traj: Columns, plane: str, switch_deg: float, start_s: float, out: MetricSet) -> None:

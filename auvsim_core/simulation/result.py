@@ -1,6 +1,6 @@
 """The one result of a simulation: the run (its trajectory on demand) with its metrics.
 
-``metrics.measure`` makes it, the one place where a run and its metrics are composed: the facade's
+``simulation.measure.measure`` makes it, the one place where a run and its metrics are composed: the facade's
 ``api.simulate`` and a study's point (``explore.evaluate``) both call it. This module imports
 numpy alone (the run's and the metrics' types are named for the annotations only), so that the
 facade can name the class without loading the compiled simulator.

@@ -1,6 +1,7 @@
 """``/catalog``: what a design can be made of (hull families with their parameters, fin sections,
-the ``hydro`` switches) and the designs and scenarios shipped with the core, from the core's own
-registries: a client (the GUI) builds its forms and defaults from them and copies none."""
+the ``hydro`` switches), the maneuvers a scenario can run, and the designs and scenarios shipped
+with the core, from the core's own registries: a client (the GUI) builds its forms and defaults
+from them and copies none."""
 
 from __future__ import annotations
 
@@ -31,6 +32,12 @@ def list_fin_sections(team: TeamDep) -> list[dict[str, Any]]:
 def list_hydro_switches(team: TeamDep) -> list[dict[str, Any]]:
     """Each ``hydro`` switch of a design: key, label, allowed values, default, the paper preset's value."""
     return api.hydro_switches()
+
+
+@router.get("/maneuvers")
+def list_maneuvers(team: TeamDep) -> list[dict[str, Any]]:
+    """Each maneuver type with its settings (kind, label, unit, default, range), metrics and duration."""
+    return api.maneuvers()
 
 
 @router.get("/designs")
