@@ -5,8 +5,7 @@
 import { ApiError, api, explain, on, setApiKey } from "./api.js";
 import { $, banner } from "./dom.js";
 import { buildForm } from "./form/build.js";
-import { catalog, loadCatalog } from "./form/catalog.js";
-import { MANEUVER_DURATION } from "./form/defaults.js";
+import { catalog, loadCatalog, maneuverEntry } from "./form/catalog.js";
 import { fillDesign, fillScenario, readDesign, readScenario } from "./form/documents.js";
 import { problemPath, showError } from "./form/errors.js";
 import { showDesign } from "./page/designs.js";
@@ -75,7 +74,7 @@ async function start() {
     form.addEventListener("change", (e) => {
       if (e.target.dataset.path === "scenario:maneuver.type") {
         const d = form.querySelector('[data-path="scenario:duration_s"]');
-        d.value = MANEUVER_DURATION[e.target.value] ?? d.value;
+        d.value = maneuverEntry(e.target.value)?.duration_s ?? d.value;
       }
       if (e.target.dataset.path === "design:hull.family") {
         // a family's own defaults for the hull parameters it has

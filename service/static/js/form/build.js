@@ -1,9 +1,11 @@
 // The form built into the page's boxes (index.html) from its spec (form/spec.js), the hull
-// families of GET /catalog/hull-families and the switches of GET /catalog/hydro-switches.
+// families of GET /catalog/hull-families, the switches of GET /catalog/hydro-switches and the
+// maneuvers of GET /catalog/maneuvers.
 
 import { el } from "../dom.js";
+import { catalog, settingPath } from "./catalog.js";
 import { checkField, errorParagraph, inputId, numberField, selectField, specField, textField } from "./fields.js";
-import { FIN, MANEUVERS, SECTIONS } from "./spec.js";
+import { FIN, SECTIONS } from "./spec.js";
 
 export function buildForm(root, families, switches) {
   const q = (sel) => root.querySelector(sel);
@@ -57,20 +59,27 @@ export function buildForm(root, families, switches) {
     }),
   );
   q("#maneuver-type").append(
-    selectField("scenario:maneuver.type", "Maneuver type", [
-      { value: "turning", label: "turning circle" },
-      { value: "depth_change", label: "depth change" },
-      { value: "helical", label: "helical descent" },
-      { value: "zigzag", label: "zigzag" },
-      { value: "schedule", label: "deflection schedule" },
-      { value: "straight", label: "straight run" },
-    ]),
+    selectField("scenario:maneuver.type", "Maneuver type", catalog.maneuvers.map((m) => ({ value: m.type, label: m.title }))),
   );
-  for (const [kind, fields] of Object.entries(MANEUVERS)) {
-    const box = el("div", { class: "grid maneuver", "data-maneuver": kind, hidden: true });
-    for (const [key, label, unit, , columns] of fields) box.append(specField(`scenario:maneuver.${kind}.${key}`, label, unit, { columns }));
+  for (const m of catalog.maneuvers) {
+    const box = el("div", { class: "grid maneuver", "data-maneuver": m.type, hidden: true });
+    for (const s of m.settings) box.append(settingField(m.type, s));
     q("#maneuver-fields").append(box);
   }
+}
+
+// A maneuver's setting (GET /catalog/maneuvers) as the input of its kind; a default that depends on
+// the design is left blank, the rule as the placeholder (the core applies it).
+function settingField(type, s) {
+  const path = settingPath(type, s);
+  if (s.kind === "flag") return checkField(path, s.label);
+  if (s.kind === "choice") return selectField(path, s.label, s.choices);
+  if (s.kind === "table") {
+    const columns = s.columns.map((c) => `${c.label.toLowerCase()} [${c.unit}]`).join("  ");
+    return specField(path, `${s.label}: ${columns}, one row a line`, "table", { columns: s.columns.map((c) => c.name) });
+  }
+  const unit = s.unit === "-" ? "–" : s.unit;
+  return numberField(path, s.label, unit, { placeholder: s.default_rule ? `default: ${s.default_rule}` : undefined });
 }
 
 function sectionFields(box) {

@@ -1,7 +1,7 @@
 // The form read into a design and a scenario document, and filled from them.
 
-import { catalog } from "./catalog.js";
-import { FIN, MANEUVERS } from "./spec.js";
+import { catalog, maneuverEntry, settingPath } from "./catalog.js";
+import { FIN } from "./spec.js";
 
 // The input that holds ``path`` ("design:hull.length_m").
 export function input(root, path) {
@@ -132,14 +132,14 @@ export function readDesign(root, families) {
 export function readScenario(root) {
   const kind = val(root, "scenario:maneuver.type");
   const maneuver = { type: kind };
-  for (const [key, , unit, , cols] of MANEUVERS[kind]) {
-    const path = `scenario:maneuver.${kind}.${key}`;
-    if (unit === "check") maneuver[key] = input(root, path).checked;
-    else if (unit === "table") maneuver[key] = parseTable(val(root, path), cols);
-    else if (Array.isArray(unit)) maneuver[key] = val(root, path);
+  for (const s of maneuverEntry(kind)?.settings ?? []) {
+    const path = settingPath(kind, s);
+    if (s.kind === "flag") maneuver[s.name] = input(root, path).checked;
+    else if (s.kind === "table") maneuver[s.name] = parseTable(val(root, path), s.columns.map((c) => c.name));
+    else if (s.kind === "choice") maneuver[s.name] = val(root, path);
     else {
       const v = num(root, path);
-      if (v !== null) maneuver[key] = v;
+      if (v !== null) maneuver[s.name] = v;
     }
   }
   const current =
@@ -203,14 +203,15 @@ export function fillDesign(root, doc, families) {
 }
 
 export function fillScenario(root, doc) {
-  const m = doc.maneuver || { type: "turning" };
+  const m = doc.maneuver || catalog.scenario.maneuver;
   set(root, "scenario:maneuver.type", m.type);
-  for (const [kind, fields] of Object.entries(MANEUVERS)) {
-    for (const [key, , unit, dflt, cols] of fields) {
-      const path = `scenario:maneuver.${kind}.${key}`;
-      const given = kind === m.type && key in m ? m[key] : undefined;
-      if (unit === "table") set(root, path, given ? formatTable(given, cols) : dflt);
-      else set(root, path, given ?? dflt);
+  for (const entry of catalog.maneuvers) {
+    for (const s of entry.settings) {
+      // the document's value, else the catalog's default (a required table: its example; a default
+      // that depends on the design: blank)
+      const value = (entry.type === m.type ? m[s.name] : undefined) ?? s.default ?? s.example;
+      if (s.kind === "table") set(root, settingPath(entry.type, s), value ? formatTable(value, s.columns.map((c) => c.name)) : "");
+      else set(root, settingPath(entry.type, s), value);
     }
   }
   const c = doc.current || {};

@@ -1,6 +1,7 @@
-// The inputs of the form as data (the hydro switches come from GET /catalog/hydro-switches): a fin's planform, each maneuver's
-// settings and the plain sections (hull and mass, propeller, fluid and run). A row's unit says the
-// kind of input: a unit, a number; "check", a checkbox; "table", a textarea of rows; a list, a select.
+// The inputs of the form as data (the hydro switches come from GET /catalog/hydro-switches, the
+// maneuvers and their settings from GET /catalog/maneuvers): a fin's planform and the plain sections
+// (hull and mass, propeller, fluid and run). A row's unit says the kind of input: a unit, a number;
+// "check", a checkbox; "table", a textarea of rows; a list, a select.
 
 // [key, label, unit, step]
 export const FIN = [
@@ -10,39 +11,6 @@ export const FIN = [
   ["sweep_deg", "Sweep", "deg", 1],
   ["position_from_nose_m", "Position from nose", "m", 0.01],
 ];
-
-// kind: [key, label, unit, default, columns of a table]
-export const MANEUVERS = {
-  turning: [
-    ["rudder_deg", "Rudder", "deg", 15],
-    ["start_s", "Start", "s", 5],
-    ["stern_plane_deg", "Stern planes", "deg", 0],
-    ["hold_depth", "Hold depth (stern-plane autopilot)", "check", true],
-  ],
-  depth_change: [
-    ["schedule", "Depth schedule: t [s]  depth [m], one point a line", "table", "0 1\n5 3\n80 1", ["t_s", "depth_m"]],
-    ["hold_heading", "Hold heading", "check", true],
-  ],
-  helical: [
-    ["rudder_deg", "Rudder", "deg", 15],
-    ["stern_plane_deg", "Stern planes", "deg", 10],
-    ["start_s", "Start", "s", 5],
-  ],
-  zigzag: [
-    ["plane", "Plane", ["horizontal", "vertical"], "horizontal"],
-    ["deflection_deg", "Deflection", "deg", 15],
-    ["switch_deg", "Switch at", "deg", 15],
-    ["start_s", "Start", "s", 5],
-  ],
-  schedule: [
-    ["points", "Deflections: t [s]  rudder [deg]  stern planes [deg]", "table", "0 0 0\n5 0 0\n8 10 0\n30 10 0", ["t_s", "rudder_deg", "stern_plane_deg"]],
-    ["interpolation", "Interpolation", ["linear", "step"], "linear"],
-  ],
-  straight: [
-    ["hold_depth", "Hold depth", "check", true],
-    ["hold_heading", "Hold heading", "check", true],
-  ],
-};
 
 // The sections without a rule of their own, by the id of their box: [path, label, unit, step].
 export const SECTIONS = {

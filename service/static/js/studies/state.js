@@ -3,6 +3,7 @@
 // the tab knows (the list offered by the metric inputs).
 
 import { $, el } from "../dom.js";
+import { catalog } from "../form/catalog.js";
 
 export const FAMILIES = {
   sweep: { path: "/sweeps", noun: "sweep", submit: "Run the sweep" },
@@ -23,8 +24,10 @@ export function checkbox(value, label, checked) {
   return el("span", { class: "radio" }, el("input", { type: "checkbox", id, value, checked }), el("label", { for: id, text: label }));
 }
 
-const known = new Set(["advance_m", "transfer_m", "tactical_diameter_m"]);
+// The metric names a study's inputs suggest: every maneuver's (GET /catalog/maneuvers), and those
+// the studies shown have.
+const known = new Set();
 export function learnMetrics(names) {
-  for (const n of names) known.add(n);
+  for (const n of [...catalog.maneuvers.flatMap((m) => m.metrics), ...names]) known.add(n);
   $("#known-metrics").replaceChildren(...[...known].sort().map((n) => el("option", { value: n })));
 }

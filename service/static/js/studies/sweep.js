@@ -3,6 +3,7 @@
 
 import { api } from "../api.js";
 import { $, el, fillSelect, fmt, headRow } from "../dom.js";
+import { catalog, maneuverEntry } from "../form/catalog.js";
 import { drawHeatMap, drawSweepLines } from "../studyplots.js";
 import { learnMetrics, nameOf, state } from "./state.js";
 import { title } from "./status.js";
@@ -20,7 +21,13 @@ export async function showSweep(s) {
   $("#sweep-title").textContent = title(s);
   const most = Math.max(0, ...metrics.map(valued));
   const full = metrics.filter((m) => valued(m) === most);
-  const preferred = ["tactical_diameter_m", "advance_m", "steady_turning_diameter_m", "overshoot_angle_deg"].find((m) => full.includes(m)) || full[0];
+  // the first metric of the maneuver's sensitivity defaults that every point has (the scenario by
+  // its name: the first maneuver whose leading default metric it has)
+  const type = typeof doc.scenario === "object" ? doc.scenario?.maneuver?.type : undefined;
+  const preferred =
+    maneuverEntry(type)?.sensitivity_metrics.find((m) => full.includes(m)) ??
+    catalog.maneuvers.map((m) => m.sensitivity_metrics[0]).find((m) => full.includes(m)) ??
+    full[0];
   fillSelect($("#sweep-metric"), metrics, previous ? $("#sweep-metric").value : preferred, (m) => `${m.replaceAll("_", " ")} [${results.units[m]}]`);
   fillSelect($("#sweep-x"), axes, previous ? $("#sweep-x").value : axes[axes.length - 1], nameOf);
   $("#sweep-x").closest(".field").hidden = axes.length < 2;
