@@ -31,6 +31,8 @@ PROPELLER_TORQUE_MODELS = ("kq", "none")
 PROPELLER_HANDS = ("right", "left")
 PRESETS = ("paper",)
 MAX_SPEED_M_S = 20.0
+MAX_DEFLECTION_DEG = 45.0
+"""The largest ``fins.max_deflection_deg`` a design may give [deg]."""
 """Largest speed of a design, a scenario or a stability analysis [m/s]."""
 KEYS = (
     "name", "description", "hull", "mass", "fins", "propeller", "fluid", "method", "speed_m_s",
@@ -394,7 +396,7 @@ def _fins(doc: Mapping[str, Any], hull: Hull) -> FinSpec:
     p = "fins"
     known_keys(doc, keys_of(FinSpec), p)
     sec = choice(doc, "section", list(SECTIONS), p, default="NACA0012")
-    max_deflection = number(doc, "max_deflection_deg", p, default=15.0, gt=0.0, le=45.0)
+    max_deflection = number(doc, "max_deflection_deg", p, default=15.0, gt=0.0, le=MAX_DEFLECTION_DEG)
     return FinSpec(
         section=sec,
         rudder=_optional_planform(doc, "rudder", hull),

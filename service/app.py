@@ -18,7 +18,7 @@ from fastapi import FastAPI
 from fastapi.routing import APIRoute
 from starlette.concurrency import run_in_threadpool
 
-from auvsim_core import __version__
+from auvsim_core import __version__, api
 from service import migrations
 from service.auth import Authenticator
 from service.db import Database
@@ -93,12 +93,15 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
 
 def contract(app: FastAPI) -> dict[str, Any]:
-    """FastAPI's OpenAPI document, with what the signatures cannot say: ``If-Match`` is required
+    """FastAPI's OpenAPI document, with what the signatures cannot say: the scenario document's
+    schemas (the core's, ``api.scenario_schemas``), ``If-Match`` is required
     (the routes read it as optional so that their 428 can name the current ETag), and every
     operation may be answered 414 or 431 by the server's bounded request head
     (:mod:`service.http_limits`), before any route reads it."""
     if app.openapi_schema is None:
         doc = FastAPI.openapi(app)
+        # the scenario document and its maneuvers, from the core's registries (JobCreate.scenario)
+        doc["components"]["schemas"].update(api.scenario_schemas("#/components/schemas/DesignCreate"))
         for operation in (op for path in doc["paths"].values() for op in path.values()):
             for parameter in operation.get("parameters", []):
                 if parameter["in"] == "header" and parameter["name"] == "if-match":

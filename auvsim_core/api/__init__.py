@@ -30,6 +30,7 @@ from auvsim_core.api.simulation import (
     maneuvers,
     merge_patch,
     parse_scenario,
+    scenario_schemas,
     simulate,
     warm_up,
 )
@@ -116,6 +117,7 @@ __all__ = [
     "read_stored",
     "read_trajectory_text",
     "run_study",
+    "scenario_schemas",
     "simulate",
     "stability",
     "study_names",

@@ -132,6 +132,27 @@ def maneuvers() -> list[dict[str, Any]]:
     return catalog()
 
 
+def scenario_schemas(design_ref: str, ref: str = "#/components/schemas/") -> dict[str, dict[str, Any]]:
+    """The scenario document's JSON Schemas, from the declarations its reader reads by.
+
+    Parameters
+    ----------
+    design_ref : str
+        The reference of the design document's schema, for an inline ``design``.
+    ref : str
+        The prefix of the references between the schemas.
+
+    Returns
+    -------
+    dict of str to dict
+        ``Scenario``, ``Maneuver`` (the union of the maneuvers, discriminated by ``type``), one
+        ``Maneuver<Type>`` per maneuver, ``Gains``, ``Current``, ``CurrentProfilePoint``.
+    """
+    from auvsim_core.maneuvers.schema import scenario_schemas as schemas
+
+    return schemas(design_ref, ref)
+
+
 def warm_up() -> float:
     """Load (or, the first time after an install, compile) the simulator's kernels.
 

@@ -79,6 +79,8 @@ class MyringHull(Hull):
                 a,
                 f"<= {room:g} m (length_m + offsets − tail_length_m: the mid-body cannot be negative)",
             )
+        if c**3 == 0.0 or not math.isfinite(self.diameter_m / c**3):  # the cubic tail (Table 4) divides by c³
+            raise DesignError(join(sub, "tail_length_m"), c, "long enough that its cube is a normal float")
         theta_max = self.max_tail_half_angle_deg(self.diameter_m, c)
         if self.tail_half_angle_deg > theta_max:
             raise DesignError(

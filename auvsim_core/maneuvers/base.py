@@ -15,15 +15,15 @@ from __future__ import annotations
 import math
 from abc import ABC, abstractmethod
 from collections.abc import Mapping
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass
 from typing import TYPE_CHECKING, Any, ClassVar, Self
 
 import numpy as np
 
 from auvsim_core.control.controllers import DEPTH_PD, HEADING_PD, HOLD, SCHEDULE, Channel, ControlPlan
 from auvsim_core.design import Design
-from auvsim_core.maneuvers.setting import Setting, read_setting, settings_of, write_setting
-from auvsim_core.validate import join, known_keys, number, section
+from auvsim_core.maneuvers.setting import Setting, read_setting, setting, settings_of, write_setting
+from auvsim_core.validate import join, known_keys, section
 
 if TYPE_CHECKING:
     from auvsim_core.metrics.common import MetricSet
@@ -197,13 +197,17 @@ class Gains:
         Limit of the pitch reference [deg].
     """
 
-    heading_kp: float = 1.0
-    heading_kd_s: float = 2.0
-    depth_kp_deg_m: float = 15.0
-    depth_kd_deg_s_m: float = 0.0
-    pitch_kp: float = 2.0
-    pitch_kd_s: float = 2.0
-    max_pitch_deg: float = 20.0
+    heading_kp: float = setting("number", 1.0, "Heading gain", "deg/deg", minimum=0.0, maximum=100.0)
+    heading_kd_s: float = setting("number", 2.0, "Yaw-rate gain", "s", minimum=0.0, maximum=100.0)
+    depth_kp_deg_m: float = setting("number", 15.0, "Depth gain", "deg/m", minimum=0.0, maximum=1000.0)
+    depth_kd_deg_s_m: float = setting(
+        "number", 0.0, "Heave-rate gain", "deg/(m/s)", minimum=0.0, maximum=1000.0
+    )
+    pitch_kp: float = setting("number", 2.0, "Pitch gain", "deg/deg", minimum=0.0, maximum=100.0)
+    pitch_kd_s: float = setting("number", 2.0, "Pitch-rate gain", "s", minimum=0.0, maximum=100.0)
+    max_pitch_deg: float = setting(
+        "number", 20.0, "Pitch reference limit", "deg", minimum=0.0, exclusive_minimum=True, maximum=80.0
+    )
 
     def to_dict(self) -> dict[str, float]:
         """The gains as the scenario's ``maneuver.gains`` writes them.
@@ -268,17 +272,9 @@ def parse_gains(doc: Mapping[str, Any], maneuver_path: str = "maneuver") -> Gain
     """
     g = section(doc, "gains", maneuver_path, required=False)
     path = join(maneuver_path, "gains")
-    known_keys(g, tuple(f.name for f in fields(Gains)), path)
-    d = Gains()
-    return Gains(
-        heading_kp=number(g, "heading_kp", path, default=d.heading_kp, ge=0.0, le=100.0),
-        heading_kd_s=number(g, "heading_kd_s", path, default=d.heading_kd_s, ge=0.0, le=100.0),
-        depth_kp_deg_m=number(g, "depth_kp_deg_m", path, default=d.depth_kp_deg_m, ge=0.0, le=1000.0),
-        depth_kd_deg_s_m=number(g, "depth_kd_deg_s_m", path, default=d.depth_kd_deg_s_m, ge=0.0, le=1000.0),
-        pitch_kp=number(g, "pitch_kp", path, default=d.pitch_kp, ge=0.0, le=100.0),
-        pitch_kd_s=number(g, "pitch_kd_s", path, default=d.pitch_kd_s, ge=0.0, le=100.0),
-        max_pitch_deg=number(g, "max_pitch_deg", path, default=d.max_pitch_deg, gt=0.0, le=80.0),
-    )
+    specs = settings_of(Gains)
+    known_keys(g, tuple(spec.name for spec in specs), path)
+    return Gains(**{spec.name: read_setting(g, spec, path, None, spec.default) for spec in specs})
 
 
 def constant(value: float) -> Channel:

@@ -27,7 +27,8 @@ from auvsim_core.dynamics.integrate import METHODS
 from auvsim_core.errors import DesignError
 from auvsim_core.maneuvers.base import Gains, Maneuver, parse_gains
 from auvsim_core.maneuvers.catalog import MANEUVERS
-from auvsim_core.validate import choice, integer, join, known_keys, number, section, text
+from auvsim_core.maneuvers.setting import Setting, column, read_setting
+from auvsim_core.validate import choice, join, known_keys, section, text
 
 KEYS = (
     "name", "description", "design", "design_patch", "maneuver", "speed_m_s", "initial_depth_m",
@@ -140,6 +141,55 @@ class Scenario:
         }
 
 
+_STILL = Current()
+SETTINGS: dict[str, Setting] = {
+    s.name: s
+    for s in (
+        Setting("speed_m_s", "number", "Speed through the water, trimmed by the propeller", "m/s", None,
+                default_rule="the design's speed_m_s", minimum=0.0, exclusive_minimum=True,
+                maximum=MAX_SPEED_M_S),
+        Setting("initial_depth_m", "number", "Initial depth, positive down", "m", None,
+                default_rule=f"a depth change's first depth, else {Scenario.initial_depth_m:g} m",
+                minimum=0.0, maximum=1e4),
+        Setting("initial_heading_deg", "number", "Initial heading", "deg", Scenario.initial_heading_deg,
+                minimum=-360.0, maximum=360.0),
+        Setting("duration_s", "number", "Simulated time", "s", Scenario.duration_s,
+                minimum=0.0, exclusive_minimum=True, maximum=1e6),
+        Setting("dt_s", "number", "Control step (RK4's step)", "s", Scenario.dt_s,
+                minimum=0.0, exclusive_minimum=True, maximum=1.0),
+        Setting("output_every", "integer", "Keep every k-th step", "-", Scenario.output_every,
+                minimum=1, maximum=1_000_000),
+        Setting("integrator", "choice", "Integrator", "-", Scenario.integrator, choices=tuple(METHODS)),
+        Setting("rtol", "number", "dopri5's relative tolerance", "-", Scenario.rtol,
+                minimum=1e-13, maximum=1e-2),
+        Setting("cross_flow", "choice", "Cross-flow model", "-", None,
+                default_rule="the design's hydro.cross_flow", choices=CROSS_FLOW_MODELS),
+    )
+}  # fmt: skip
+"""The scenario's own settings (beside its name, design, maneuver and current): what
+:func:`parse_scenario` reads them by and the scenario's JSON Schema says of them."""
+CURRENT: tuple[Setting, ...] = (
+    column("speed_m_s", "number", "Current speed", "m/s", default=_STILL.speed_m_s[0],
+           minimum=0.0, maximum=10.0),
+    column("direction_deg", "number", "Towards, from north", "deg", default=_STILL.direction_deg[0],
+           minimum=-360.0, maximum=360.0),
+)  # fmt: skip
+"""A constant current's settings."""
+PROFILE: tuple[Setting, ...] = (
+    column("depth_m", "number", "Depth", "m", minimum=-1e4, maximum=1e5),
+    column("speed_m_s", "number", "Current speed", "m/s", minimum=0.0, maximum=10.0),
+    CURRENT[1],
+)
+"""The settings of a point of a current's depth profile (depths increasing)."""
+MAX_PROFILE_POINTS = 1000
+
+
+def _read(doc: Mapping[str, Any], name: str, default: Any = None) -> Any:
+    """The scenario's setting ``name`` (:data:`SETTINGS`), ``default`` when its default is a rule."""
+    spec = SETTINGS[name]
+    return read_setting(doc, spec, "", None, spec.default if default is None else default)
+
+
 def merge_patch(target: Any, patch: Any) -> Any:
     """JSON Merge Patch (RFC 7396): objects merge key by key, null deletes, anything else replaces.
 
@@ -222,9 +272,9 @@ def parse_scenario(doc: Any) -> Scenario:
     default_depth = maneuver.default_initial_depth_m()
     if default_depth is None:
         default_depth = Scenario.initial_depth_m
-    dt = number(doc, "dt_s", default=Scenario.dt_s, gt=0.0, le=1.0)
-    duration = number(doc, "duration_s", default=Scenario.duration_s, gt=0.0, le=1e6)
-    every = integer(doc, "output_every", default=Scenario.output_every, ge=1, le=1_000_000)
+    dt = _read(doc, "dt_s")
+    duration = _read(doc, "duration_s")
+    every = _read(doc, "output_every")
     if not duration / dt <= MAX_STEPS + 0.5:  # bounded before rounding: a subnormal dt_s gives inf
         raise DesignError("dt_s", dt, f"large enough that duration_s / dt_s <= {MAX_STEPS:.0e} steps")
     steps = max(1, round(duration / dt))
@@ -237,18 +287,16 @@ def parse_scenario(doc: Any) -> Scenario:
         design=design,
         maneuver=maneuver,
         gains=gains,
-        speed_m_s=number(doc, "speed_m_s", default=design.speed_m_s, gt=0.0, le=MAX_SPEED_M_S),
-        initial_depth_m=number(doc, "initial_depth_m", default=default_depth, ge=0.0, le=1e4),
-        initial_heading_deg=number(
-            doc, "initial_heading_deg", default=Scenario.initial_heading_deg, ge=-360.0, le=360.0
-        ),
+        speed_m_s=_read(doc, "speed_m_s", design.speed_m_s),
+        initial_depth_m=_read(doc, "initial_depth_m", default_depth),
+        initial_heading_deg=_read(doc, "initial_heading_deg"),
         current=parse_current(section(doc, "current", required=False)),
         duration_s=duration,
         dt_s=dt,
         output_every=every,
-        integrator=choice(doc, "integrator", tuple(METHODS), default=Scenario.integrator),
-        rtol=number(doc, "rtol", default=Scenario.rtol, ge=1e-13, le=1e-2),
-        cross_flow=choice(doc, "cross_flow", CROSS_FLOW_MODELS, default=design.hydro.cross_flow),
+        integrator=_read(doc, "integrator"),
+        rtol=_read(doc, "rtol"),
+        cross_flow=_read(doc, "cross_flow", design.hydro.cross_flow),
         document=dict(doc),
     )
 
@@ -277,32 +325,30 @@ def parse_current(doc: Mapping[str, Any], path: str = "current") -> Current:
         A speed out of [0, 10] m/s, a direction out of ±360°, or a profile whose depths do not
         increase.
     """
-    still = Current()
-    known_keys(doc, ("speed_m_s", "direction_deg", "profile"), path)
+    known_keys(doc, (*(c.name for c in CURRENT), "profile"), path)
     profile = doc.get("profile")
     if profile is None:
-        return Current(
-            speed_m_s=(number(doc, "speed_m_s", path, default=still.speed_m_s[0], ge=0.0, le=10.0),),
-            direction_deg=(
-                number(doc, "direction_deg", path, default=still.direction_deg[0], ge=-360.0, le=360.0),
-            ),
-        )
+        speed, direction = (read_setting(doc, c, path, None, c.default) for c in CURRENT)
+        return Current(speed_m_s=(speed,), direction_deg=(direction,))
     field = join(path, "profile")
     if "speed_m_s" in doc or "direction_deg" in doc:
         raise DesignError(field, "with speed_m_s/direction_deg", "given alone (the profile sets the current)")
-    if not isinstance(profile, list) or not 1 <= len(profile) <= 1000:
-        raise DesignError(field, profile, "a list of 1 to 1000 {depth_m, speed_m_s, direction_deg} points")
+    if not isinstance(profile, list) or not 1 <= len(profile) <= MAX_PROFILE_POINTS:
+        raise DesignError(
+            field,
+            profile,
+            f"a list of 1 to {MAX_PROFILE_POINTS} {{depth_m, speed_m_s, direction_deg}} points",
+        )
     depths, speeds, directions = [], [], []
     for i, point in enumerate(profile):
         p = f"{field}[{i}]"
         if not isinstance(point, Mapping):
             raise DesignError(p, point, "an object {depth_m, speed_m_s, direction_deg}")
-        known_keys(point, ("depth_m", "speed_m_s", "direction_deg"), p)
-        depths.append(number(point, "depth_m", p, ge=-1e4, le=1e5))
-        speeds.append(number(point, "speed_m_s", p, ge=0.0, le=10.0))
-        directions.append(
-            number(point, "direction_deg", p, default=still.direction_deg[0], ge=-360.0, le=360.0)
-        )
+        known_keys(point, tuple(c.name for c in PROFILE), p)
+        depth, speed, direction = (read_setting(point, c, p, None, c.default) for c in PROFILE)
+        depths.append(depth)
+        speeds.append(speed)
+        directions.append(direction)
         if i and depths[i] <= depths[i - 1]:
             raise DesignError(join(p, "depth_m"), depths[i], f"> {depths[i - 1]:g} (depths must increase)")
     return Current(tuple(depths), tuple(speeds), tuple(directions))

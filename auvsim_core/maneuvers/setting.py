@@ -7,8 +7,9 @@ scenario document's ``maneuver`` object is read by it (:func:`read_setting`, thr
 hull family's parameters are declared (``hull/parameter.py``).
 
 Kinds: ``angle`` (a fin angle, within the design's ± ``fins.max_deflection_deg``), ``number``,
-``flag`` (true or false), ``choice`` (one of ``choices``) and ``table`` (a list of objects, one per
-row, whose ``columns`` are settings themselves, ``t_s`` first and never decreasing).
+``integer``, ``flag`` (true or false), ``choice`` (one of ``choices``) and ``table`` (a list of
+objects, one per row, whose ``columns`` are settings themselves, ``t_s`` first and never
+decreasing).
 """
 
 from __future__ import annotations
@@ -18,13 +19,13 @@ from dataclasses import asdict, dataclass, field, fields, replace
 from typing import TYPE_CHECKING, Any
 
 from auvsim_core.errors import DesignError
-from auvsim_core.validate import choice, join, known_keys, number
+from auvsim_core.validate import choice, integer, join, known_keys, number
 
 if TYPE_CHECKING:
     from auvsim_core.design import Design
 
 METADATA_KEY = "maneuver_setting"
-KINDS = ("angle", "number", "flag", "choice", "table")
+KINDS = ("angle", "number", "integer", "flag", "choice", "table")
 MAX_TIME_S = 1e6
 """The latest time a maneuver may name [s] (an execute time, a row of a timed table)."""
 
@@ -38,7 +39,7 @@ class Setting:
     name : str
         The key in the ``maneuver`` object (the dataclass field's name).
     kind : str
-        ``angle``, ``number``, ``flag``, ``choice`` or ``table`` (module doc).
+        ``angle``, ``number``, ``integer``, ``flag``, ``choice`` or ``table`` (module doc).
     label : str
         What it is, in a few words (the GUI's label).
     unit : str
@@ -113,7 +114,7 @@ def setting(
     Parameters
     ----------
     kind : str
-        ``angle``, ``number``, ``flag``, ``choice`` or ``table``.
+        ``angle``, ``number``, ``integer``, ``flag``, ``choice`` or ``table``.
     default : Any
         The field's default, in the maneuver's own form (a table: a tuple of row tuples, the
         columns in order); for a required setting, the value the class is built with when none
@@ -198,7 +199,9 @@ def settings_of(maneuver_type: type) -> tuple[Setting, ...]:
     )
 
 
-def read_setting(doc: Mapping[str, Any], spec: Setting, path: str, design: Design, default: Any) -> Any:
+def read_setting(
+    doc: Mapping[str, Any], spec: Setting, path: str, design: Design | None, default: Any
+) -> Any:
     """The value of one setting in a ``maneuver`` object (or a table's row), validated.
 
     Parameters
@@ -209,8 +212,9 @@ def read_setting(doc: Mapping[str, Any], spec: Setting, path: str, design: Desig
         Its declaration.
     path : str
         The object's dotted path, for messages.
-    design : Design
-        The vehicle (its fins' ``max_deflection_deg`` bounds the angles).
+    design : Design or None
+        The vehicle (its fins' ``max_deflection_deg`` bounds the angles); None where no setting
+        is an angle.
     default : Any
         The value when ``doc`` leaves it out, in the maneuver's own form; None: it is required.
 
@@ -226,6 +230,8 @@ def read_setting(doc: Mapping[str, Any], spec: Setting, path: str, design: Desig
     """
     key = spec.name
     if spec.kind == "angle":
+        if design is None:
+            raise ValueError(f"the angle {key} is read against a design")
         limit = design.fins.max_deflection_deg
         kwargs: dict[str, Any] = {} if default is None else {"default": default}
         value = float(number(doc, key, path, **kwargs))
@@ -245,6 +251,10 @@ def read_setting(doc: Mapping[str, Any], spec: Setting, path: str, design: Desig
         if default is not None:
             bounds["default"] = default
         return float(number(doc, key, path, **bounds))
+    if spec.kind == "integer":
+        low = None if spec.minimum is None else int(spec.minimum)
+        high = None if spec.maximum is None else int(spec.maximum)
+        return integer(doc, key, path, **({} if default is None else {"default": default}), ge=low, le=high)
     if spec.kind == "flag":
         value = doc.get(key, default)
         if not isinstance(value, bool):

@@ -14,6 +14,63 @@ from auvsim_core.api import library
 DESIGN_EXAMPLE: dict[str, Any] = library.load("designs", "fig5-myring")
 
 NAME_PATTERN = "^[^\\u0000-\\u001f\\u007f-\\u009f\\u2028\\u2029]+$"  # no control characters
+
+
+def _parameter(p: dict[str, Any]) -> dict[str, Any]:
+    """A hull family's parameter (GET /catalog/hull-families) as a JSON Schema."""
+    bound = "exclusiveMinimum" if p["exclusive_minimum"] else "minimum"
+    unit = {"x-unit": p["unit"]} if p["unit"] != "-" else {}
+    return {"type": "number", bound: p["minimum"], "maximum": p["maximum"], "default": p["default"],
+            "description": f"{p['description']} [{p['unit']}]", **unit}  # fmt: skip
+
+
+def _length(description: str) -> dict[str, Any]:
+    return {"type": "number", "exclusiveMinimum": 0.0, "x-unit": "m", "description": description}
+
+
+def _hull() -> dict[str, Any]:
+    """``hull``: its family and each family's own parameters, from the core's family registry."""
+    families: list[dict[str, Any]] = api.hull_families()
+    own = {
+        f["name"]: {
+            "type": "object",
+            "properties": {p["name"]: _parameter(p) for p in f["parameters"]},
+            "additionalProperties": False,
+            "description": f"{f['title']}; {'; '.join(f['constraints'])}",
+        }
+        for f in families
+        if f["parameters"]
+    }
+    offsets = {"type": "array", "items": {"type": "number"}, "minItems": 2}
+    return {
+        "type": "object",
+        "required": ["family"],
+        "properties": {
+            "family": {"type": "string", "enum": [f["name"] for f in families]},
+            "length_m": _length("hull length L [m]"),
+            "diameter_m": _length("diameter D [m]"),
+            **own,
+            "offsets": {"type": "object", "properties": {"x_m": offsets, "r_m": offsets},
+                        "description": "the user's table: x [m] increasing, r [m] >= 0"},
+        },
+        "description": "the hull family and its parameters (GET /catalog/hull-families)",
+    }  # fmt: skip
+
+
+def _hydro() -> dict[str, Any]:
+    """``hydro``: each switch with its allowed values and default, from the core's switch registry."""
+    switches = {
+        s["key"]: {"type": "string", "enum": list(s["choices"]), "description": s["label"]}
+        | ({"default": s["default"]} if s["default"] is not None else {})
+        for s in api.hydro_switches()
+    }
+    return {
+        "type": "object",
+        "properties": switches,
+        "description": "the method's switches (GET /catalog/hydro-switches)",
+    }
+
+
 DESIGN_SCHEMA: dict[str, Any] = {
     "required": ["hull"],
     "properties": {
@@ -24,15 +81,18 @@ DESIGN_SCHEMA: dict[str, Any] = {
             "pattern": NAME_PATTERN,
             "description": "one line of printable text, not blank (default 'unnamed')",
         },
-        "hull": {
+        "hull": _hull(),
+        "fins": {
             "type": "object",
-            "required": ["family"],
-            "properties": {"family": {"type": "string", "enum": [f["name"] for f in api.hull_families()]}},
-            "description": "the hull family and its parameters (GET /catalog/hull-families)",
+            "properties": {"section": {"type": "string", "enum": [f["name"] for f in api.fin_sections()]}},
+            "description": "the rudders, the stern planes, their section and limits",
         },
+        "hydro": _hydro(),
     },
     "examples": [DESIGN_EXAMPLE],
 }
+"""The design document's schema: the registries' parts typed (the hull families, the fin sections,
+the ``hydro`` switches); the other sections are objects the core reads and checks."""
 
 
 class DesignCreate(BaseModel):

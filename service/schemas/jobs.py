@@ -4,9 +4,9 @@ run fields a job shares with a study (:class:`RunFields`)."""
 from __future__ import annotations
 
 from datetime import datetime
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, WithJsonSchema
 
 from auvsim_core.api import library
 from service.problems import ProblemDocument
@@ -23,6 +23,12 @@ def _example_scenario() -> dict[str, Any]:
 
 
 SCENARIO_EXAMPLE = _example_scenario()
+SCENARIO_REF = "#/components/schemas/Scenario"
+"""The scenario document's schema, among those of ``api.scenario_schemas`` (``service.app.contract``)."""
+SCENARIO_SCHEMA = {
+    "allOf": [{"$ref": SCENARIO_REF}],  # a bare $ref would be resolved by pydantic, which has not got it
+    "description": "the scenario document (auvsim scenarios show NAME), read and checked by the core",
+}
 
 
 def strict_with_example(example: dict[str, Any]) -> ConfigDict:
@@ -39,7 +45,7 @@ class JobCreate(BaseModel):
     design_id: str | None = Field(
         default=None, description="a stored design of the team (its current version)"
     )
-    scenario: dict[str, Any] = Field(description="the scenario document (auvsim scenarios show NAME)")
+    scenario: Annotated[dict[str, Any], WithJsonSchema(SCENARIO_SCHEMA)]
 
 
 class JobLinks(BaseModel):
