@@ -4,7 +4,11 @@ A ```console block holds ``$ command`` lines, each followed by the output it pri
 stderr). Examples that need a running server (``make run``, ``auvsim serve``) are not run here; the
 ``curl`` ones are run against a real server by tests/test_doc_http_examples.py.
 Numbers compare within a relative 1e-4; a line with a wall time (``… steps in 0.215 s …``) compares
-its words only. ``python tests/doc_examples.py --update`` rewrites the outputs from a real run.
+its words only. A line ``…`` alone stands for any lines the page leaves out (none or more): the lines
+between two such are found in the output in that order, each run of them consecutive, and the first
+and last lines of the output are the page's unless it starts or ends with ``…``.
+``python tests/doc_examples.py --update`` rewrites the outputs from a real run (an elided example's
+shown lines by their first word, the name of the row).
 """
 
 from __future__ import annotations
@@ -16,6 +20,7 @@ import re
 import subprocess
 import sys
 import tempfile
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -96,16 +101,89 @@ def same(expected: str, actual: str) -> bool:
     return True
 
 
+ELISION = "…"
+
+
+def segments(lines: list[str]) -> tuple[list[list[str]], bool, bool]:
+    """The runs of shown lines between the page's ``…`` lines, and whether it elides the start and
+    the end."""
+    shown = [line for line in lines if line.strip()]
+    runs: list[list[str]] = [[]]
+    for line in shown:
+        if line.strip() == ELISION:
+            runs.append([])
+        else:
+            runs[-1].append(line)
+    head = bool(shown) and shown[0].strip() == ELISION
+    tail = bool(shown) and shown[-1].strip() == ELISION
+    return [run for run in runs if run], head, tail
+
+
+def locate(
+    runs: list[list[str]], got: list[str], head: bool, tail: bool, match: Callable[[str, str], bool]
+) -> list[int] | None:
+    """Where each run starts in ``got`` (in order, not overlapping, the first at 0 unless ``head``
+    and the last at the end unless ``tail``), each as early as it can; None if they are not all there."""
+    starts: list[int] = []
+    cursor = 0
+    for k, run in enumerate(runs):
+        last = k == len(runs) - 1
+        candidates = [0] if k == 0 and not head else range(cursor, len(got) - len(run) + 1)
+        if last and not tail:
+            candidates = [p for p in candidates if p == len(got) - len(run)]
+        found = next((p for p in candidates if all(map(match, run, got[p : p + len(run)]))), None)
+        if found is None:
+            return None
+        starts.append(found)
+        cursor = found + len(run)
+    return starts
+
+
+def first_word(expected: str, actual: str) -> bool:
+    """Two lines that begin with the same word (the name of a row)."""
+    return expected.split()[:1] == actual.split()[:1]
+
+
 def differences(example: Example, actual: list[str]) -> list[str]:
-    want = [line for line in example.expected if line.strip()]
+    runs, head, tail = segments(example.expected)
     got = [line for line in actual if line.strip()]
-    out = [
-        f"line {k}: expected {w!r}, got {g!r}"
-        for k, (w, g) in enumerate(zip(want, got, strict=False))
+    if not head and not tail and len(runs) <= 1:  # the whole output, line by line
+        want = runs[0] if runs else []
+        out = [
+            f"line {k}: expected {w!r}, got {g!r}"
+            for k, (w, g) in enumerate(zip(want, got, strict=False))
+            if not same(w, g)
+        ]
+        if len(want) != len(got):
+            out.append(f"{len(want)} lines expected, {len(got)} printed")
+        return out
+    if locate(runs, got, head, tail, same) is not None:
+        return []
+    by_name = locate(runs, got, head, tail, first_word)  # the rows are there: say which differ
+    if by_name is None:
+        return ["the page's rows are not all in the output, in order:\n" + "\n".join(got)]
+    return [
+        f"expected {w!r}, got {g!r}"
+        for run, start in zip(runs, by_name, strict=True)
+        for w, g in zip(run, got[start : start + len(run)], strict=True)
         if not same(w, g)
     ]
-    if len(want) != len(got):
-        out.append(f"{len(want)} lines expected, {len(got)} printed")
+
+
+def shown(example: Example, actual: list[str]) -> list[str]:
+    """What the page shows of ``actual``: all of it, or for an elided example its rows of the same
+    names, with the page's ``…`` between."""
+    runs, head, tail = segments(example.expected)
+    if not head and not tail and len(runs) <= 1:
+        return actual
+    starts = locate(runs, actual, head, tail, first_word)
+    if starts is None:
+        raise SystemExit(f"{example.path.name}:{example.line}: the page's rows are not all in the output")
+    out = [ELISION] if head else []
+    for k, (run, start) in enumerate(zip(runs, starts, strict=True)):
+        out += actual[start : start + len(run)]
+        if k < len(runs) - 1 or tail:
+            out.append(ELISION)
     return out
 
 
@@ -122,7 +200,7 @@ def update() -> None:
                 start = example.line + example.continued
                 end = start + len(example.expected)
                 keep_blank = [""] if example.expected and example.expected[-1] == "" else []
-                lines[start:end] = actual + keep_blank
+                lines[start:end] = shown(example, actual) + keep_blank
             path.write_text("\n".join(lines))
             print(f"updated {path.relative_to(ROOT)}")
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from doc_examples import check_python, differences, examples, python_blocks, run
+from doc_examples import Example, check_python, differences, examples, python_blocks, run, shown
 
 EXAMPLES = examples()
 
@@ -21,6 +21,35 @@ def test_a_console_example_prints_what_the_page_says(example, tmp_path: Path) ->
         run(next(e for e in EXAMPLES if e.path == example.path and "simulate" in e.command), tmp_path)
     problems = differences(example, run(example, tmp_path))
     assert not problems, f"{example.path.name}:{example.line}: `{example.command}`\n" + "\n".join(problems)
+
+
+OUTPUT = ["# a table", "a 1.0", "b 2.0", "c 3.0", "d 4.0", "# end", "e 5.0"]
+
+
+@pytest.mark.parametrize(
+    ("page", "problem"),
+    [
+        (["# a table", "a 1.0", "…", "c 3.0", "d 4.0", "…", "e 5.0"], None),
+        (["…", "d 4.0", "…"], None),
+        (["# a table", "a 1.0", "…", "c 3.0", "d 4.5", "…", "e 5.0"], "expected 'd 4.5', got 'd 4.0'"),
+        (["# a table", "…", "d 4.0", "c 3.0", "…"], "not all in the output"),  # out of order
+        (["a 1.0", "…"], "not all in the output"),  # the output's first line is not the page's
+        (["…", "d 4.0"], "not all in the output"),  # nor its last
+        (["# a table", "a 1.0", "b 2.0"], "7 printed"),  # no elision: every line
+    ],
+)
+def test_an_elided_example_compares_the_rows_it_shows(page: list[str], problem: str | None) -> None:
+    found = differences(Example(Path("page.md"), 1, "auvsim x", page), OUTPUT)
+    if problem is None:
+        assert found == []
+    else:
+        assert len(found) == 1 and problem in found[0], found
+
+
+def test_an_elided_example_is_refreshed_row_by_row() -> None:
+    page = ["# a table", "a 0.5", "…", "d 0.5", "…"]
+    refreshed = shown(Example(Path("page.md"), 1, "auvsim x", page), OUTPUT)
+    assert refreshed == ["# a table", "a 1.0", "…", "d 4.0", "…"]
 
 
 PAGES = sorted({b.path for b in python_blocks()})
