@@ -106,24 +106,24 @@ def _write_results(result: api.StudyResult, out: str, csv: Callable[[], str]) ->
     suffix = out.rsplit(".", 1)[-1].lower()
     if suffix not in ("csv", "json"):
         raise CliError(f"--out {out}: the file must end in .csv or .json")
-    write_output(csv() if suffix == "csv" else result.to_json(), out)
+    write_output(csv() if suffix == "csv" else api.formatted(result, "json"), out)
 
 
 def _sweep(args: argparse.Namespace) -> int:
     result = _run(args)
     metrics = _names(args.metrics)
     if args.out in (None, "-"):
-        write_output(result.to_csv(metrics), None)
+        write_output(api.formatted(result, "csv", metrics=metrics), None)
     else:
-        _write_results(result, args.out, lambda: result.to_csv(metrics))
+        _write_results(result, args.out, lambda: api.formatted(result, "csv", metrics=metrics))
     return CANCELLED if result.cancelled else 0
 
 
 def _sensitivity(args: argparse.Namespace) -> int:
     result = _run(args)
-    print(result.tornado().to_text(top=args.top or None), end="")
+    print(api.formatted(result.tornado(), "txt", top=args.top or None), end="")
     if args.out:
-        _write_results(result, args.out, result.to_csv)
+        _write_results(result, args.out, lambda: api.formatted(result, "csv"))
     return CANCELLED if result.cancelled else 0
 
 
@@ -137,9 +137,9 @@ def _compare(args: argparse.Namespace) -> int:
             if name not in known:
                 raise CliError(f"--metrics: {name} is not a metric of these runs ({', '.join(known)})")
         table = dataclasses.replace(table, rows=tuple(r for r in table.rows if r.metric in wanted))
-    print(table.to_text(), end="")
+    print(api.formatted(table, "txt"), end="")
     if args.out:
-        _write_results(result, args.out, table.to_csv)
+        _write_results(result, args.out, lambda: api.formatted(table, "csv"))
     return CANCELLED if result.cancelled else 0
 
 
@@ -150,7 +150,7 @@ def _optimize(args: argparse.Namespace) -> int:
         return CANCELLED
     print(_optimum_text(outcome), end="")
     if args.results:
-        write_output(result.to_json(), args.results)
+        write_output(api.formatted(result, "json"), args.results)
     if args.out:
         design = outcome.best_design()
         if design is None:

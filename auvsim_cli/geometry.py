@@ -18,6 +18,6 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
 
 def _run(args: argparse.Namespace) -> int:
     geometry = api.geometry(api.load_design(read_document(args.design, "designs")))
-    text = dumps(geometry.to_dict()) if args.format == "json" else geometry.to_text()
+    text = dumps(geometry.to_dict()) if args.format == "json" else api.formatted(geometry, "txt")
     write_output(text, args.out)
     return 0

@@ -25,5 +25,5 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
 
 def _run(args: argparse.Namespace) -> int:
     result = api.stability(load_design_argument(args), args.speed_m_s)
-    write_output(dumps(result.to_dict()) if args.format == "json" else result.to_text(), args.out)
+    write_output(dumps(result.to_dict()) if args.format == "json" else api.formatted(result, "txt"), args.out)
     return 0

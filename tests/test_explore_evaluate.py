@@ -36,7 +36,7 @@ def grid(**extra: Any) -> api.Study:
 def test_a_3x3_grid_in_process_gives_9_csv_rows_with_the_columns() -> None:
     result = api.run_study(grid(), workers=1)
     assert result.workers == 1 and result.n_failed == 0 and not result.cancelled
-    rows = list(csv.DictReader(io.StringIO(result.to_csv())))
+    rows = list(csv.DictReader(io.StringIO(api.formatted(result, "csv"))))
     assert len(rows) == 9
     columns = list(rows[0])
     assert columns[:3] == ["index", "design.fins.rudder.area_m2", "maneuver.rudder_deg"]
@@ -186,10 +186,10 @@ def test_a_comparison_sets_the_metrics_side_by_side_with_the_runs_overlaid() -> 
     assert set(table.plot_data) == {"fig5-myring", "remus100"}
     plot = table.plot_data["remus100"]
     assert plot["n_points"] == 500 and len(plot["series"]["x_m"]) == 500  # 6001 rows downsampled
-    assert "fig5-myring" in table.to_text() and table.to_csv().startswith(
+    assert "fig5-myring" in api.formatted(table, "txt") and api.formatted(table, "csv").startswith(
         "metric,unit,fig5-myring,remus100\n"
     )
-    doc = json.loads(result.to_json())
+    doc = json.loads(api.formatted(result, "json"))
     assert doc["comparison"]["designs"] == ["fig5-myring", "remus100"]
     assert all(p["plot_data"] is None for p in doc["points"])  # drawn once, in the comparison
 

@@ -41,7 +41,7 @@ def test_undefined_values_rank_last_and_a_zero_base_has_no_sensitivity() -> None
     y, z = table.metrics
     assert [(b.parameter, b.delta, b.sensitivity) for b in y.bars] == [("a", 2.0, None), ("b", None, None)]
     assert [(b.parameter, b.delta) for b in z.bars] == [("a", None), ("b", None)]
-    assert "  a " in table.to_text() and table.plot_data()["y"]["parameters"] == ["a", "b"]
+    assert "  a " in api.formatted(table, "txt") and table.plot_data()["y"]["parameters"] == ["a", "b"]
     with pytest.raises(api.DesignError, match="step_percent"):
         api.tornado({"y": 1.0}, {}, {}, step_percent=0)
 

@@ -9,8 +9,8 @@ import pytest
 from auvsim_core import library
 from auvsim_core.design import parse_design
 from auvsim_core.errors import DesignError
+from auvsim_core.export.derivatives import derivatives_to_csv, derivatives_to_text
 from auvsim_core.hydro.derivatives import Derivatives, estimate_derivatives
-from auvsim_core.hydro.tables import derivatives_to_csv, derivatives_to_text
 
 
 def _estimate(override: dict[str, float], name: str = "fig5-myring", **extra: Any) -> Derivatives:

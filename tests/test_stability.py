@@ -220,7 +220,7 @@ def test_json_contract_and_text_table() -> None:
         assert isinstance(doc[plane]["stable"], bool)
         res = [e["re"] for e in doc[plane]["eigenvalues"]]
         assert res == sorted(res)
-    text = result.to_text()
+    text = api.formatted(result, "txt")
     assert "horizontal (sway-yaw: v, r)" in text and "verdict: " in text and "C_h" in text
 
 

@@ -92,12 +92,9 @@ def derivatives_table(result: Derivatives, fmt: str) -> str:
     str
         The text, every derivative with its unit.
     """
-    from auvsim_core.hydro.tables import derivatives_to_csv, derivatives_to_json, derivatives_to_text
+    from auvsim_core.api.formats import formatted
 
-    writers = {"json": derivatives_to_json, "txt": derivatives_to_text, "csv": derivatives_to_csv}
-    if fmt not in writers:
-        raise ValueError(f"format must be one of {', '.join(writers)}")
-    return writers[fmt](result)
+    return formatted(result, fmt)
 
 
 def stability(design: Design, speed_m_s: float = 1.0) -> Stability:

@@ -44,12 +44,9 @@ def trajectory_text(trajectory: Trajectory, fmt: str) -> str:
         The text; a trajectory without rows gives its header alone (txt, csv) or a document with
         empty columns (json).
     """
-    from auvsim_core.export.trajectory import to_csv, to_json, to_txt
+    from auvsim_core.api.formats import formatted
 
-    writers = {"txt": to_txt, "csv": to_csv, "json": to_json}
-    if fmt not in writers:
-        raise ValueError(f"format must be one of {', '.join(writers)}")
-    return writers[fmt](trajectory)
+    return formatted(trajectory, fmt)
 
 
 def trajectory_npz(trajectory: Trajectory) -> bytes:

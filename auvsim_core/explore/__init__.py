@@ -12,12 +12,13 @@ from auvsim_core.explore.catalog import load_study, study_names
 from auvsim_core.explore.comparison import ComparisonTable
 from auvsim_core.explore.evaluate import PointResult, evaluate_points
 from auvsim_core.explore.optimize import Evaluation, OptimizationResult, optimize
-from auvsim_core.explore.result import StudyResult, csv_cell
+from auvsim_core.explore.result import StudyResult
 from auvsim_core.explore.run import run_study
 from auvsim_core.explore.sampling import MAX_POINTS
 from auvsim_core.explore.specs import Point
 from auvsim_core.explore.study import KINDS, Study, parse_study
 from auvsim_core.explore.tornado import Tornado, tornado
+from auvsim_core.export.study import csv_cell
 
 __all__ = [
     "KINDS",

@@ -2,9 +2,6 @@
 
 from __future__ import annotations
 
-import csv
-import io
-import json
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -66,57 +63,6 @@ class ComparisonTable:
             "errors": dict(self.errors),
             "plot_data": self.plot_data,
         }
-
-    def to_csv(self) -> str:
-        """The table as CSV: ``metric``, ``unit``, then a column per design.
-
-        Returns
-        -------
-        str
-            The CSV text.
-        """
-        buf = io.StringIO()
-        writer = csv.writer(buf, lineterminator="\n")
-        writer.writerow(["metric", "unit", *self.labels])
-        for row in self.rows:
-            writer.writerow([row.metric, row.unit, *(_csv(v) for v in row.values)])
-        return buf.getvalue()
-
-    def to_text(self) -> str:
-        """The table as aligned text (a failed design's error underneath).
-
-        Returns
-        -------
-        str
-            The table.
-        """
-        width = max(len(r.metric) + len(r.unit) + 3 for r in self.rows) if self.rows else 10
-        columns = [max(12, len(label)) for label in self.labels]
-        head = f"{'metric [unit]':<{width}}" + "".join(
-            f" {lab:>{w}}" for lab, w in zip(self.labels, columns, strict=True)
-        )
-        lines = [head]
-        for r in self.rows:
-            cells = "".join(f" {_text(v):>{w}}" for v, w in zip(r.values, columns, strict=True))
-            lines.append(f"{f'{r.metric} [{r.unit}]':<{width}}{cells}")
-        lines += [f"# {label}: failed: {error}" for label, error in self.errors.items()]
-        return "\n".join(lines) + "\n"
-
-
-def _text(value: Any) -> str:
-    if value is None:
-        return "-"
-    if isinstance(value, float):
-        return f"{value:.6g}"
-    if isinstance(value, list):
-        return "[" + ", ".join(f"{v:.3g}" if isinstance(v, float) else str(v) for v in value) + "]"
-    return str(value)
-
-
-def _csv(value: Any) -> Any:
-    if value is None:
-        return ""
-    return json.dumps(value) if isinstance(value, list) else value
 
 
 def comparison_table(labels: Sequence[str], results: Sequence[PointResult]) -> ComparisonTable:

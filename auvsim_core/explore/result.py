@@ -1,4 +1,5 @@
-"""A study's results together: rows, CSV, JSON, plot data and the kind's own table.
+"""A study's results together: rows, JSON, plot data and the kind's own table (their CSV and JSON
+text are ``export/study.py``'s).
 
 The rows have one column per field a point sets (a sensitivity's: ``parameter`` and ``value``; a
 comparison's: ``design``), then every metric under its own name (the name carries the unit,
@@ -9,10 +10,7 @@ JSON text in a row.
 
 from __future__ import annotations
 
-import csv
-import io
 import json
-from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -79,7 +77,15 @@ class StudyResult:
             f"{self.points_per_s:.3g} points/s, {workers}{done}"
         )
 
-    def _value_columns(self) -> list[str]:
+    def value_columns(self) -> list[str]:
+        """The columns of what each point sets: a sensitivity's ``parameter`` and ``value``, else
+        the study's fields.
+
+        Returns
+        -------
+        list[str]
+            Their names, in the rows' order.
+        """
         if isinstance(self.study.spec, Sensitivity):
             return ["parameter", "value"]
         return list(self.study.columns)
@@ -102,7 +108,7 @@ class StudyResult:
         props = [k for k in PROPERTY_UNITS if any(k in p.properties for p in self.points)]
         stab = [f"{plane}_{c}" for plane in ("horizontal", "vertical") for c in STABILITY_COLUMNS]
         return [
-            "index", *self._value_columns(), *self._metric_columns(), *props,
+            "index", *self.value_columns(), *self._metric_columns(), *props,
             *(stab if self.study.stability else []), "status", "error",
         ]  # fmt: skip
 
@@ -130,36 +136,6 @@ class StudyResult:
             row[f"{plane}_stable"] = verdict["stable"]
             row[f"{plane}_slowest_root_re_per_s"] = verdict["slowest_root_per_s"]["re"]
         return json_safe(row)
-
-    def to_csv(self, metrics: Sequence[str] | None = None) -> str:
-        """The rows as CSV (a header of the column names; empty cells for None).
-
-        Parameters
-        ----------
-        metrics : Sequence[str] | None
-            Keep only these metric and design-figure columns (beside ``index``, the point's fields,
-            ``status`` and ``error``); None: every column.
-
-        Returns
-        -------
-        str
-            The CSV text.
-        """
-        buf = io.StringIO()
-        writer = csv.writer(buf, lineterminator="\n")
-        columns = self.columns()
-        if metrics is not None:
-            for i, name in enumerate(metrics):
-                if name not in columns:
-                    raise DesignError(
-                        f"metrics[{i}]", name, f"a column of the results ({', '.join(columns)})"
-                    )
-            fixed = ["index", *self._value_columns()]
-            columns = [*fixed, *(m for m in metrics if m not in fixed), "status", "error"]
-        writer.writerow(columns)
-        for row in self.rows():
-            writer.writerow([csv_cell(row[c]) for c in columns])
-        return buf.getvalue()
 
     def to_dict(self) -> dict[str, Any]:
         """The JSON of the study's result: its points and the kind's table.
@@ -192,16 +168,6 @@ class StudyResult:
         elif self.optimization is not None:
             doc["optimization"] = self.optimization.to_dict()
         return json_safe(doc)
-
-    def to_json(self) -> str:
-        """:meth:`to_dict` as JSON text (no NaN).
-
-        Returns
-        -------
-        str
-            The JSON text.
-        """
-        return json.dumps(self.to_dict(), allow_nan=False) + "\n"
 
     def tornado(self) -> Tornado:
         """A sensitivity study's tornado table (point 0 the base, 2k + 1 and 2k + 2 parameter k).
@@ -303,23 +269,3 @@ class StudyResult:
                 "values": [[cell.get((a, b)) for a in xs] for b in ys],
             }
         return json_safe(out)
-
-
-def csv_cell(value: Any) -> Any:
-    """A value as the results' CSV writes it: nothing for None, ``true``/``false`` for a bool.
-
-    Parameters
-    ----------
-    value : Any
-        A metric, a figure or an assignment of one point.
-
-    Returns
-    -------
-    Any
-        What ``csv.writer`` is given for it (the service streams the same cells a page at a time).
-    """
-    if value is None:
-        return ""
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    return value

@@ -96,21 +96,6 @@ class Geometry:
             "parameters": dict(self.parameters),
         }
 
-    def to_text(self) -> str:
-        """A two-column table, one property a line with its unit.
-
-        Returns
-        -------
-        str
-            The table, the family's parameters after the properties, ending in a newline.
-        """
-        lines = [f"# geometry of a {self.family} hull", f"# {'property':<24} {'value':>14}  unit"]
-        for key, unit in UNITS.items():
-            lines.append(f"{key:<26} {getattr(self, key):>14.6g}  {unit}")
-        for key, value in self.parameters.items():
-            lines.append(f"{key:<26} {value:>14.6g}  (family parameter)")
-        return "\n".join(lines) + "\n"
-
 
 def hull_geometry(hull: Hull, n: int = N_STATIONS) -> Geometry:
     """Integrate the hull's profile: frustum sums on cosine-clustered stations.
