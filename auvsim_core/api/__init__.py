@@ -5,10 +5,11 @@ metrics → exports), or, for :func:`simulate`, the composition of a run and its
 :class:`SimulationResult`. A module per stage: ``api/design.py`` (the design document, its hull's
 geometry, the catalogs), ``api/hydrodynamics.py`` (the derivatives and the stability they give),
 ``api/simulation.py`` (scenarios, runs and their metrics), ``api/trajectories.py`` (a run's files
-and figures); the design exploration's studies are ``auvsim_core.explore``'s own
-functions, named here. The CLI and the service import this package, never its modules (an
-import-linter contract in pyproject.toml). The later stages are imported where they are used, so
-that reading a design does not load the compiled simulator.
+and figures), ``api/exports.py`` (a design written for other simulators); the design
+exploration's studies are ``auvsim_core.explore``'s own functions, named here. The CLI and the
+service import this package, never its modules (an import-linter contract in pyproject.toml).
+The later stages are imported where they are used, so that reading a design does not load the
+compiled simulator.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ from __future__ import annotations
 from auvsim_core import explore as explore  # api.explore: the studies' package, for its constants
 from auvsim_core import library
 from auvsim_core.api.design import fin_sections, geometry, geometry_report, hull_families, load_design
+from auvsim_core.api.exports import Export, export_design, export_targets
 from auvsim_core.api.hydrodynamics import (
     derivatives,
     derivatives_table,
@@ -78,6 +80,7 @@ __all__ = [
     "BemUnavailableError",
     "ComparisonTable",
     "DesignError",
+    "Export",
     "KernelCache",
     "OptimizationResult",
     "Point",
@@ -95,6 +98,8 @@ __all__ = [
     "derivatives",
     "derivatives_table",
     "evaluate_points",
+    "export_design",
+    "export_targets",
     "fin_sections",
     "geometry",
     "geometry_report",

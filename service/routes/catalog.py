@@ -33,6 +33,13 @@ def list_hydro_switches(team: TeamDep) -> list[dict[str, Any]]:
     return api.hydro_switches()
 
 
+@router.get("/export-targets")
+def list_export_targets(team: TeamDep) -> list[dict[str, Any]]:
+    """The simulators a design exports to (``/designs/{id}/exports/{target}``): name, title, media
+    type, extension, docs page, and what each target drops of the model."""
+    return api.export_targets()
+
+
 @router.get("/designs")
 def list_shipped_designs(team: TeamDep) -> list[dict[str, Any]]:
     """The designs shipped with the core (``fig5-myring``, …): each ``name`` and its ``document``."""

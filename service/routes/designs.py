@@ -19,6 +19,7 @@ from service.limits import StrictJSONRoute
 from service.models import Design, DesignDerivatives, as_utc, utcnow
 from service.pagination import DEFAULT_PAGE, Cursor, Limit, decode, encode
 from service.problems import Problem, links, not_found, problem_responses
+from service.routes.stateless import EXPORT_RESPONSES, ExportSpeed, export_response
 from service.schemas.designs import DesignCreate, DesignPage, DesignPublic, DesignSummary
 from service.schemas.reports import Derivatives, DerivativesFormat, Geometry, StabilityPublic
 
@@ -271,6 +272,29 @@ def get_design_derivatives(
             "inline", f"{row.name}-v{row.version}-derivatives.{format}"
         )
     return Response(text, media_type=MEDIA[format], headers=headers)
+
+
+@router.get("/{design_id}/exports/{target}", response_class=Response, responses=EXPORT_RESPONSES)
+def get_design_export(
+    design_id: str, target: str, services: ServicesDep, team: TeamDep, speed_m_s: ExportSpeed = None
+) -> Response:
+    """The current version written for a simulator (``GET /catalog/export-targets``): a file the
+    target reads as is, its header naming the design, the versions and what it drops. An unknown
+    target is a 422 naming the targets; a BEM design is a 409 (its derivatives take minutes)."""
+    with services.db.read() as session:
+        row = find(session, team, design_id)
+    if uses_bem(row):
+        raise Problem(
+            409,
+            "bem-export-not-served",
+            "Export of a BEM design is not served",
+            f"design {row.id} uses hydro.added_mass = bem, minutes of a panel solver: export a copy with "
+            "spheroid or strip added mass, or give the BEM values in derivatives_override",
+            field="hydro.added_mass",
+            allowed=["spheroid", "strip"],
+        )
+    done = api.export_design(read_design(row.document).value, target, speed_m_s)
+    return export_response(done, "attachment")
 
 
 @router.get("/{design_id}/stability", response_model=StabilityPublic, responses=problem_responses(409))

@@ -1,4 +1,5 @@
-"""``/geometry``, ``/derivatives``, ``/stability``: a design document inline, answered, nothing stored.
+"""``/geometry``, ``/derivatives``, ``/stability``, ``/exports/{target}``: a design document inline,
+answered, nothing stored.
 
 The browser GUI calls these while the user types (the live hull view, the derivative table, the
 stability verdict); any client may. A bad field is a 422 naming it. The 3-D BEM added mass
@@ -14,6 +15,7 @@ from fastapi import APIRouter, Query, Response
 
 from auvsim_core import api
 from service.deps import TeamDep
+from service.disposition import content_disposition
 from service.documents import check_name
 from service.limits import StrictJSONRoute
 from service.problems import Problem, problem_responses
@@ -80,6 +82,29 @@ def preview_derivatives(body: DesignCreate, team: TeamDep, format: DerivativesFo
     if format != "json":
         headers["Content-Disposition"] = f'inline; filename="derivatives.{format}"'
     return Response(text, media_type=MEDIA[format], headers=headers)
+
+
+ExportSpeed = Annotated[
+    float | None,
+    Query(gt=0.0, le=api.MAX_SPEED_M_S, description="speed of the trim and the speed-dependent terms [m/s]"),
+]
+EXPORT_RESPONSES = {
+    200: {"content": {"application/xml": {}}, "description": "the file the simulator reads"},
+    **problem_responses(409),
+}
+
+
+@router.post("/exports/{target}", response_class=Response, responses=EXPORT_RESPONSES)
+def preview_export(body: DesignCreate, target: str, team: TeamDep, speed_m_s: ExportSpeed = None) -> Response:
+    """An inline design written for a simulator (``GET /catalog/export-targets``); an unknown target
+    is a 422 naming the targets."""
+    return export_response(api.export_design(inline(body, quick=True), target, speed_m_s), "attachment")
+
+
+def export_response(done: api.Export, disposition: str) -> Response:
+    """The export as a download: its media type and file name."""
+    headers = {"Content-Disposition": content_disposition(disposition, done.filename)}
+    return Response(done.text, media_type=done.media_type, headers=headers)
 
 
 @router.post("/stability", response_model=StabilityReport, responses=problem_responses(409))

@@ -316,11 +316,19 @@ def _notes(vehicle: ExportVehicle, legacy: bool) -> tuple[str, ...]:
         "frames: SNAME body axes (x forward, y starboard, z down) converted to the link's FLU (x forward, "
         "y left, z up): a term changes sign with an odd number of the indices y, z, v, w, q, r, Y, Z, M, N",
         "reference point: the link origin is the centre of buoyancy; <inertial><pose> puts the CG there, "
-        "<fluid_added_mass> and the hydrodynamics tags are about the link origin",
-        "added mass positive in <fluid_added_mass>; SNAME derivatives (X_udot, ...) are its negatives",
+        "the added mass and the hydrodynamics tags are about the link origin",
+        "added mass: Fossen-signed <{F}Dot{V}> tags (SNAME's X_udot, ..., negative)"
+        if legacy
+        else "added mass positive in <fluid_added_mass>; SNAME derivatives (X_udot, ...) are its negatives",
         "hull alone in the hydrodynamics system: the fins' lift (and the parts of Yuv, Nuv, ... it makes) "
-        "is in the four LiftDrag systems; the plain quadratic tags also carry the difference between "
-        "gz-sim's added-mass Coriolis and AUVSIM's (hydro.fin_coupling)",
+        "is in the four LiftDrag systems",
+        "added-mass Coriolis: the plain quadratic tags carry "
+        + (
+            "the whole couple -C_A(nu) nu of AUVSIM's model (the plugin's own is disabled)"
+            if legacy
+            else "the difference between DART's (from the whole <fluid_added_mass>) and AUVSIM's "
+            "(hydro.fin_coupling)"
+        ),
         "fins: LiftDrag on base_link at each pair's lift point on the axis (their roll damping, AUVSIM's "
         "strip Kup of the fins, is in the hydrodynamics system's <kUP>); LiftDrag's lift is normal to the "
         "local flow and goes with its speed squared, AUVSIM's is normal to the axis and goes with u^2 "
