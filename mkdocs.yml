@@ -34,6 +34,7 @@ nav:
       - Hydrodynamic derivatives: derivatives.md
       - Simulation: simulation.md
       - Design exploration: exploration.md
+      - Exports to other simulators: exports.md
       - The web service: service.md
       - Design exploration through the service: exploration-service.md
       - The browser GUI: gui.md

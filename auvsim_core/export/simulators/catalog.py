@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from functools import partial
 
 from auvsim_core.design import MAX_SPEED_M_S, Design
-from auvsim_core.errors import DesignError
+from auvsim_core.errors import DesignError, SimulationError
 from auvsim_core.export.simulators import gz_sim
 from auvsim_core.export.simulators.file import Export
 from auvsim_core.export.simulators.vehicle import ExportVehicle, Reduction, export_vehicle
@@ -114,7 +114,8 @@ def export(design: Design, target: str, speed_m_s: float | None = None) -> Expor
     Raises
     ------
     DesignError
-        An unknown target, or a speed outside (0, 20] m/s.
+        An unknown target, a speed outside (0, 20] m/s, or a design whose model fails in the
+        paper's 15° turn (the header's shares come from that run).
     """
     if target not in TARGETS:
         raise DesignError("target", target, f"one of {', '.join(TARGETS)}")
@@ -122,5 +123,11 @@ def export(design: Design, target: str, speed_m_s: float | None = None) -> Expor
     if not 0.0 < speed <= MAX_SPEED_M_S:
         raise DesignError("speed_m_s", speed, f"in (0, {MAX_SPEED_M_S:g}] m/s")
     entry = TARGETS[target]
-    vehicle = export_vehicle(design, speed, entry.reductions)
-    return Export(entry.write(vehicle), f"{design.name}.{entry.extension}", entry.media_type)
+    try:
+        vehicle = export_vehicle(design, speed, entry.reductions)
+        text = entry.write(vehicle)
+    except SimulationError as exc:
+        raise DesignError(
+            "design", design.name, f"a design whose model runs the paper's 15 deg turn (the shares): {exc}"
+        ) from exc
+    return Export(text, f"{design.name}.{entry.extension}", entry.media_type)

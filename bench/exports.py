@@ -1,0 +1,73 @@
+"""The simulator exports' round trips and dropped shares, per target, on fig5-myring and remus100.
+
+python bench/exports.py
+
+For each target and design: the file is written at 1 m/s and flown through the target's force law
+as tests/test_export_gz_sim.py writes it from gz-sim's source (fed only from the file), with the
+fin angles of AUVSIM's run of the kept model; the 15 deg turn's tactical diameter and the 15/20
+zigzag's first two overshoots (fins at most 15 deg, switch at 20 deg) of the round trip, of
+AUVSIM's kept model and of AUVSIM's full model; then each dropped item's share over the paper's
+15 deg turn (the header's lines).
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+
+from test_export_gz_sim import (  # the force law lives in the test, independent of the core
+    TURN,
+    ZIGZAG,
+    GzVehicle,
+    auvsim_run,
+    fly,
+    overshoots,
+    tactical_diameter,
+)
+
+from auvsim_core import library
+from auvsim_core.design import parse_design
+from auvsim_core.export.simulators.catalog import TARGETS
+from auvsim_core.export.simulators.vehicle import dropped_shares, export_vehicle
+
+
+def round_trip(target: str, name: str) -> None:
+    design = parse_design(library.load("designs", name))
+    entry = TARGETS[target]
+    vehicle = export_vehicle(design, 1.0, entry.reductions)
+    gz = GzVehicle(entry.write(vehicle))
+    full = export_vehicle(design, 1.0, ())
+    out = {}
+    for label, v in (("full", full), ("kept", vehicle)):
+        turn = auvsim_run(v, TURN, 40.0)
+        zig = auvsim_run(v, ZIGZAG, 40.0)
+        out[label] = (turn.metrics["tactical_diameter_m"], zig.metrics["overshoot_angles_deg"][:2])
+        if label == "kept":
+            c = turn.run.columns
+            path = fly(gz, c.kernel("t")[::10], c.kernel("rudder")[::10], c.kernel("stern")[::10], 1.0)
+            td = tactical_diameter(path, TURN["start_s"])
+            c = zig.run.columns
+            t = c.kernel("t")[::10]
+            path = fly(gz, t, c.kernel("rudder")[::10], c.kernel("stern")[::10], 1.0)
+            cmd = c.kernel("rudder_cmd")[::10]
+            os_ = overshoots(path, t, cmd, ZIGZAG["switch_deg"], ZIGZAG["start_s"])[:2]
+            out["round trip"] = (td, os_)
+    length = design.hull.length_m
+    print(f"\n{target} / {name} (L = {length} m)")
+    for label, (td, os_) in out.items():
+        shots = ", ".join(f"{x:.2f}" for x in os_)
+        print(f"  {label:<11} tactical diameter {td:7.3f} m ({td / length:5.2f} L)  overshoots [{shots}] deg")
+    for share in dropped_shares(vehicle):
+        print(f"  dropped: {share.text()}")
+
+
+def main() -> None:
+    for target in TARGETS:
+        for name in ("fig5-myring", "remus100"):
+            round_trip(target, name)
+
+
+if __name__ == "__main__":
+    main()
