@@ -19,6 +19,7 @@ import math
 import re
 import xml.etree.ElementTree as ET
 from functools import cache
+from typing import Any
 
 import numpy as np
 import pytest
@@ -43,22 +44,42 @@ def floats(el: ET.Element, tag: str) -> np.ndarray:
     return np.array([float(x) for x in el.findtext(tag, "").split()])
 
 
+def child(el: ET.Element | None, path: str) -> ET.Element:
+    """The element at ``path`` under ``el``, which the file must have."""
+    assert el is not None
+    found = el.find(path)
+    assert found is not None, f"no <{path}>"
+    return found
+
+
+def num(el: ET.Element, tag: str) -> float:
+    """The number in ``<tag>`` under ``el``, which the file must have."""
+    text = el.findtext(tag)
+    assert text is not None, f"no <{tag}>"
+    return float(text)
+
+
+def header_number(header: str, pattern: str) -> float:
+    """A number the header states (its first group)."""
+    hit = re.search(pattern, header)
+    assert hit is not None, pattern
+    return float(hit[1])
+
+
 class GzVehicle:
     """gz-sim's model of the file: what each system reads, and the wrench it applies (FLU)."""
 
     def __init__(self, text: str) -> None:
         self.header = text.split("-->")[0]
         root = ET.fromstring(text.split("-->", 1)[1])
-        model = root.find("model")
-        assert root.get("version") == "1.10" and model is not None
-        base = model.find("link[@name='base_link']")
-        inertial = base.find("inertial")
-        m = float(inertial.findtext("mass"))
+        assert root.get("version") == "1.10"
+        model = child(root, "model")
+        base = child(model, "link[@name='base_link']")
+        inertial = child(base, "inertial")
+        m = num(inertial, "mass")
         rg = floats(inertial, "pose")[:3]
-        i = inertial.find("inertia")
-        ic = np.array(
-            [[float(i.findtext("i" + a + b) or i.findtext("i" + b + a)) for b in "xyz"] for a in "xyz"]
-        )
+        i = child(inertial, "inertia")
+        ic = np.array([[num(i, "i" + "".join(sorted(a + b))) for b in "xyz"] for a in "xyz"])
         m_rb = np.zeros((6, 6))  # about the link origin: the inertia about the CG moved by r_g
         m_rb[:3, :3] = m * np.eye(3)
         m_rb[:3, 3:] = -m * skew(rg)
@@ -70,25 +91,25 @@ class GzVehicle:
         if fam is not None:
             for el in fam:
                 a, b = names.index(el.tag[0]), names.index(el.tag[1])
-                ma[a, b] = ma[b, a] = float(el.text)
+                ma[a, b] = ma[b, a] = float(el.text or "")
         self.mass, self.rg = m, rg
         self.lin, self.qa, self.q = np.zeros((6, 6)), np.zeros((6, 6, 6)), np.zeros((6, 6, 6))
-        hydro = model.find("plugin[@filename='gz-sim-hydrodynamics-system']")
+        hydro = child(model, "plugin[@filename='gz-sim-hydrodynamics-system']")
         for el in hydro:
             dot = re.match(r"^([xyzkmn])Dot([UVWPQR])$", el.tag)
             if dot:  # Fossen's sign: the plugin applies Ma·ν̇ with Ma = these (negative) values
-                ma[AXES.index(dot[1]), VELS.index(dot[2])] = -float(el.text)
+                ma[AXES.index(dot[1]), VELS.index(dot[2])] = -float(el.text or "")
                 continue
             hit = TAG.match(el.tag)
             if not hit:
                 continue
-            a, b = AXES.index(hit[1]), VELS.index(hit[2])
+            a, b, value = AXES.index(hit[1]), VELS.index(hit[2]), float(el.text or "")
             if hit[4] is None:
-                self.lin[a, b] = float(el.text)
+                self.lin[a, b] = value
             elif hit[3]:
-                self.qa[a, b, VELS.index(hit[4])] = float(el.text)
+                self.qa[a, b, VELS.index(hit[4])] = value
             else:
-                self.q[a, b, VELS.index(hit[4])] = float(el.text)
+                self.q[a, b, VELS.index(hit[4])] = value
         self.legacy = fam is None
         self.coriolis = hydro.findtext("disable_coriolis", "false") != "true"
         self.m_total = m_rb + ma
@@ -96,34 +117,34 @@ class GzVehicle:
         # (legacy) is an outside force, its Coriolis the plugin's own (plugin_wrench)
         self.m_dart = m_rb if self.legacy else self.m_total
         self.ma = ma
-        col = base.find("collision/geometry/cylinder")
-        self.volume = math.pi * float(col.findtext("radius")) ** 2 * float(col.findtext("length"))
-        self.rho = float(re.search(r"uniform_fluid_density> ([\d.]+)", self.header)[1])
-        self.g = float(re.search(r"<gravity> 0 0 -([\d.]+)", self.header)[1])
-        self.fins = []
+        col = child(base, "collision/geometry/cylinder")
+        self.volume = math.pi * num(col, "radius") ** 2 * num(col, "length")
+        self.rho = header_number(self.header, r"uniform_fluid_density> ([\d.]+)")
+        self.g = header_number(self.header, r"<gravity> 0 0 -([\d.]+)")
+        self.fins: list[dict[str, Any]] = []
         for ld in model.findall("plugin[@filename='gz-sim-lift-drag-system']"):
-            joint = model.find(f"joint[@name='{ld.findtext('control_joint_name')}']")
+            joint = child(model, f"joint[@name='{ld.findtext('control_joint_name')}']")
             self.fins.append(
                 {
-                    "rho": float(ld.findtext("air_density")),
-                    "area": float(ld.findtext("area")),
-                    "cla": float(ld.findtext("cla")),
-                    "cda": float(ld.findtext("cda")),
-                    "stall": float(ld.findtext("alpha_stall")),
-                    "cla_stall": float(ld.findtext("cla_stall")),
+                    "rho": num(ld, "air_density"),
+                    "area": num(ld, "area"),
+                    "cla": num(ld, "cla"),
+                    "cda": num(ld, "cda"),
+                    "stall": num(ld, "alpha_stall"),
+                    "cla_stall": num(ld, "cla_stall"),
                     "cp": floats(ld, "cp"),
                     "forward": floats(ld, "forward"),
                     "upward": floats(ld, "upward"),
-                    "k_delta": float(ld.findtext("control_joint_rad_to_cl")),
-                    "pair": "rudder" if "rudder" in joint.get("name") else "stern_plane",
+                    "k_delta": num(ld, "control_joint_rad_to_cl"),
+                    "pair": "rudder" if "rudder" in str(joint.get("name")) else "stern_plane",
                 }
             )
-        th = model.find("plugin[@filename='gz-sim-thruster-system']")
+        th = child(model, "plugin[@filename='gz-sim-thruster-system']")
         self.thruster = {
-            t: float(th.findtext(t))
+            t: num(th, t)
             for t in ("alpha_1", "alpha_2", "wake_fraction", "propeller_diameter", "fluid_density")
         }
-        self.omega = float(re.search(r"= ([\d.]+) rad/s", self.header)[1])
+        self.omega = header_number(self.header, r"= ([\d.]+) rad/s")
 
     def plugin_wrench(self, nu: np.ndarray) -> np.ndarray:
         """Hydrodynamics.cc: applied = −(D ν), D_ij = −(L_ij + Σ_k A_ijk |ν_k| + Q_ijk ν_k)."""
@@ -184,7 +205,8 @@ class GzVehicle:
 
     def wrench(self, nu: np.ndarray, dr: float, ds: float, thrust: bool = True) -> np.ndarray:
         """Every fluid wrench on the link origin, FLU (no gravity, no buoyancy, no C_RB)."""
-        prop = self.thrust(np.linalg.norm(nu[:3])) if thrust else 0.0  # the propeller on the axis: no moment
+        # the propeller on the axis: no moment
+        prop = self.thrust(float(np.linalg.norm(nu[:3]))) if thrust else 0.0
         return self.plugin_wrench(nu) + self.fin_wrench(nu, dr, ds) + np.array([prop, 0, 0, 0, 0, 0])
 
     def nu_dot(
@@ -262,8 +284,14 @@ def overshoots(
     return [float(np.max(dev[a:b] * np.sign(dev[a])) - switch_deg) for a, b in itertools.pairwise(flips)]
 
 
-TURN = {"type": "turning", "rudder_deg": 15.0, "start_s": 2.0, "hold_depth": True}
-ZIGZAG = {"type": "zigzag", "plane": "horizontal", "deflection_deg": 15.0, "switch_deg": 20.0, "start_s": 2.0}
+TURN: dict[str, Any] = {"type": "turning", "rudder_deg": 15.0, "start_s": 2.0, "hold_depth": True}
+ZIGZAG: dict[str, Any] = {
+    "type": "zigzag",
+    "plane": "horizontal",
+    "deflection_deg": 15.0,
+    "switch_deg": 20.0,
+    "start_s": 2.0,
+}
 
 
 @cache
