@@ -9,6 +9,7 @@ from __future__ import annotations
 import re
 import uuid
 from collections.abc import Iterator
+from pathlib import Path
 from typing import Any
 
 import pytest
@@ -179,6 +180,22 @@ def test_a_saved_design_is_in_the_list_and_opens_again(gui: Page) -> None:
     gui.page.wait_for_selector("#tab-design:not([hidden])")
     assert gui.field("design:name").input_value() == name
     assert float(gui.field("design:hull.diameter_m").input_value()) == 0.2
+    assert not gui.page_errors and not gui.console_errors, (gui.page_errors, gui.console_errors)
+
+
+def test_the_derivatives_tab_downloads_the_design_for_gz_sim(gui: Page) -> None:
+    gui.page.click('.tab[data-tab="derivatives"]')
+    gui.page.wait_for_selector("#deriv-export-target option", state="attached")
+    names = gui.page.locator("#deriv-export-target option").evaluate_all("os => os.map(o => o.value)")
+    assert names == [t["name"] for t in api.export_targets()]  # the menu is the core's registry
+    gui.page.select_option("#deriv-export-target", "gz-sim")
+    with gui.page.expect_download(timeout=TIMEOUT_MS) as done:
+        gui.page.click("#deriv-export")
+    download = done.value
+    assert download.suggested_filename == f"{gui.field('design:name').input_value()}.sdf"
+    text = Path(download.path()).read_text()
+    assert text.startswith('<?xml version="1.0"?>') and "export for gz-sim" in text
+    assert "<fluid_added_mass>" in text
     assert not gui.page_errors and not gui.console_errors, (gui.page_errors, gui.console_errors)
 
 

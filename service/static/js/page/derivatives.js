@@ -1,5 +1,6 @@
 // The Derivatives tab: the design's derivatives (POST /derivatives) with their prime form and
-// components on request, and their download as txt or csv.
+// components on request, their download as txt or csv, and the design written for another
+// simulator (POST /exports/{target}, the targets from GET /catalog/export-targets).
 
 import { api, download } from "../api.js";
 import { $, banner, el, fmt, headRow } from "../dom.js";
@@ -51,4 +52,26 @@ for (const format of ["txt", "csv"]) {
     }
   });
 }
-onShown("derivatives", refreshDerivatives);
+let exportTargets = null;
+
+async function fillExportTargets() {
+  if (exportTargets) return;
+  exportTargets = await api.get("/catalog/export-targets");
+  const select = $("#deriv-export-target");
+  select.replaceChildren(...exportTargets.map((t) => el("option", { value: t.name, title: t.title, text: t.name })));
+}
+
+$("#deriv-export").addEventListener("click", async () => {
+  const design = designOrError();
+  const target = exportTargets?.find((t) => t.name === $("#deriv-export-target").value);
+  if (!design || !target) return;
+  try {
+    await download("POST", `/exports/${target.name}`, design, `${design.name}.${target.extension}`);
+  } catch (err) {
+    report(err, "design", $("#deriv-error"));
+  }
+});
+onShown("derivatives", () => {
+  fillExportTargets().catch((err) => report(err, "design", $("#deriv-error")));
+  return refreshDerivatives();
+});
