@@ -3,7 +3,8 @@
 python bench/exports.py
 
 For each target and design: the file is written at 1 m/s and flown through the target's force law
-as tests/test_export_gz_sim.py writes it from gz-sim's source (fed only from the file), with the
+as tests/test_export_gz_sim.py and tests/test_export_uuv.py write it from the target's source (fed
+only from the file), with the
 fin angles of AUVSIM's run of the kept model; the 15 deg turn's tactical diameter and the 15/20
 zigzag's first two overshoots (fins at most 15 deg, switch at 20 deg) of the round trip, of
 AUVSIM's kept model and of AUVSIM's full model; then each dropped item's share over the paper's
@@ -17,7 +18,12 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
-from test_export_gz_sim import (  # the force law lives in the test, independent of the core
+import tempfile
+from collections.abc import Callable
+from typing import Any
+
+import test_export_uuv
+from test_export_gz_sim import (  # the force laws live in the tests, independent of the core
     TURN,
     ZIGZAG,
     GzVehicle,
@@ -33,11 +39,27 @@ from auvsim_core.export.simulators.catalog import TARGETS
 from auvsim_core.export.simulators.vehicle import dropped_shares, export_vehicle
 
 
+def uuv_flyer(text: str) -> Callable[..., dict[str, Any]]:
+    path = Path(tempfile.mkdtemp()) / "vehicle.xacro"
+    path.write_text(text)
+    sim = test_export_uuv.UuvVehicle(path)
+    return lambda t, rudder, stern, speed: test_export_uuv.fly(sim, t, rudder, stern, speed)
+
+
+def gz_flyer(text: str) -> Callable[..., dict[str, Any]]:
+    sim = GzVehicle(text)
+    return lambda t, rudder, stern, speed: fly(sim, t, rudder, stern, speed)
+
+
+FLYERS = {"gz-sim": gz_flyer, "gz-sim-legacy": gz_flyer, "uuv": uuv_flyer}
+"""Each target's force law (the tests'), built from the file."""
+
+
 def round_trip(target: str, name: str) -> None:
     design = parse_design(library.load("designs", name))
     entry = TARGETS[target]
     vehicle = export_vehicle(design, 1.0, entry.reductions)
-    gz = GzVehicle(entry.write(vehicle))
+    flown = FLYERS[target](entry.write(vehicle))
     full = export_vehicle(design, 1.0, ())
     out = {}
     for label, v in (("full", full), ("kept", vehicle)):
@@ -46,11 +68,11 @@ def round_trip(target: str, name: str) -> None:
         out[label] = (turn.metrics["tactical_diameter_m"], zig.metrics["overshoot_angles_deg"][:2])
         if label == "kept":
             c = turn.run.columns
-            path = fly(gz, c.kernel("t")[::10], c.kernel("rudder")[::10], c.kernel("stern")[::10], 1.0)
+            path = flown(c.kernel("t")[::10], c.kernel("rudder")[::10], c.kernel("stern")[::10], 1.0)
             td = tactical_diameter(path, TURN["start_s"])
             c = zig.run.columns
             t = c.kernel("t")[::10]
-            path = fly(gz, t, c.kernel("rudder")[::10], c.kernel("stern")[::10], 1.0)
+            path = flown(t, c.kernel("rudder")[::10], c.kernel("stern")[::10], 1.0)
             cmd = c.kernel("rudder_cmd")[::10]
             os_ = overshoots(path, t, cmd, ZIGZAG["switch_deg"], ZIGZAG["start_s"])[:2]
             out["round trip"] = (td, os_)

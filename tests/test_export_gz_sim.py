@@ -326,7 +326,7 @@ def test_round_trip_turn_and_zigzag() -> None:
     theirs = tactical_diameter(path, TURN["start_s"])
     assert theirs == pytest.approx(ours, rel=0.05)  # the bound: 5 %
 
-    zig = auvsim_run(vehicle, ZIGZAG, 40.0)
+    zig = auvsim_run(vehicle, ZIGZAG, 20.0)  # the third reversal at 17.5 s closes the second swing
     cols = zig.run.columns
     t = cols.kernel("t")[::10]
     path = fly(gz, t, cols.kernel("rudder")[::10], cols.kernel("stern")[::10], 1.0)

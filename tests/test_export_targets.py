@@ -29,7 +29,7 @@ def test_catalog_lists_the_registry(client: TestClient) -> None:
     assert got.status_code == 200
     assert got.json() == api.export_targets()
     names = [t["name"] for t in got.json()]
-    assert names == ["gz-sim", "gz-sim-legacy"]
+    assert names == ["gz-sim", "gz-sim-legacy", "uuv"]
     assert all(t["media_type"] == "application/xml" and t["dropped"] for t in got.json())
 
 

@@ -12,7 +12,7 @@ from functools import partial
 
 from auvsim_core.design import MAX_SPEED_M_S, Design
 from auvsim_core.errors import DesignError, SimulationError
-from auvsim_core.export.simulators import gz_sim
+from auvsim_core.export.simulators import gz_sim, uuv
 from auvsim_core.export.simulators.file import Export
 from auvsim_core.export.simulators.vehicle import ExportVehicle, Reduction, export_vehicle
 
@@ -88,6 +88,16 @@ TARGETS: dict[str, Target] = {
             "exports.md#gz-sim-legacy",
             gz_sim.REDUCTIONS,
             partial(gz_sim.write_sdf, legacy=True),
+        ),
+        Target(
+            "uuv",
+            "uuv_simulator / DAVE (Gazebo classic): xacro robot with the fossen hydrodynamic model, fin and "
+            "thruster plugins",
+            "application/xml",
+            "xacro",
+            "exports.md#uuv",
+            uuv.REDUCTIONS,
+            uuv.write_xacro,
         ),
     )
 }
