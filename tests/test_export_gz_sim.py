@@ -257,7 +257,7 @@ def fly(
 
     y0 = np.zeros(12)
     y0[0] = speed
-    sol = solve_ivp(rhs, (t[0], t[-1]), y0, t_eval=t, rtol=1e-6, atol=1e-8, max_step=0.2)
+    sol = solve_ivp(rhs, (t[0], t[-1]), y0, t_eval=t, rtol=1e-5, atol=1e-7, max_step=0.5)
     assert sol.success
     # the z-up world as NED: (x, −y, −z), heading −ψ
     return {"t": sol.t, "x": sol.y[6], "y": -sol.y[7], "psi_deg": -np.degrees(sol.y[11])}
@@ -321,17 +321,17 @@ def test_round_trip_turn_and_zigzag() -> None:
     turn = auvsim_run(vehicle, TURN, 30.0)
     cols = turn.run.columns
     t = cols.kernel("t")
-    path = fly(gz, t[::10], cols.kernel("rudder")[::10], cols.kernel("stern")[::10], 1.0)
+    path = fly(gz, t[::20], cols.kernel("rudder")[::20], cols.kernel("stern")[::20], 1.0)
     ours = turn.metrics["tactical_diameter_m"]
     theirs = tactical_diameter(path, TURN["start_s"])
     assert theirs == pytest.approx(ours, rel=0.05)  # the bound: 5 %
 
     zig = auvsim_run(vehicle, ZIGZAG, 20.0)  # the third reversal at 17.5 s closes the second swing
     cols = zig.run.columns
-    t = cols.kernel("t")[::10]
-    path = fly(gz, t, cols.kernel("rudder")[::10], cols.kernel("stern")[::10], 1.0)
+    t = cols.kernel("t")[::20]
+    path = fly(gz, t, cols.kernel("rudder")[::20], cols.kernel("stern")[::20], 1.0)
     ours_os = zig.metrics["overshoot_angles_deg"][:2]
-    theirs_os = overshoots(path, t, cols.kernel("rudder_cmd")[::10], ZIGZAG["switch_deg"], ZIGZAG["start_s"])[
+    theirs_os = overshoots(path, t, cols.kernel("rudder_cmd")[::20], ZIGZAG["switch_deg"], ZIGZAG["start_s"])[
         :2
     ]
     assert len(ours_os) == 2

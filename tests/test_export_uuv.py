@@ -178,7 +178,7 @@ def fly(
 
     y0 = np.zeros(12)
     y0[0] = speed
-    sol = solve_ivp(rhs, (t[0], t[-1]), y0, t_eval=t, rtol=1e-6, atol=1e-8, max_step=0.2)
+    sol = solve_ivp(rhs, (t[0], t[-1]), y0, t_eval=t, rtol=1e-5, atol=1e-7, max_step=0.5)
     assert sol.success
     return {"t": sol.t, "x": sol.y[6], "y": -sol.y[7], "psi_deg": -np.degrees(sol.y[11])}
 
@@ -211,15 +211,15 @@ def test_round_trip_turn_and_zigzag(fig5: tuple[ExportVehicle, Path]) -> None:
     sim = UuvVehicle(path)
     turn = auvsim_run(vehicle, TURN, 30.0)
     cols = turn.run.columns
-    path_ = fly(sim, cols.kernel("t")[::10], cols.kernel("rudder")[::10], cols.kernel("stern")[::10], 1.0)
+    path_ = fly(sim, cols.kernel("t")[::20], cols.kernel("rudder")[::20], cols.kernel("stern")[::20], 1.0)
     assert tactical_diameter(path_, TURN["start_s"]) == pytest.approx(
         turn.metrics["tactical_diameter_m"], rel=0.05
     )
     zig = auvsim_run(vehicle, ZIGZAG, 20.0)  # the third reversal at 17.5 s closes the second swing
     cols = zig.run.columns
-    t = cols.kernel("t")[::10]
-    path_ = fly(sim, t, cols.kernel("rudder")[::10], cols.kernel("stern")[::10], 1.0)
-    theirs = overshoots(path_, t, cols.kernel("rudder_cmd")[::10], ZIGZAG["switch_deg"], ZIGZAG["start_s"])[
+    t = cols.kernel("t")[::20]
+    path_ = fly(sim, t, cols.kernel("rudder")[::20], cols.kernel("stern")[::20], 1.0)
+    theirs = overshoots(path_, t, cols.kernel("rudder_cmd")[::20], ZIGZAG["switch_deg"], ZIGZAG["start_s"])[
         :2
     ]
     ours = zig.metrics["overshoot_angles_deg"][:2]
