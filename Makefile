@@ -9,7 +9,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: install run test lint typecheck browser postgres openapi bench container-test clean docs lock
+.PHONY: install run test lint typecheck browser postgres sdformat openapi bench container-test clean docs lock
 
 LOCK := --quiet --generate-hashes --strip-extras --allow-unsafe --no-emit-index-url --no-emit-find-links
 
@@ -60,10 +60,22 @@ postgres:
 	    exit 1; \
 	  fi; }
 
+# SDFormat's element descriptions (Debian's sdformat-sdf: up to SDF 1.9) for the gz-sim export's check
+# (tests/test_export_gz_sim.py).
+SDF_DESCRIPTIONS ?= /usr/share/sdformat12/1.9/root.sdf
+sdformat:
+	@test -f $(SDF_DESCRIPTIONS) || { \
+	  if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+	    apt-get update && apt-get install -y sdformat-sdf; \
+	  else \
+	    echo "the gz-sim export's check needs Debian's sdformat-sdf: run  sudo apt-get install -y sdformat-sdf" >&2; \
+	    exit 1; \
+	  fi; }
+
 # The suite in a random order (pytest-randomly; the seed is printed, `-p randomly -p "randomly_seed=N"`
 # replays it) on two processes, each test file on one of them (its real servers shared there); the 20
 # slowest tests listed at the end (docs/development.md says why each takes its time).
-test: install lint typecheck browser postgres
+test: install lint typecheck browser postgres sdformat
 	$(BIN)/python -m pytest -n 2 --dist loadfile --durations=20
 
 # Lock files from pyproject.toml's ranges (pip-tools): base (the image: the service with PostgreSQL's

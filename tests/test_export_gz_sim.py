@@ -19,6 +19,7 @@ import math
 import re
 import xml.etree.ElementTree as ET
 from functools import cache
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -282,6 +283,62 @@ def overshoots(
     flips = i0 + np.nonzero(np.diff(sign) != 0)[0] + 1
     dev = path["psi_deg"] - path["psi_deg"][i0]
     return [float(np.max(dev[a:b] * np.sign(dev[a])) - switch_deg) for a, b in itertools.pairwise(flips)]
+
+
+SDF_DESCRIPTIONS = Path("/usr/share/sdformat12/1.9")
+"""Debian 12's sdformat-sdf (``make sdformat`` installs it): SDFormat's element descriptions up to 1.9."""
+
+
+class SdfDescription:
+    """SDFormat's element descriptions of one version: ``<element>``, ``<attribute>``, ``<include>``."""
+
+    def __init__(self, folder: Path) -> None:
+        self.folder = folder
+        self.files: dict[str, ET.Element] = {}
+
+    def element(self, filename: str) -> ET.Element:
+        if filename not in self.files:
+            self.files[filename] = ET.parse(self.folder / filename).getroot()
+        return self.files[filename]
+
+    def children(self, desc: ET.Element) -> dict[str, ET.Element]:
+        out = {}
+        for el in desc:
+            if el.tag == "element" and el.get("name"):
+                out[str(el.get("name"))] = self.element(f"{el.get('ref')}.sdf") if el.get("ref") else el
+            elif el.tag == "include":
+                inc = self.element(str(el.get("filename")))
+                out[str(inc.get("name"))] = inc
+        return out
+
+    def check(self, node: ET.Element, desc: ET.Element, where: str, skip: set[str]) -> None:
+        """Every child and attribute of ``node`` is one ``desc`` describes (a plugin's content is free)."""
+        allowed = {a.get("name") for a in desc if a.tag == "attribute"}
+        assert set(node.attrib) <= allowed, f"{where}: attributes {set(node.attrib) - allowed}"
+        if any(el.tag == "element" and el.get("copy_data") for el in desc):
+            return  # <plugin>: its content is the system's
+        kids = self.children(desc)
+        for child in node:
+            if child.tag in skip:
+                continue
+            assert child.tag in kids, f"{where}/{child.tag} is not in SDFormat 1.9's description"
+            self.check(child, kids[child.tag], f"{where}/{child.tag}", skip)
+
+
+@pytest.mark.parametrize("legacy", [False, True], ids=["gz-sim", "gz-sim-legacy"])
+def test_the_sdf_follows_sdformat_element_descriptions(legacy: bool) -> None:
+    if not SDF_DESCRIPTIONS.is_dir():
+        pytest.fail("SDFormat's descriptions are missing: make sdformat (Debian's sdformat-sdf)")
+    _, text = exported("fig5-myring", legacy)
+    root = ET.fromstring(text.split("-->", 1)[1])
+    # 1.9 is the newest description Debian 12 ships; <fluid_added_mass> came with 1.10 (sdformat's
+    # sdf/1.10/inertial.sdf), so it is the one element this cannot check
+    desc = SdfDescription(SDF_DESCRIPTIONS)
+    desc.check(root, desc.element("root.sdf"), "sdf", {"fluid_added_mass"})
+    child(root, ".//inertia").tag = "inertias"  # the check sees a misspelt element
+    with pytest.raises(AssertionError, match="inertias"):
+        desc.check(root, desc.element("root.sdf"), "sdf", {"fluid_added_mass"})
+    assert (root.find(".//fluid_added_mass") is None) == legacy
 
 
 TURN: dict[str, Any] = {"type": "turning", "rudder_deg": 15.0, "start_s": 2.0, "hold_depth": True}
