@@ -22,14 +22,6 @@ from numpy.typing import NDArray
 
 from auvsim_core import __version__
 from auvsim_core.dynamics.model import FinLift, VehicleModel
-from auvsim_core.dynamics.rhs import (
-    coriolis_matrix,
-    cross_flow_forces,
-    fin_forces,
-    hydrodynamic_forces,
-    propeller_roll_moment,
-    propeller_thrust,
-)
 
 if TYPE_CHECKING:
     from auvsim_core.design import Design
@@ -139,6 +131,8 @@ def coriolis_tensor(mass: FloatArray) -> FloatArray:
     (6, 6, 6) float array
         T_ijk [kg, kg m, kg m²].
     """
+    from auvsim_core.dynamics.rhs import coriolis_matrix  # the simulator's module: loaded when written
+
     return np.stack([coriolis_matrix(mass, e) for e in np.eye(6)], axis=-1)
 
 
@@ -394,6 +388,15 @@ def hydrodynamic_wrench(model: VehicleModel, row: FloatArray, n_rps: float) -> F
     (6,) float array
         X, Y, Z [N], K, M, N [N m], FRD.
     """
+    from auvsim_core.dynamics.rhs import (  # the simulator's module: loaded when written
+        coriolis_matrix,
+        cross_flow_forces,
+        fin_forces,
+        hydrodynamic_forces,
+        propeller_roll_moment,
+        propeller_thrust,
+    )
+
     nu, dr, ds = row[:6], float(row[6]), float(row[7])
     prop = np.array(
         [
