@@ -9,7 +9,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: install run test lint typecheck browser postgres openapi bench container-test clean docs lock
+.PHONY: install run test lint typecheck browser postgres sdformat openapi bench container-test clean docs lock
 
 LOCK := --quiet --generate-hashes --strip-extras --allow-unsafe --no-emit-index-url --no-emit-find-links
 
@@ -60,15 +60,27 @@ postgres:
 	    exit 1; \
 	  fi; }
 
-# The suite in a random order (pytest-randomly; the seed is printed, `-p randomly -p "randomly_seed=N"`
-# replays it) on two processes, each test file on one of them (its real servers shared there); the 20
-# slowest tests listed at the end (docs/development.md says why each takes its time).
-# pytest's processes, each given whole files (a module's server is started once), the longest first
-# (tests/conftest.py orders them by the last CI run's times, bench/ci.py); more processes than the
-# 2 cores, since part of the suite's time is spent waiting on real processes (a server's start, a
-# restart, a lease) with a core idle. The JUnit file gives bench/ci.py each file's time.
+# SDFormat's element descriptions (Debian's sdformat-sdf: up to SDF 1.9) for the gz-sim export's check
+# (tests/test_export_gz_sim.py).
+SDF_DESCRIPTIONS ?= /usr/share/sdformat12/1.9/root.sdf
+sdformat:
+	@test -f $(SDF_DESCRIPTIONS) || { \
+	  if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+	    apt-get update && apt-get install -y sdformat-sdf; \
+	  else \
+	    echo "the gz-sim export's check needs Debian's sdformat-sdf: run  sudo apt-get install -y sdformat-sdf" >&2; \
+	    exit 1; \
+	  fi; }
+
+# The suite on TEST_WORKERS processes, each given whole test files (a module's real servers are
+# shared by its tests), the longest files first (tests/conftest.py orders them by the last CI run's
+# times, bench/ci.py), each file's tests in a random order (pytest-randomly; the seed is printed,
+# `-p randomly -p "randomly_seed=N"` replays it); the 20 slowest tests listed at the end
+# (docs/development.md says why each takes its time). More processes than the 2 cores, since part of
+# the suite's time is spent waiting on real processes (a server's start, a restart, a lease) with a
+# core idle. The JUnit file gives bench/ci.py each file's time.
 TEST_WORKERS ?= 3
-test: install lint typecheck browser postgres
+test: install lint typecheck browser postgres sdformat
 	$(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadfile --no-loadscope-reorder --durations=20 --junitxml=test-artifacts/junit.xml
 
 # Lock files from pyproject.toml's ranges (pip-tools): base (the image: the service with PostgreSQL's

@@ -5,11 +5,11 @@ metrics → exports), or, for :func:`simulate`, the composition of a run and its
 :class:`SimulationResult`. A module per stage: ``api/design.py`` (the design document, its hull's
 geometry, the catalogs), ``api/hydrodynamics.py`` (the derivatives and the stability they give),
 ``api/simulation.py`` (scenarios, runs and their metrics), ``api/trajectories.py`` (a run's files
-and figures), ``api/formats.py`` (every result as text, by the writers of ``export/``); the design
-exploration's studies are ``auvsim_core.explore``'s own functions, named here. The CLI and the
-service import this package, never its modules (an import-linter contract in pyproject.toml). The
-later stages are imported where they are used, so that reading a design does not load the compiled
-simulator.
+and figures), ``api/formats.py`` (every result as text, by the writers of ``export/``),
+``api/exports.py`` (a design written for other simulators); the design exploration's studies are
+``auvsim_core.explore``'s own functions, named here. The CLI and the service import this package,
+never its modules (an import-linter contract in pyproject.toml). The later stages are imported where
+they are used, so that reading a design does not load the compiled simulator.
 """
 
 from __future__ import annotations
@@ -17,6 +17,7 @@ from __future__ import annotations
 from auvsim_core import explore as explore  # api.explore: the studies' package, for its constants
 from auvsim_core import library
 from auvsim_core.api.design import fin_sections, geometry, geometry_report, hull_families, load_design
+from auvsim_core.api.exports import Export, export_design, export_targets
 from auvsim_core.api.formats import formatted
 from auvsim_core.api.hydrodynamics import (
     derivatives,
@@ -82,6 +83,7 @@ __all__ = [
     "BemUnavailableError",
     "ComparisonTable",
     "DesignError",
+    "Export",
     "KernelCache",
     "OptimizationResult",
     "Point",
@@ -99,6 +101,8 @@ __all__ = [
     "derivatives",
     "derivatives_table",
     "evaluate_points",
+    "export_design",
+    "export_targets",
     "fin_sections",
     "formatted",
     "geometry",
