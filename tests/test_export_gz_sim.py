@@ -31,7 +31,7 @@ from auvsim_core.dynamics.rhs import reference_rhs
 from auvsim_core.export.simulators import gz_sim
 from auvsim_core.export.simulators.vehicle import ExportVehicle, export_vehicle
 from auvsim_core.maneuvers.scenario import parse_scenario
-from auvsim_core.metrics import measure
+from auvsim_core.simulation.measure import measure
 
 AXES, VELS = "xyzkmn", "UVWPQR"
 TAG = re.compile(r"^([xyzkmn])([UVWPQR])(?:(abs)?([UVWPQR]))?$")

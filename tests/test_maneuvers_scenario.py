@@ -9,15 +9,8 @@ import numpy as np
 import pytest
 
 from auvsim_core import library
-from auvsim_core.control.controllers import (
-    HOLD,
-    LINEAR,
-    M_RUDDER,
-    M_STERN,
-    actuate,
-    initial_memory,
-    schedule_value,
-)
+from auvsim_core.control.controllers import actuate, schedule_value
+from auvsim_core.control.plan import HOLD, LINEAR, M_RUDDER, M_STERN, initial_memory
 from auvsim_core.errors import DesignError, UnknownFieldError
 from auvsim_core.maneuvers.scenario import merge_patch, parse_scenario
 

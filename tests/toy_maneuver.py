@@ -13,7 +13,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from auvsim_core.control.controllers import HOLD, SCHEDULE, Channel
+from auvsim_core.control.plan import HOLD, SCHEDULE, Channel
 from auvsim_core.maneuvers.base import Maneuver, constant
 from auvsim_core.maneuvers.catalog import register
 from auvsim_core.maneuvers.setting import setting

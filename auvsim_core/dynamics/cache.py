@@ -4,8 +4,9 @@ numba keys a cached function on its own file's time stamp alone: a change to a c
 it calls from another file, or to a module-level constant it reads from one (an index into the
 model's coefficients, a channel's mode), is not seen, and the old machine code keeps running
 (numba's documentation, "Cache invalidation fails to recognize changes in symbols defined in a
-different file"; numba issue 1833). The kernel is compiled from four files (``kernel.py``,
-``model.py``'s names, ``control/controllers.py``, ``current.py``), so :func:`keep_fresh` compares
+different file"; numba issue 1833). The kernel is compiled from five files (``kernel.py``,
+``model.py``'s names, ``control/controllers.py`` and the plan's layout in ``control/plan.py``,
+``current.py``), so :func:`keep_fresh` compares
 a digest of them with the one stored beside the cache and flushes the cached functions when they
 differ. Hashing the files costs well under a millisecond at import.
 """

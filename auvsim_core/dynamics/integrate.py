@@ -16,7 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from auvsim_core.control.controllers import ControlPlan, actuate, commands, initial_memory
+from auvsim_core.control.controllers import actuate, commands
+from auvsim_core.control.plan import ControlPlan, initial_memory
 from auvsim_core.dynamics import kernel
 from auvsim_core.dynamics.model import VehicleModel
 from auvsim_core.errors import SimulationCancelled, SimulationError
@@ -72,7 +73,7 @@ def start_memory(plan: ControlPlan, y0: FloatArray, max_deflection_rad: float) -
     Returns
     -------
     (N_MEM,) float array
-        Controller and actuator memory (``control.controllers.M_*``): fin angles [rad], zigzags
+        Controller and actuator memory (``control.plan.M_*``): fin angles [rad], zigzags
         not started [-].
     """
     arrays = plan.arrays()

@@ -6,7 +6,7 @@ the matrices, and the tests hold the two to 1e-9 (and both integrators to scipy'
 
 State y (12): u, v, w [m/s], p, q, r [rad/s], x, y, z [m] (NED), φ, θ, ψ [rad].
 The model travels as one :class:`ModelArrays` tuple and the control plan as one
-``control.controllers.PlanArrays``; every index into them comes from one list of names. The loop
+``control.plan.PlanArrays``; every index into them comes from one list of names. The loop
 runs in chunks so that the caller can report progress and honour a cancel between them.
 """
 
@@ -22,7 +22,8 @@ from numba import njit
 from numba.core.dispatcher import Dispatcher
 from numpy.typing import NDArray
 
-from auvsim_core.control.controllers import M_RUDDER, M_STERN, PlanArrays, actuate, commands
+from auvsim_core.control.controllers import actuate, commands
+from auvsim_core.control.plan import M_RUDDER, M_STERN, PlanArrays
 from auvsim_core.dynamics.cache import keep_fresh
 from auvsim_core.dynamics.current import current_ned
 from auvsim_core.dynamics.model import TERMS, VehicleModel
@@ -563,7 +564,7 @@ def run_steps(
     y : (12,) float array
         State u, v, w [m/s], p, q, r [rad/s], x, y, z [m], φ, θ, ψ [rad], advanced in place.
     mem : (N_MEM,) float array
-        Controller and actuator memory (``control.controllers.M_*``): fin angles and zigzag
+        Controller and actuator memory (``control.plan.M_*``): fin angles and zigzag
         references [rad], zigzag signs and flags [-]; advanced in place.
     i0 : int
         First step to take.
@@ -668,7 +669,13 @@ def time_rhs(y: FloatArray, n: int, m: ModelArrays) -> float:
 # sees only this file's changes, so a change to one of them flushes the cache (dynamics/cache.py).
 SOURCES = tuple(
     Path(sys.modules[name].__file__ or "")
-    for name in (__name__, actuate.__module__, current_ned.__module__, VehicleModel.__module__)
+    for name in (
+        __name__,
+        actuate.__module__,
+        PlanArrays.__module__,
+        current_ned.__module__,
+        VehicleModel.__module__,
+    )
 )
 COMPILED = [
     f for f in list(globals().values()) if isinstance(f, Dispatcher) and f.py_func.__module__ == __name__

@@ -11,7 +11,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from auvsim_core.control.controllers import M_RUDDER, M_STERN, PlanArrays, actuate, commands
+from auvsim_core.control.controllers import actuate, commands
+from auvsim_core.control.plan import M_RUDDER, M_STERN, PlanArrays
 from auvsim_core.dynamics.current import current_ned
 from auvsim_core.dynamics.kernel import N_RAW
 from auvsim_core.dynamics.kinematics import euler_rate_matrix, rotation_matrix, skew

@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING, Any, ClassVar, Self
 
 import numpy as np
 
-from auvsim_core.control.controllers import DEPTH_PD, HEADING_PD, HOLD, SCHEDULE, Channel, ControlPlan
+from auvsim_core.control.plan import DEPTH_PD, HEADING_PD, HOLD, SCHEDULE, Channel, ControlPlan
 from auvsim_core.design import Design
 from auvsim_core.maneuvers.setting import Setting, read_setting, setting, settings_of, write_setting
 from auvsim_core.validate import join, known_keys, section

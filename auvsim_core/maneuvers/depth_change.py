@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 
-from auvsim_core.control.controllers import DEPTH_PD, HOLD, Channel
+from auvsim_core.control.plan import DEPTH_PD, HOLD, Channel
 from auvsim_core.maneuvers.base import Maneuver, constant, hold_heading
 from auvsim_core.maneuvers.setting import TIME_COLUMN, column, setting
 from auvsim_core.metrics.depth import DEPTH_METRICS, depth_metrics

@@ -6,7 +6,7 @@ import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, ClassVar
 
-from auvsim_core.control.controllers import Channel
+from auvsim_core.control.plan import Channel
 from auvsim_core.maneuvers.base import Maneuver, step
 from auvsim_core.maneuvers.setting import MAX_TIME_S, setting
 from auvsim_core.metrics.helical import HELICAL_METRICS, helical_metrics

@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from auvsim_core import library
-from auvsim_core.control.controllers import ControlPlan
+from auvsim_core.control.plan import ControlPlan
 from auvsim_core.design import CROSS_FLOW_MODELS, MAX_SPEED_M_S, Design, parse_design
 from auvsim_core.dynamics.current import Current
 from auvsim_core.dynamics.integrate import METHODS

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 
-from auvsim_core.control.controllers import HOLD, LINEAR, SCHEDULE, Channel
+from auvsim_core.control.plan import HOLD, LINEAR, SCHEDULE, Channel
 from auvsim_core.maneuvers.base import Maneuver
 from auvsim_core.maneuvers.setting import TIME_COLUMN, column, setting
 from auvsim_core.metrics.straight import STRAIGHT_METRICS, straight_metrics

@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
-from auvsim_core.control.controllers import HOLD, ZIGZAG, Channel
+from auvsim_core.control.plan import HOLD, ZIGZAG, Channel
 from auvsim_core.design import Design
 from auvsim_core.maneuvers.base import Maneuver, hold_depth, hold_heading
 from auvsim_core.maneuvers.setting import MAX_TIME_S, Setting, setting
