@@ -79,9 +79,15 @@ sdformat:
 # (docs/development.md says why each takes its time). More processes than the 2 cores, since part of
 # the suite's time is spent waiting on real processes (a server's start, a restart, a lease) with a
 # core idle. The JUnit file gives bench/ci.py each file's time.
+# mypy (one process, 20 s on a fresh clone) runs beside pytest, on the CPU its waits leave idle; its
+# report comes after pytest's, and either failing fails the target.
 TEST_WORKERS ?= 3
-test: install lint typecheck browser postgres sdformat
-	$(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadfile --no-loadscope-reorder --durations=20 --junitxml=test-artifacts/junit.xml
+test: install lint browser postgres sdformat
+	@mkdir -p test-artifacts
+	$(BIN)/mypy > test-artifacts/mypy.txt 2>&1 & mypy=$$!; \
+	$(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadfile --no-loadscope-reorder --durations=20 --junitxml=test-artifacts/junit.xml; \
+	tests=$$?; wait $$mypy; types=$$?; echo "mypy:"; cat test-artifacts/mypy.txt; \
+	[ $$tests -eq 0 ] && [ $$types -eq 0 ]
 
 # Lock files from pyproject.toml's ranges (pip-tools): base (the image: the service with PostgreSQL's
 # driver, and its Dask scheduler and workers) and test (make, CI).

@@ -5,7 +5,7 @@ python bench/ci.py [--save] [--json] [--keep]
 Clones the repository's committed HEAD into a temporary folder (what CI checks out: nothing
 uncommitted comes along) and runs `CI=true bash .ci/run` there, which installs everything itself
 (the virtual environment from the lock files, Chromium and PostgreSQL where missing), runs
-`make test` (ruff, import-linter, mypy, then pytest on 2 processes) and the container test. Each
+`make test` (ruff and import-linter, then pytest with mypy beside it) and the container test. Each
 output line is timed as it arrives; the phases are read from the lines that start them. Prints the
 figures; exits with the run's status, and saves nothing when the run failed. ``--keep`` leaves the
 clone and its log (``ci.log``) in place. ``--save`` writes bench/results/ci.json, figures of
@@ -33,7 +33,7 @@ ROOT = Path(__file__).resolve().parents[1]
 # the first line of each phase in the run's output, in order (the Makefile's commands)
 PHASES = (
     ("lint", re.compile(r"^\.venv/bin/ruff check")),
-    ("typecheck", re.compile(r"^\.venv/bin/mypy")),
+    ("typecheck", re.compile(r"^\.venv/bin/mypy")),  # now beside pytest (its line comes just before pytest's)
     ("pytest", re.compile(r"^\.venv/bin/python -m pytest")),
     ("container_test", re.compile(r"^bash scripts/container-test\.sh")),
 )

@@ -296,9 +296,10 @@ def ci_rows(ci: Record) -> list[str]:
         f"{f['total_s'] / 60:.1f} min | `{ci['command']}` |",
         f"| the clone's install (virtual environment from the lock files, the kernels compiled) | "
         f"{f['install_s']:.0f} s | same |",
-        f"| ruff, import-linter and mypy | {f['lint_s'] + f['typecheck_s']:.0f} s | same |",
-        f"| pytest on {f.get('pytest_workers') or 2} processes ({f['pytest_summary']}) | "
-        f"{f['pytest_s']:.0f} s | same |",
+        f"| ruff and import-linter{'' if f.get('pytest_workers') else ', then mypy'} | "
+        f"{f['lint_s'] + f['typecheck_s']:.0f} s | same |",
+        f"| pytest on {f.get('pytest_workers') or 2} processes ({f['pytest_summary']})"
+        f"{', mypy beside it' if f.get('pytest_workers') else ''} | {f['pytest_s']:.0f} s | same |",
         "| the container test (the image built and run with podman) | "
         f"{f['container_test_s']:.0f} s | same |",
         *container_rows(f.get("container", {})),
