@@ -2,10 +2,12 @@
 
 The workers are spawned once per pool (``spawn``: no state inherited by fork), each receives the
 study once and warms the compiled kernel and the base design's model in its initializer; a task is a
-chunk of points, its answer their :class:`PointResult` list. Cancel is a shared event that the
-workers ask between points and during long runs; the pool asks the caller's ``should_cancel`` every
-:data:`POLL_S` seconds while chunks are out, and sets it when it closes (an exception, Ctrl-C in
-the parent: the workers ignore SIGINT and stop at their next point).
+chunk of points, its answer their :class:`PointResult` list. What the pool evaluates is any
+:class:`Evaluable` (a study, through :class:`StudyPoints`; an uncertainty study's samples).
+Cancel is a shared event that the workers ask between points and during long runs; the pool asks
+the caller's ``should_cancel`` every :data:`POLL_S` seconds while chunks are out, and sets it when
+it closes (an exception, Ctrl-C in the parent: the workers ignore SIGINT and stop at their next
+point).
 """
 
 from __future__ import annotations
@@ -17,7 +19,7 @@ import signal
 from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from types import TracebackType
-from typing import Any
+from typing import Any, Generic, Protocol, TypeVar
 
 from auvsim_core.explore.evaluate import PointResult, Progress, evaluate_points, warm_up
 from auvsim_core.explore.specs import Point
@@ -31,8 +33,95 @@ MAX_CHUNK = 50
 POLL_S = 0.2
 """How often the pool asks ``should_cancel`` while chunks are out [s]."""
 
-_STUDY: Study | None = None
+_STUDY: Evaluable[Any, Any] | None = None
 _CANCEL: Any = None
+
+
+class Indexed(Protocol):
+    """A result with the index of its point."""
+
+    @property
+    def index(self) -> int: ...
+
+
+P = TypeVar("P")
+R = TypeVar("R", bound=Indexed)
+P_in = TypeVar("P_in", contravariant=True)
+R_out = TypeVar("R_out", bound=Indexed, covariant=True)
+
+
+class Evaluable(Protocol[P_in, R_out]):
+    """What a pool evaluates: units (points, samples) with an ``index``, one result each with its
+    ``index``, in the calling process."""
+
+    def evaluate(
+        self,
+        points: Sequence[P_in],
+        should_cancel: Callable[[], bool] | None = None,
+        progress: Progress | None = None,
+    ) -> Sequence[R_out]:
+        """The results of ``points``, evaluated here, in their order.
+
+        Parameters
+        ----------
+        points : Sequence
+            The units to evaluate (each with an ``index``).
+        should_cancel : Callable[[], bool] | None
+            Asked between units; True stops.
+        progress : Callable[[int, int], None] | None
+            Told ``(done, len(points))`` after each unit.
+
+        Returns
+        -------
+        Sequence
+            One result per unit finished, with its ``index``.
+        """
+        ...
+
+    def warm_up(self) -> None:
+        """Load what the units need in this process (a worker's first act)."""
+        ...
+
+
+class StudyPoints:
+    """A study's points as an :class:`Evaluable` (``evaluate_points``, ``warm_up``).
+
+    Parameters
+    ----------
+    study : Study
+        The study.
+    """
+
+    def __init__(self, study: Study) -> None:
+        self.study = study
+
+    def evaluate(
+        self,
+        points: Sequence[Point],
+        should_cancel: Callable[[], bool] | None = None,
+        progress: Progress | None = None,
+    ) -> list[PointResult]:
+        """The study's ``evaluate_points``.
+
+        Parameters
+        ----------
+        points : Sequence[Point]
+            Points of the study.
+        should_cancel : Callable[[], bool] | None
+            Asked between units; True stops.
+        progress : Callable[[int, int], None] | None
+            Told ``(done, len(points))`` after each unit.
+
+        Returns
+        -------
+        list[PointResult]
+            One result per point finished.
+        """
+        return evaluate_points(self.study, points, should_cancel, progress)
+
+    def warm_up(self) -> None:
+        """``warm_up`` of the study."""
+        warm_up(self.study)
 
 
 def cpu_count() -> int:
@@ -65,7 +154,7 @@ def default_workers(n_points: int) -> int:
     return max(1, min(cpu_count(), n_points // POINTS_PER_WORKER))
 
 
-def chunked(points: Sequence[Point], workers: int, chunk_size: int | None = None) -> list[list[Point]]:
+def chunked(points: Sequence[P], workers: int, chunk_size: int | None = None) -> list[list[P]]:
     """``points`` cut into chunks: ``chunk_size`` each, or about 4 per worker and at most 50.
 
     Parameters
@@ -87,20 +176,20 @@ def chunked(points: Sequence[Point], workers: int, chunk_size: int | None = None
     return [list(points[i : i + size]) for i in range(0, len(points), size)]
 
 
-class PointPool:
+class PointPool(Generic[P, R]):
     """Evaluates batches of one study's points on ``workers`` processes (1: in this process).
 
     Parameters
     ----------
-    study : Study
-        The study whose points the batches are.
+    study : Evaluable
+        What the batches are points of (a study: :class:`StudyPoints`).
     workers : int
         Worker processes (1: none, the points run in the caller).
     chunk_size : int | None
         Points per task (None: about 4 tasks per worker, at most 50 points each).
     """
 
-    def __init__(self, study: Study, workers: int = 1, chunk_size: int | None = None) -> None:
+    def __init__(self, study: Evaluable[P, R], workers: int = 1, chunk_size: int | None = None) -> None:
         self.study = study
         self.workers = max(1, workers)
         self.chunk_size = chunk_size
@@ -113,7 +202,7 @@ class PointPool:
                 self.workers, mp_context=context, initializer=_start_worker, initargs=(study, self._cancel)
             )
 
-    def __enter__(self) -> PointPool:
+    def __enter__(self) -> PointPool[P, R]:
         return self
 
     def __exit__(
@@ -141,10 +230,10 @@ class PointPool:
 
     def evaluate(
         self,
-        points: Sequence[Point],
+        points: Sequence[P],
         progress: Progress | None = None,
         should_cancel: Callable[[], bool] | None = None,
-    ) -> list[PointResult]:
+    ) -> list[R]:
         """The results of ``points``, in point order (fewer when cancelled: those finished).
 
         Parameters
@@ -162,13 +251,13 @@ class PointPool:
             The results, sorted by index.
         """
         if self._executor is None:
-            return evaluate_points(self.study, points, should_cancel, progress)
+            return list(self.study.evaluate(points, should_cancel, progress))
         self._cancel.clear()
-        pending: dict[Future[list[PointResult]], int] = {
+        pending: dict[Future[list[R]], int] = {
             self._executor.submit(_work, chunk): len(chunk)
             for chunk in chunked(points, self.workers, self.chunk_size)
         }
-        results: list[PointResult] = []
+        results: list[R] = []
         while pending:
             done, _ = wait(pending, timeout=POLL_S, return_when=FIRST_COMPLETED)
             for future in done:
@@ -187,13 +276,13 @@ class PointPool:
         return sorted(results, key=lambda r: r.index)
 
 
-def _start_worker(study: Study, cancel: Any) -> None:
+def _start_worker(study: Evaluable[Any, Any], cancel: Any) -> None:
     global _STUDY, _CANCEL
     _STUDY, _CANCEL = study, cancel
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle: it sets ``cancel``
-    warm_up(study)
+    study.warm_up()
 
 
-def _work(points: list[Point]) -> list[PointResult]:
+def _work(points: list[Any]) -> list[Any]:
     assert _STUDY is not None, "the worker was started without its study"
-    return evaluate_points(_STUDY, points, _CANCEL.is_set)
+    return list(_STUDY.evaluate(points, _CANCEL.is_set))

@@ -8,7 +8,7 @@ from collections.abc import Callable
 from auvsim_core.errors import SimulationCancelled
 from auvsim_core.explore.evaluate import PointResult, Progress
 from auvsim_core.explore.optimize import optimize
-from auvsim_core.explore.pool import PointPool, default_workers
+from auvsim_core.explore.pool import PointPool, StudyPoints, default_workers
 from auvsim_core.explore.result import StudyResult
 from auvsim_core.explore.specs import Optimization, Point
 from auvsim_core.explore.study import Study
@@ -58,7 +58,7 @@ def run_study(
     points = [] if isinstance(spec, Optimization) else study.points()
     n = spec.population if isinstance(spec, Optimization) else len(points)
     workers = default_workers(n) if workers is None else max(1, workers)
-    with PointPool(study, workers, chunk_size) as pool:
+    with PointPool(StudyPoints(study), workers, chunk_size) as pool:
         if not isinstance(spec, Optimization):
             results = pool.evaluate(points, progress, should_cancel)
             wall = time.perf_counter() - began

@@ -23,6 +23,7 @@ from auvsim_core.fins.sections import fin_section
 from auvsim_core.hull.geometry import Geometry, hull_geometry
 from auvsim_core.hydro import added_mass as am
 from auvsim_core.hydro import damping, lift
+from auvsim_core.hydro.factors import NOMINAL, InputFactors
 from auvsim_core.hydro.interference import interference_factors
 from auvsim_core.hydro.nondimensional import nondimensional, scaling_text
 from auvsim_core.hydro.strips import FinPair, HullStrips
@@ -167,7 +168,9 @@ class Derivatives:
         }
 
 
-def estimate_derivatives(design: Design, *, geometry: Geometry | None = None) -> Derivatives:
+def estimate_derivatives(
+    design: Design, *, geometry: Geometry | None = None, factors: InputFactors = NOMINAL
+) -> Derivatives:
     """Estimate every derivative of ``design`` by its ``method`` (seed | prestero), overrides applied.
 
     Parameters
@@ -176,6 +179,8 @@ def estimate_derivatives(design: Design, *, geometry: Geometry | None = None) ->
         The design (``parse_design``).
     geometry : Geometry or None
         ``hull_geometry(design.hull)`` when already computed, else None.
+    factors : InputFactors
+        Factors on the physical inputs (an uncertainty study's sample); :data:`NOMINAL`: none.
 
     Returns
     -------
@@ -221,16 +226,19 @@ def estimate_derivatives(design: Design, *, geometry: Geometry | None = None) ->
             opts.fin_interference,
             opts.fin_roll_damping,
             rho,
+            factors,
         )
         for pair in pairs.values()
     }
     levers = FinLevers.of(fins)
     hull_lift, hull_lift_used = body_lift(design, strips, geo)
+    hull_lift = {name: value * factors.hull_lift for name, value in hull_lift.items()}
     cross = damping.hull_cross_flow_cd(geo, u, nu, opts.cross_flow_drag)
+    cross["cd"] *= factors.cross_flow_cd * factors.cross_flow_eta  # η c_d (Allen & Perkins 1951)
 
     # Primary parts per source (body lift is a primary part of the composite names Yuv, Zuw, Nuv, Muw).
     primary: dict[str, dict[str, float]] = {
-        "body": body_added_mass(design, strips, geo)
+        "body": factors.hull_added_mass(body_added_mass(design, strips, geo))
         | damping.body_cross_flow(strips, rho, cross["cd"])
         | {"Xuu": damping.body_axial_drag(geo, rho, nu, u, method)}
         | hull_lift,
@@ -265,7 +273,9 @@ def estimate_derivatives(design: Design, *, geometry: Geometry | None = None) ->
 
     matrix = am.added_mass_matrix(values)
     _check_positive_definite(matrix, override)
-    propeller = Propeller.from_spec(design.propeller, rho, opts.propeller_torque == "kq")
+    propeller = Propeller.from_spec(
+        design.propeller, rho, opts.propeller_torque == "kq", factors.propeller_kt
+    )
     trim = propeller.trim(u, values["Xuu"])
     return Derivatives(
         design_name=design.name,

@@ -21,6 +21,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from auvsim_core.fins.sections import Section
 from auvsim_core.hull.geometry import Geometry
+from auvsim_core.hydro.factors import NOMINAL, InputFactors
 from auvsim_core.hydro.interference import interference_factors
 from auvsim_core.hydro.strips import FinPair, HullStrips
 
@@ -244,6 +245,7 @@ def fin_model(
     interference: str = "none",
     roll_damping: str = "none",
     rho: float = 1026.0,
+    input_factors: InputFactors = NOMINAL,
 ) -> FinModel:
     """The :class:`FinModel` of ``pair`` for ``method`` (seed: Eq. 27 with its cubic; prestero: Hoerner).
 
@@ -264,6 +266,9 @@ def fin_model(
         ``hydro.fin_roll_damping``: ``none`` or ``strip`` (:func:`fin_roll_damping`).
     rho : float
         Water density ρ, for the roll damping [kg/m³].
+    input_factors : InputFactors
+        Factors on the lift slope and the interference increment (an uncertainty sample);
+        :data:`NOMINAL`: none.
 
     Returns
     -------
@@ -282,8 +287,9 @@ def fin_model(
     """
     seed = method == "seed"
     slope = seed_lift_slope(pair, section, ar_factor) if seed else prestero_lift_slope(pair, ar_factor)
+    slope *= input_factors.fin_lift_slope
     factors = interference_factors(pair.hull_radius_m, pair.tip_height_m)
-    deflection = factors.deflection(interference)
+    deflection = input_factors.interference(factors.deflection(interference))
     kup = fin_roll_damping(pair, slope, rho) if roll_damping == "strip" else 0.0
     area = pair.planform.area_m2
     # y_p² = Kup / Yuudr: the arm at which the pair's control derivative gives the strip integral
@@ -299,7 +305,7 @@ def fin_model(
         aspect_ratio=pair.planform.aspect_ratio,
         section=section.name,
         effective_aspect_ratio=ar_factor * pair.planform.aspect_ratio,
-        incidence_factor=factors.incidence(interference),
+        incidence_factor=input_factors.interference(factors.incidence(interference)),
         deflection_factor=deflection,
         roll_arm_m=arm,
         roll_damping=kup,

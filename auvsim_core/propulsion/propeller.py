@@ -40,7 +40,9 @@ class Propeller:
     hand: str = "right"
 
     @classmethod
-    def from_spec(cls, spec: PropellerSpec, density_kg_m3: float, torque: bool = True) -> Propeller:
+    def from_spec(
+        cls, spec: PropellerSpec, density_kg_m3: float, torque: bool = True, kt_factor: float = 1.0
+    ) -> Propeller:
         """The propeller of a design's ``propeller`` object in water of density ρ.
 
         Parameters
@@ -51,6 +53,8 @@ class Propeller:
             Water density ρ [kg/m³].
         torque : bool
             Keep the design's K_Q(J); False (``hydro.propeller_torque = none``, the paper's) drops it.
+        kt_factor : float
+            A factor on K_T(J) (an uncertainty sample; 1: the design's) [-].
 
         Returns
         -------
@@ -58,8 +62,10 @@ class Propeller:
             The thrust (and torque) model.
         """
         kq = spec.kq if torque else (0.0, 0.0, 0.0)
+        k0, k1, k2 = spec.kt
+        kt = (k0 * kt_factor, k1 * kt_factor, k2 * kt_factor)
         return cls(
-            spec.diameter_m, spec.kt, spec.wake_fraction, spec.thrust_deduction, density_kg_m3, kq, spec.hand
+            spec.diameter_m, kt, spec.wake_fraction, spec.thrust_deduction, density_kg_m3, kq, spec.hand
         )
 
     @property
