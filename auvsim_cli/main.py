@@ -7,12 +7,23 @@ import os
 import sys
 from collections.abc import Sequence
 
-from auvsim_cli import derivatives, explore, geometry, keys, plot, serve, shipped, simulate, stability
+from auvsim_cli import (
+    derivatives,
+    explore,
+    geometry,
+    keys,
+    plot,
+    serve,
+    shipped,
+    simulate,
+    stability,
+    uncertainty,
+)
 from auvsim_cli.common import ERRORS
 from auvsim_core import __version__
 
 # Each module exposes ``register(subparsers)`` and sets ``func`` on its parsers.
-MODULES = [shipped, geometry, derivatives, stability, simulate, explore, plot, serve, keys]
+MODULES = [shipped, geometry, derivatives, stability, simulate, explore, uncertainty, plot, serve, keys]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -66,8 +66,17 @@ from auvsim_core.explore import (  # no simulator at import: the studies' docume
 )
 from auvsim_core.explore.optimize import optimize  # from its module of the same name: the package's
 from auvsim_core.explore.tornado import tornado  # `optimize` and `tornado` read as the modules in the docs
+from auvsim_core.export.uncertainty import uncertainty_text
 from auvsim_core.simulation.trajectory import Trajectory  # numpy only
 from auvsim_core.stability import MIN_SPEED_M_S as MIN_STABILITY_SPEED_M_S  # numpy only
+from auvsim_core.uncertainty import (  # no simulator at import: the requests, samples and summaries
+    Sample,
+    SampleResult,
+    UncertaintyStudy,
+    parse_uncertainty_study,
+    run_uncertainty,
+    summarize,
+)
 from auvsim_core.validate import Stored, read_stored
 
 __all__ = [
@@ -82,6 +91,8 @@ __all__ = [
     "OptimizationResult",
     "Point",
     "PointResult",
+    "Sample",
+    "SampleResult",
     "SimulationCancelled",
     "SimulationError",
     "SimulationResult",
@@ -90,6 +101,7 @@ __all__ = [
     "StudyResult",
     "Tornado",
     "Trajectory",
+    "UncertaintyStudy",
     "UnknownFieldError",
     "csv_cell",
     "derivatives",
@@ -110,16 +122,20 @@ __all__ = [
     "optimize",
     "parse_scenario",
     "parse_study",
+    "parse_uncertainty_study",
     "plot_trajectory",
     "read_stored",
     "read_trajectory_text",
     "run_study",
+    "run_uncertainty",
     "simulate",
     "stability",
     "study_names",
+    "summarize",
     "table_model_version",
     "tornado",
     "trajectory_npz",
     "trajectory_text",
+    "uncertainty_text",
     "warm_up",
 ]

@@ -43,7 +43,26 @@ MAX_SAMPLES = 100_000
 INDEX_METHODS = ("rbd_fast", "sobol", "none")
 KEYS = ("name", "design", "designs", "labels", "scenario", "samples", "seed", "uncertainty", "indices")
 STABILITY_METRICS = ("horizontal_slowest_root_re_per_s", "vertical_slowest_root_re_per_s")
-"""The straight run's slowest root per plane (its real part: < 0 stable), a metric of every sample."""
+"""The straight run's slowest root per plane (its real part: < 0 stable) [1/s], a metric of every
+sample."""
+
+
+def metric_unit(name: str) -> str:
+    """The unit of a metric of an uncertainty study (a maneuver's, or a slowest root's, 1/s).
+
+    Parameters
+    ----------
+    name : str
+        The metric.
+
+    Returns
+    -------
+    str
+        Its unit.
+    """
+    from auvsim_core.metrics.common import unit_of
+
+    return "1/s" if name in STABILITY_METRICS else unit_of(name)
 
 
 @dataclass(frozen=True)

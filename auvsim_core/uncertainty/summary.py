@@ -27,7 +27,7 @@ from typing import Any
 import numpy as np
 
 from auvsim_core.uncertainty.sampling import BLOCKS
-from auvsim_core.uncertainty.study import SampleResult, UncertaintyStudy
+from auvsim_core.uncertainty.study import SampleResult, UncertaintyStudy, metric_unit
 
 PERCENTILES = (5.0, 50.0, 95.0)
 RBD_HARMONICS = 10
@@ -222,6 +222,7 @@ def _design(
             indices[name] = _indices(study, design, name, lhs, sobol, wanted)
     return {
         "metrics": metrics,
+        "units": {name: metric_unit(name) for name in names},
         "stable_share": share,
         "stable_count": {p: round(share[p] * len(lhs)) for p in share},
         "runs_failed": sum(1 for r in lhs if not r.outcomes[design].ok),
