@@ -30,12 +30,24 @@ from service.jobs.cluster import Cluster
 from service.jobs.feed import ChangeFeed
 from service.jobs.kinds import derivatives, simulations
 from service.jobs.kinds import studies as study_kind
+from service.jobs.kinds import uncertainties as uncertainty_kind
 from service.jobs.lease import Lease
 from service.jobs.machine.kind import Pool
 from service.jobs.machine.runner import Runner
 from service.limits import BodyLimitMiddleware, NulPathMiddleware
 from service.problems import install, problem_responses
-from service.routes import catalog, derivative_jobs, designs, gui, health, jobs, results, stateless, studies
+from service.routes import (
+    catalog,
+    derivative_jobs,
+    designs,
+    gui,
+    health,
+    jobs,
+    results,
+    stateless,
+    studies,
+    uncertainties,
+)
 from service.settings import Settings
 
 log = logging.getLogger("auvsim.service")
@@ -83,7 +95,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.add_middleware(BodyLimitMiddleware, limit=settings.max_body_bytes)
     app.add_middleware(NulPathMiddleware)
     install(app)  # last: its middleware is the outermost, around the body limit too
-    for module in (health, catalog, designs, jobs, results, derivative_jobs, stateless):
+    for module in (health, catalog, designs, jobs, results, derivative_jobs, stateless, uncertainties):
         app.include_router(module.router)
     for router in studies.routers():
         app.include_router(router)
@@ -120,7 +132,7 @@ def start(settings: Settings) -> tuple[Services, Lease]:
         Pool("jobs", settings.workers),
         Pool("studies", settings.study_worker_count, rerun=True),
     )
-    kinds = (simulations.KIND, derivatives.KIND, study_kind.KIND)
+    kinds = (simulations.KIND, derivatives.KIND, study_kind.KIND, uncertainty_kind.KIND)
     runner = Runner(db, pools, settings.max_attempts, lease, kinds, dask)
     if settings.load_demo:
         added = load_demo_designs(db)

@@ -201,6 +201,53 @@ class Study(SQLModel, table=True):
     finished_at: datetime | None = Field(default=None, sa_column=_time(nullable=True))
 
 
+class Uncertainty(SQLModel, table=True):
+    """An uncertainty study (``POST /uncertainties``): one design, or several compared, through one
+    scenario on the same seeded samples of the model's inputs (docs/uncertainty.md).
+
+    ``document`` is the normalised request (its designs and scenario inline), which a resumed run
+    reads to draw the same samples; ``n_samples`` counts the runs' samples (the LHS ones, and the
+    Sobol design's when asked); ``n_done`` and ``n_failed`` the stored ones (failed: some design's
+    run failed); ``result`` the summary once it has ended. ``attempts`` is the claim token, as for
+    :class:`Study`."""
+
+    __tablename__ = "uncertainty"
+    __table_args__ = (UniqueConstraint("team_pk", "idempotency_key", name="uq_uncertainty_team_idempotency"),)
+    pk: int | None = Field(default=None, primary_key=True)
+    id: str = Field(default_factory=new_id, unique=True, index=True, max_length=32)
+    team_pk: int = Field(foreign_key="team.pk", index=True)
+    name: str = Field(default="", max_length=200)
+    status: str = Field(default=JobStatus.queued.value, index=True, max_length=16)
+    document: str = Field(sa_column=Column(Text, nullable=False))
+    n_samples: int = 0
+    n_done: int = 0
+    n_failed: int = 0
+    progress: float = 0.0
+    idempotency_key: str | None = Field(default=None, max_length=200)
+    request_hash: str = Field(max_length=64)
+    cancel_requested: bool = False
+    attempts: int = 0
+    stops: int = 0
+    error: str | None = Field(default=None, sa_column=Column(Text, nullable=True))
+    result: str | None = Field(default=None, sa_column=Column(Text, nullable=True))
+    created_at: datetime = Field(default_factory=utcnow, sa_column=_time())
+    started_at: datetime | None = Field(default=None, sa_column=_time(nullable=True))
+    finished_at: datetime | None = Field(default=None, sa_column=_time(nullable=True))
+
+
+class UncertaintySample(SQLModel, table=True):
+    """One evaluated sample of an uncertainty study, stored once (primary key ``(uncertainty_pk,
+    idx)``): ``outcome`` is the core's ``SampleResult`` JSON (each design's metrics, verdicts and
+    error), ``attempt`` the run that evaluated it."""
+
+    __tablename__ = "uncertainty_sample"
+    uncertainty_pk: int = Field(foreign_key="uncertainty.pk", primary_key=True, ondelete="CASCADE")
+    idx: int = Field(primary_key=True)
+    attempt: int
+    failed: bool = False
+    outcome: str = Field(sa_column=Column(Text, nullable=False))
+
+
 class StudyPoint(SQLModel, table=True):
     """One evaluated point of a study, stored once (the primary key is ``(study_pk, idx)``).
 

@@ -45,6 +45,8 @@ class Settings:
         ``workers`` (``AUVSIM_STUDY_WORKERS``)
     study_max_trajectory_rows : int — most trajectory rows a study may keep, over all its points
         (``AUVSIM_STUDY_MAX_TRAJECTORY_ROWS``)
+    uncertainty_max_samples : int — most samples of one uncertainty study, its Sobol design's
+        included (``AUVSIM_UNCERTAINTY_MAX_SAMPLES``, 422 above)
     dask_scheduler : str — a Dask scheduler's address (``tcp://host:8786``): simulations, study chunks
         and derivative jobs run on its workers, ``workers`` / ``study_workers`` / one task at a time,
         instead of local processes; empty: the local processes (``AUVSIM_DASK_SCHEDULER``)
@@ -67,6 +69,7 @@ class Settings:
     load_demo: bool = False
     study_workers: int | None = None
     study_max_trajectory_rows: int = 5_000_000
+    uncertainty_max_samples: int = 4096
     dask_scheduler: str = ""
 
     @classmethod
@@ -97,6 +100,9 @@ class Settings:
             else _integer(env, "AUVSIM_STUDY_WORKERS", 0, 0, 256),
             study_max_trajectory_rows=_integer(
                 env, "AUVSIM_STUDY_MAX_TRAJECTORY_ROWS", base.study_max_trajectory_rows, 0, 10**10
+            ),
+            uncertainty_max_samples=_integer(
+                env, "AUVSIM_UNCERTAINTY_MAX_SAMPLES", base.uncertainty_max_samples, 8, 10**6
             ),
             dask_scheduler=_scheduler(env.get("AUVSIM_DASK_SCHEDULER", "")),
         )

@@ -222,7 +222,7 @@ def test_the_parsed_studies_migration_keeps_a_0006_study_readable(blank: Databas
             ),
             {"now": now, "document": document},
         )
-    assert migrations.upgrade(blank.engine) == migrations.head() == "0007"
+    assert migrations.upgrade(blank.engine) == migrations.head() == "0008"
     with blank.engine.connect() as connection:
         row = connection.execute(text("SELECT status, attempts, stops, document, parsed FROM study")).one()
     assert tuple(row[:4]) == ("running", 2, 1, document) and row.parsed is None

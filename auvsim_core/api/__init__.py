@@ -69,7 +69,8 @@ from auvsim_core.explore.tornado import tornado  # `optimize` and `tornado` read
 from auvsim_core.export.uncertainty import uncertainty_text
 from auvsim_core.simulation.trajectory import Trajectory  # numpy only
 from auvsim_core.stability import MIN_SPEED_M_S as MIN_STABILITY_SPEED_M_S  # numpy only
-from auvsim_core.uncertainty import (  # no simulator at import: the requests, samples and summaries
+from auvsim_core.uncertainty import Outcome as SampleOutcome  # no simulator at import
+from auvsim_core.uncertainty import (
     Sample,
     SampleResult,
     UncertaintyStudy,
@@ -92,6 +93,7 @@ __all__ = [
     "Point",
     "PointResult",
     "Sample",
+    "SampleOutcome",
     "SampleResult",
     "SimulationCancelled",
     "SimulationError",

@@ -157,6 +157,8 @@ class UncertaintyStudy:
         ``rbd_fast`` (on the LHS samples), ``sobol`` (SALib's design by family, extra runs) or ``none``.
     document : dict[str, Any]
         The request as given.
+    scenario_document : dict[str, Any]
+        The scenario document (a shipped one read), without its design.
     """
 
     name: str
@@ -168,6 +170,34 @@ class UncertaintyStudy:
     seed: int
     indices: str
     document: dict[str, Any]
+    scenario_document: dict[str, Any]
+
+    def normalised(self) -> dict[str, Any]:
+        """The request with its designs and scenario inline: what a resumed run reads to draw the
+        same samples, whatever changed in the shipped documents since.
+
+        Returns
+        -------
+        dict
+            A request that :func:`parse_uncertainty_study` reads into the same study.
+        """
+        out = {
+            "name": self.name,
+            "designs": [d.document for d in self.designs],
+            "labels": list(self.labels),
+            "scenario": self.scenario_document,
+            "samples": self.samples,
+            "seed": self.seed,
+            "indices": self.indices,
+        }
+        if self.document.get("uncertainty") is not None:
+            out["uncertainty"] = self.document["uncertainty"]
+        return out
+
+    @property
+    def n_steps(self) -> int:
+        """Integration steps of one design's run of the scenario (the longest of the designs)."""
+        return max(s.n_steps for s in self.scenarios)
 
     @property
     def dimension(self) -> int:
@@ -336,6 +366,7 @@ def parse_uncertainty_study(doc: Any) -> UncertaintyStudy:
         raise DesignError("designs", given, "a list of 1 to 20 designs")
     labels = _labels(doc, given)
     scenario_doc = library.document("scenarios", doc.get("scenario"), "scenario")
+    scenario_doc.pop("design", None)
     designs, scenarios, models = [], [], []
     for value, path in zip(given, where, strict=True):
         design_doc = library.document("designs", value, path)
@@ -368,6 +399,7 @@ def parse_uncertainty_study(doc: Any) -> UncertaintyStudy:
         seed,
         indices,
         dict(doc),
+        scenario_doc,
     )
 
 

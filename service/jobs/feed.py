@@ -20,7 +20,7 @@ from sqlmodel import col, select
 from starlette.concurrency import run_in_threadpool
 
 from service.db import Database
-from service.models import Job, Study
+from service.models import Job, Study, Uncertainty
 from service.problems import Problem
 
 log = logging.getLogger("auvsim.service")
@@ -28,8 +28,9 @@ POLL_S = 0.25
 RETRY_AFTER_S = 5
 QUERY_CHUNK = 500  # rows per query (well under any database's parameter limit)
 
-Followed = Job | Study
-"""A row a stream follows: a simulation job or a study (both have status and progress)."""
+Followed = Job | Study | Uncertainty
+"""A row a stream follows: a simulation job, a study or an uncertainty study (each has status and
+progress)."""
 
 
 def state(row: Followed) -> tuple[str, float, int]:

@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import TypeVar
 
-from auvsim_core import api
+Unit = TypeVar("Unit")
+"""A study's point, an uncertainty study's sample: what a chunk holds."""
 
 CHUNKS_PER_WORKER = 4
 MAX_CHUNK = 50
@@ -16,7 +18,7 @@ KEPT_ROWS_PER_CHUNK = 250_000
 are in the parent's memory while it is stored: about 25 MB of compressed npz)."""
 
 
-def chunks(points: Sequence[api.Point], workers: int, most: int = MAX_CHUNK) -> list[list[api.Point]]:
+def chunks(points: Sequence[Unit], workers: int, most: int = MAX_CHUNK) -> list[list[Unit]]:
     """``points`` cut in chunks that shrink as they go (guided self-scheduling, Polychronopoulos &
     Kuck 1987): each is 1 / (:data:`CHUNKS_PER_WORKER` × workers) of the points still to cut,
     between :data:`MIN_CHUNK` and ``most`` points. Few large chunks first (a store and a message

@@ -22,11 +22,11 @@ from service.db import Database
 from service.deps import Services
 from service.jobs.feed import Subscription
 from service.limits import add_within_team_bound
-from service.models import Design, Job, JobStatus, Study, as_utc, utcnow
+from service.models import Design, Job, JobStatus, Study, Uncertainty, as_utc, utcnow
 from service.pagination import decode, encode
 from service.problems import Problem, ProblemDocument, invalid_field
 
-Run = TypeVar("Run", Job, Study)
+Run = TypeVar("Run", Job, Study, Uncertainty)
 Summary = TypeVar("Summary", bound=BaseModel)
 RETRY_MS = 2000  # the client's reconnection delay after a dropped stream
 
@@ -111,7 +111,13 @@ def _replay(services: Services, team: TeamRef, table: type[Run], key: str, reque
             select(table).where(table.team_pk == team.pk, table.idempotency_key == key)
         ).first()
     if row is not None and row.request_hash != request_hash:
-        noun = row.kind if isinstance(row, Study) else "job"
+        noun = (
+            row.kind
+            if isinstance(row, Study)
+            else "uncertainty study"
+            if isinstance(row, Uncertainty)
+            else "job"
+        )
         raise Problem(
             422,
             "idempotency-key-reused",

@@ -16,7 +16,7 @@ from service.jobs import worker
 from service.jobs.machine import rows
 from service.jobs.machine.kind import Claim, Kind
 from service.jobs.outcomes import Outcome
-from service.models import Job, JobResult, JobStatus, Study, TrajectoryBlock, utcnow
+from service.models import Job, JobResult, JobStatus, Study, TrajectoryBlock, Uncertainty, utcnow
 
 
 def store(db: Database, claim: Claim, outcome: Outcome) -> bool:
@@ -59,9 +59,10 @@ def flag_cancel_running(db: Database, pk: int) -> bool:
 
 
 def active_count(session: Session, team_pk: int) -> int:
-    """Queued and running jobs of a team (in the caller's transaction): simulation jobs and
-    studies alike, a study counting as one job (the bound ``AUVSIM_MAX_JOBS_PER_TEAM`` is on both)."""
-    return rows.active_count(session, team_pk, Job, Study)
+    """Queued and running jobs of a team (in the caller's transaction): simulation jobs, studies and
+    uncertainty studies alike, a study counting as one job (the bound ``AUVSIM_MAX_JOBS_PER_TEAM``
+    is on all)."""
+    return rows.active_count(session, team_pk, Job, Study, Uncertainty)
 
 
 KIND = Kind(
