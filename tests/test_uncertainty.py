@@ -20,6 +20,7 @@ from auvsim_core.uncertainty import (
     leave_one_out,
     lhs_samples,
     parse_uncertainty_study,
+    rbd_fast_indices,
     run_uncertainty,
     sobol_indices,
 )
@@ -210,3 +211,17 @@ def test_correlation_not_positive_semi_definite_is_refused() -> None:
     spec["standard_errors"] = [1.0, -1.0]
     with pytest.raises(DesignError, match=r"standard_errors\[1\] = -1.0: must be ≥ 0"):
         parse_uncertainty_study(doc)
+
+
+def test_rbd_fast_indices_of_an_additive_function_on_lhs_samples() -> None:
+    # y = z0 + 0.5 z1 on LHS rows: S1 = 1 / 1.25 and 0.25 / 1.25; the third input does nothing
+    rows = lhs_samples(500, 3, seed=2)
+    z = np.array([r.z for r in rows])
+    got = {
+        d["name"]: d
+        for d in rbd_fast_indices(z, z[:, 0] + 0.5 * z[:, 1], ["a", "b", "c"], ["a", "b", "c"], 1)
+    }
+    assert got["a"]["first_order"] == pytest.approx(0.8, abs=0.05)
+    assert got["b"]["first_order"] == pytest.approx(0.2, abs=0.05)
+    assert got["c"]["first_order"] == pytest.approx(0.0, abs=0.03)
+    assert got["a"]["total"] is None  # RBD-FAST has no total index

@@ -32,6 +32,9 @@ from auvsim_core.uncertainty.study import SampleResult, UncertaintyStudy, metric
 PERCENTILES = (5.0, 50.0, 95.0)
 RBD_HARMONICS = 10
 """M of RBD-FAST (SALib's default)."""
+RESAMPLES = 2
+"""SALib's bootstrap of an index's confidence, which is not reported (the index does not depend on
+it; SALib's default of 100 costs 0.2 s per metric)."""
 
 
 def interval(values: Sequence[float | None], blocks: Sequence[int]) -> dict[str, Any]:
@@ -108,7 +111,7 @@ def rbd_fast_indices(
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         s1 = np.asarray(
-            rbd_fast.analyze(problem, z, y, M=RBD_HARMONICS, print_to_console=False, seed=seed)["S1"]
+            rbd_fast.analyze(problem, z, y, M=RBD_HARMONICS, num_resamples=RESAMPLES, seed=seed)["S1"]
         )
     return [
         {
@@ -143,7 +146,7 @@ def sobol_indices(y: np.ndarray, groups: Sequence[str], wanted: Sequence[str]) -
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        si = sobol.analyze(sobol_problem(list(groups)), y, calc_second_order=False, print_to_console=False)
+        si = sobol.analyze(sobol_problem(list(groups)), y, calc_second_order=False, num_resamples=RESAMPLES)
     order = list(dict.fromkeys(groups))
     return [
         {"name": g, "first_order": float(si["S1"][order.index(g)]), "total": float(si["ST"][order.index(g)])}
