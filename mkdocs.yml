@@ -45,6 +45,7 @@ nav:
       - Stability of the straight run: stability.md
       - 3-D added mass (BEM): bem.md
       - "Validation: against captive-model data": validation.md
+      - "Uncertainty: every metric with its interval": uncertainty.md
       - Pirajuba, paper Table 6: pirajuba.md
       - The paper's errata: errata.md
   - Performance: performance.md

@@ -36,6 +36,7 @@ CHECKED = (
     "auvsim_core.metrics",
     "auvsim_core.stability",
     "auvsim_core.explore",
+    "auvsim_core.uncertainty",
 )
 
 # the entry points a reader meets first: each shows itself in an Examples section (where it is
@@ -50,6 +51,7 @@ WITH_EXAMPLES = (
     "auvsim_core.explore.study.parse_study",
     "auvsim_core.explore.run.run_study",
     "auvsim_core.stability.stability",
+    "auvsim_core.uncertainty.study.parse_uncertainty_study",
 )
 
 EQUATION = re.compile(r"\bEqs?\.\s*\(?\d")

@@ -87,12 +87,29 @@ class Outcome:
     error: str | None = None
 
     def to_dict(self) -> dict[str, Any]:
-        """The outcome as JSON (a stored sample's part)."""
+        """The outcome as JSON (a stored sample's part).
+
+        Returns
+        -------
+        dict
+            ``ok``, ``metrics``, ``stable``, ``error``.
+        """
         return {"ok": self.ok, "metrics": self.metrics, "stable": self.stable, "error": self.error}
 
     @classmethod
     def from_dict(cls, doc: Mapping[str, Any]) -> Outcome:
-        """The outcome of :meth:`to_dict`'s JSON."""
+        """The outcome of :meth:`to_dict`'s JSON.
+
+        Parameters
+        ----------
+        doc : Mapping[str, Any]
+            A document of :meth:`to_dict`.
+
+        Returns
+        -------
+        Outcome
+            The outcome.
+        """
         return cls(bool(doc["ok"]), dict(doc["metrics"]), dict(doc["stable"]), doc.get("error"))
 
 
@@ -118,7 +135,13 @@ class SampleResult:
     outcomes: tuple[Outcome, ...]
 
     def to_dict(self) -> dict[str, Any]:
-        """The sample as JSON (what a service stores)."""
+        """The sample as JSON (what a service stores).
+
+        Returns
+        -------
+        dict
+            ``index``, ``block``, ``z``, ``outcomes``.
+        """
         return {
             "index": self.index,
             "block": self.block,
@@ -128,7 +151,18 @@ class SampleResult:
 
     @classmethod
     def from_dict(cls, doc: Mapping[str, Any]) -> SampleResult:
-        """The sample of :meth:`to_dict`'s JSON."""
+        """The sample of :meth:`to_dict`'s JSON.
+
+        Parameters
+        ----------
+        doc : Mapping[str, Any]
+            A document of :meth:`to_dict`.
+
+        Returns
+        -------
+        SampleResult
+            The sample.
+        """
         outcomes = tuple(Outcome.from_dict(o) for o in doc["outcomes"])
         return cls(int(doc["index"]), int(doc["block"]), tuple(float(x) for x in doc["z"]), outcomes)
 

@@ -43,7 +43,7 @@ def interval(values: Sequence[float | None], blocks: Sequence[int]) -> dict[str,
     Parameters
     ----------
     values : Sequence[float | None]
-        One value per sample (None: undefined).
+        One value per sample, in the metric's unit (None: undefined) [-].
     blocks : Sequence[int]
         Each sample's LHS block.
 
