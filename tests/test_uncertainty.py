@@ -225,3 +225,28 @@ def test_rbd_fast_indices_of_an_additive_function_on_lhs_samples() -> None:
     assert got["b"]["first_order"] == pytest.approx(0.2, abs=0.05)
     assert got["c"]["first_order"] == pytest.approx(0.0, abs=0.03)
     assert got["a"]["total"] is None  # RBD-FAST has no total index
+
+
+def test_fan_collapses_onto_the_run_when_every_input_is_exact() -> None:
+    # every σ 0: each sample is the estimate itself, so every band is the one run's trajectory
+    from auvsim_core import api
+    from auvsim_core.uncertainty.model import FAMILIES
+
+    exact = {"families": {family: {"sigma": 0.0} for family in FAMILIES}}
+    scenario = {**TURN, "design": "fig5-myring"}
+    result = run(
+        {"design": "fig5-myring", "scenario": scenario, "samples": 8, "indices": "none", "uncertainty": exact}
+    )
+    fan = result["fan"]
+    assert fan["runs"] == 8 and len(fan["t_s"]) == 101 and fan["t_s"][-1] == pytest.approx(30.0)
+    single = api.simulate(api.parse_scenario(scenario)).trajectory
+    rows = np.linspace(0, len(single) - 1, 101).round().astype(int)
+    for name in ("x_m", "y_m", "z_m", "r_deg_s"):
+        assert fan[name]["p05"] == fan[name]["p95"] == fan[name]["p50"], name
+        assert fan[name]["p50"] == pytest.approx(single[name][rows], abs=1e-4), name
+    free = run({"design": "fig5-myring", "scenario": scenario, "samples": 8, "indices": "none"})["fan"]
+    assert all(
+        lo <= mid <= hi
+        for lo, mid, hi in zip(free["y_m"]["p05"], free["y_m"]["p50"], free["y_m"]["p95"], strict=True)
+    )
+    assert free["y_m"]["p95"][-1] - free["y_m"]["p05"][-1] > 1.0  # the turn's spread, metres across

@@ -42,6 +42,10 @@ MAX_SAMPLES = 100_000
 """The core's bound on one study's LHS samples (a service bounds a team's lower)."""
 INDEX_METHODS = ("rbd_fast", "sobol", "none")
 KEYS = ("name", "design", "designs", "labels", "scenario", "samples", "seed", "uncertainty", "indices")
+FAN_POINTS = 101
+"""Rows of each run's trajectory kept for the fan (evenly spread over the run, first and last)."""
+FAN_COLUMNS = ("t_s", "x_m", "y_m", "z_m", "r_deg_s")
+"""The fan's series: the plan view (x, y), the depth z and the yaw rate r, against the time."""
 STABILITY_METRICS = ("horizontal_slowest_root_re_per_s", "vertical_slowest_root_re_per_s")
 """The straight run's slowest root per plane (its real part: < 0 stable) [1/s], a metric of every
 sample."""
@@ -79,12 +83,15 @@ class Outcome:
         ``horizontal`` and ``vertical``: the straight run's verdict (None: not computed).
     error : str or None
         Why the run failed.
+    series : dict[str, list[float]]
+        The run's :data:`FAN_COLUMNS` at :data:`FAN_POINTS` rows (empty when it failed) [s, m, deg/s].
     """
 
     ok: bool
     metrics: dict[str, float | None] = field(default_factory=dict)
     stable: dict[str, bool | None] = field(default_factory=dict)
     error: str | None = None
+    series: dict[str, list[float]] = field(default_factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         """The outcome as JSON (a stored sample's part).
@@ -92,9 +99,15 @@ class Outcome:
         Returns
         -------
         dict
-            ``ok``, ``metrics``, ``stable``, ``error``.
+            ``ok``, ``metrics``, ``stable``, ``error``, ``series``.
         """
-        return {"ok": self.ok, "metrics": self.metrics, "stable": self.stable, "error": self.error}
+        return {
+            "ok": self.ok,
+            "metrics": self.metrics,
+            "stable": self.stable,
+            "error": self.error,
+            "series": self.series,
+        }
 
     @classmethod
     def from_dict(cls, doc: Mapping[str, Any]) -> Outcome:
@@ -110,7 +123,13 @@ class Outcome:
         Outcome
             The outcome.
         """
-        return cls(bool(doc["ok"]), dict(doc["metrics"]), dict(doc["stable"]), doc.get("error"))
+        return cls(
+            bool(doc["ok"]),
+            dict(doc["metrics"]),
+            dict(doc["stable"]),
+            doc.get("error"),
+            dict(doc.get("series") or {}),
+        )
 
 
 @dataclass(frozen=True)
@@ -364,7 +383,10 @@ def _run(design: Design, scenario: Scenario, model: UncertaintyModel, z: np.ndar
         for k, v in result.metrics.figures.items()
         if v is None or (isinstance(v, int | float) and not isinstance(v, bool))
     }
-    return Outcome(True, metrics | roots, stable)
+    columns = result.run.columns
+    rows = np.linspace(0, len(columns) - 1, min(FAN_POINTS, len(columns))).round().astype(int)
+    series = {name: [round(float(v), 4) for v in columns[name][rows]] for name in FAN_COLUMNS}
+    return Outcome(True, metrics | roots, stable, None, series)
 
 
 def parse_uncertainty_study(doc: Any) -> UncertaintyStudy:

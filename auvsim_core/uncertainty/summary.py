@@ -12,6 +12,9 @@ the comparisons. ``summarize(study, results) -> dict`` is the public result (doc
   samples (Plischke 2010; any sampling design), a family's the sum of its inputs' (exact for an
   additive model, otherwise an approximation), no total index. ``sobol``: SALib's Sobol' analysis
   of its own design by family (Saltelli 2002, Jansen's total; first order and total).
+- ``fan``: the trajectory's percentile bands (5, 50 and 95 %) at each of the kept rows, over the
+  runs that finished: the plan view (x, y, each banded apart), the depth and the yaw rate, against
+  the time (the runs share the scenario's time grid).
 - A comparison (several designs): for each design after the first, the difference of each metric
   to the first design's on the same samples, its interval, and ``resolved`` when the 5–95 %
   interval excludes 0.
@@ -27,7 +30,7 @@ from typing import Any
 import numpy as np
 
 from auvsim_core.uncertainty.sampling import BLOCKS
-from auvsim_core.uncertainty.study import SampleResult, UncertaintyStudy, metric_unit
+from auvsim_core.uncertainty.study import FAN_COLUMNS, Outcome, SampleResult, UncertaintyStudy, metric_unit
 
 PERCENTILES = (5.0, 50.0, 95.0)
 RBD_HARMONICS = 10
@@ -225,12 +228,41 @@ def _design(
             indices[name] = _indices(study, design, name, lhs, sobol, wanted)
     return {
         "metrics": metrics,
+        "fan": fan([r.outcomes[design] for r in lhs]),
         "units": {name: metric_unit(name) for name in names},
         "stable_share": share,
         "stable_count": {p: round(share[p] * len(lhs)) for p in share},
         "runs_failed": sum(1 for r in lhs if not r.outcomes[design].ok),
         "indices": indices,
     }
+
+
+def fan(outcomes: Sequence[Outcome]) -> dict[str, Any] | None:
+    """The percentile bands of the finished runs' series (module docstring).
+
+    Parameters
+    ----------
+    outcomes : Sequence[Outcome]
+        One design's outcomes.
+
+    Returns
+    -------
+    dict or None
+        ``runs``, ``t_s`` and per series ``p05``, ``p50``, ``p95`` [m, deg/s]; None without a
+        finished run.
+    """
+    done = [o.series for o in outcomes if o.ok and o.series]
+    if not done:
+        return None
+    size = min(len(s["t_s"]) for s in done)
+    out: dict[str, Any] = {"runs": len(done), "t_s": done[0]["t_s"][:size]}
+    for name in FAN_COLUMNS[1:]:
+        bands = np.percentile(np.array([s[name][:size] for s in done]), PERCENTILES, axis=0)
+        out[name] = {
+            key: [round(float(v), 4) for v in band]
+            for key, band in zip(("p05", "p50", "p95"), bands, strict=True)
+        }
+    return out
 
 
 def _indices(
