@@ -250,3 +250,25 @@ def test_fan_collapses_onto_the_run_when_every_input_is_exact() -> None:
         for lo, mid, hi in zip(free["y_m"]["p05"], free["y_m"]["p50"], free["y_m"]["p95"], strict=True)
     )
     assert free["y_m"]["p95"][-1] - free["y_m"]["p05"][-1] > 1.0  # the turn's spread, metres across
+
+
+def test_a_design_input_with_sigma_alone_spreads_the_turn() -> None:
+    from auvsim_core.uncertainty.model import FAMILIES
+
+    exact = {family: {"sigma": 0.0} for family in FAMILIES}
+    doc = {
+        "design": "fig5-myring",
+        "scenario": {**TURN, "design": "fig5-myring"},
+        "samples": 8,
+        "indices": "none",
+    }
+    fixed = run(doc | {"uncertainty": {"families": exact}})["metrics"]["advance_m"]
+    where = "fins.rudder.position_from_nose_m"  # 1.45 m ± 2 %: the rudders' lever arm
+    drawn = run(doc | {"uncertainty": {"families": exact, "inputs": {where: {"sigma": 0.02}}}})
+    advance = drawn["metrics"]["advance_m"]
+    assert fixed["p05"] == fixed["p95"]  # every input exact: one run, eight times
+    assert advance["p95"] - advance["p05"] > 0.01 * fixed["median"]  # the lever arm moves the advance
+    row = next(r for r in drawn["uncertainty_model"] if r["family"] == "design_inputs")
+    assert (row["name"], row["distribution"], row["spread"]) == (where, "normal", 0.02)
+    with pytest.raises(DesignError, match=r"uncertainty\.inputs\.fins\.rudder\.nonsense"):
+        parse_uncertainty_study(doc | {"uncertainty": {"inputs": {"fins.rudder.nonsense": {"sigma": 0.1}}}})

@@ -241,6 +241,25 @@ class DerivativeUncertainty:
 
 
 @dataclass(frozen=True)
+class DesignInput:
+    """User-given uncertainty of a number of the design document: normal about its value.
+
+    Parameters
+    ----------
+    path : str
+        Its dotted path in the design document (``fins.rudder.area_m2``).
+    value : float
+        The design's value, in the field's unit [SI].
+    sigma : float
+        Relative standard deviation (0.02: ± 2 %) [-].
+    """
+
+    path: str
+    value: float
+    sigma: float
+
+
+@dataclass(frozen=True)
 class UncertaintyModel:
     """The spreads in force: σ of each input and the user's derivative uncertainties.
 
@@ -254,17 +273,57 @@ class UncertaintyModel:
         User-given uncertainties of overridden derivatives.
     exact_overrides : tuple of str
         Overridden derivatives without an uncertainty: exact.
+    design_inputs : tuple of DesignInput
+        User-given uncertainties of the design document's numbers.
     """
 
     sigmas: dict[str, float]
     sources: dict[str, str]
     derivatives: tuple[DerivativeUncertainty, ...] = ()
     exact_overrides: tuple[str, ...] = ()
+    design_inputs: tuple[DesignInput, ...] = ()
 
     @property
     def dimension(self) -> int:
-        """Columns of a sample: one per input, then one per uncertain derivative."""
-        return len(INPUTS) + sum(len(d.names) for d in self.derivatives)
+        """Columns of a sample: one per input, one per uncertain derivative, one per design input."""
+        return len(INPUTS) + sum(len(d.names) for d in self.derivatives) + len(self.design_inputs)
+
+    @property
+    def groups(self) -> list[str]:
+        """The family of each column (``derivatives_override``, ``design_inputs`` after the inputs')."""
+        n = sum(len(d.names) for d in self.derivatives)
+        return (
+            [i.family for i in INPUTS]
+            + ["derivatives_override"] * n
+            + ["design_inputs"] * len(self.design_inputs)
+        )
+
+    def design_document(self, base: Mapping[str, Any], z: np.ndarray) -> dict[str, Any]:
+        """The design document with its uncertain numbers drawn from the sample's row ``z``.
+
+        Parameters
+        ----------
+        base : Mapping[str, Any]
+            The design document.
+        z : np.ndarray
+            The sample's row [-].
+
+        Returns
+        -------
+        dict
+            A copy, each design input at value × (1 + σ z).
+        """
+        import copy
+
+        out = copy.deepcopy(dict(base))
+        k = self.dimension - len(self.design_inputs)
+        for j, given in enumerate(self.design_inputs):
+            *parents, leaf = given.path.split(".")
+            node = out
+            for key in parents:
+                node = node[key]
+            node[leaf] = given.value * (1.0 + given.sigma * float(z[k + j]))
+        return out
 
     def factors(self, z: np.ndarray) -> InputFactors:
         """The input factors of one sample's standard normal row ``z``.
@@ -343,6 +402,18 @@ class UncertaintyModel:
             ]
         rows += [
             {
+                "name": given.path,
+                "family": "design_inputs",
+                "distribution": "normal",
+                "spread": given.sigma,
+                "spread_meaning": "relative standard deviation",
+                "what": f"the design's {given.path} = {given.value:g}",
+                "source": f"user-given (uncertainty.inputs.{given.path})",
+            }
+            for given in self.design_inputs
+        ]
+        rows += [
+            {
                 "name": name,
                 "family": "derivatives_override",
                 "distribution": "exact",
@@ -381,13 +452,20 @@ def default_sources() -> tuple[dict[str, float], dict[str, str]]:
     return sigmas, sources
 
 
-def parse_model(doc: Any, override: Mapping[str, float], path: str = "uncertainty") -> UncertaintyModel:
+def parse_model(
+    doc: Any,
+    override: Mapping[str, float],
+    path: str = "uncertainty",
+    design: Mapping[str, Any] | None = None,
+) -> UncertaintyModel:
     """The uncertainty model of a request's ``uncertainty`` object over the defaults.
 
     ``{"families": {FAMILY or INPUT: {"sigma": s}}, "derivatives": {NAME: {"sigma": s}} or
     [{"names": [...], "standard_errors": [...], "correlation": [[...]]}]}``: a family's (or one
     input's) σ of ln(factor); an overridden derivative's relative σ (``sigma``: 0.05 for ±5 %), or
-    a set of overridden derivatives with absolute standard errors and their correlation matrix.
+    a set of overridden derivatives with absolute standard errors and their correlation matrix;
+    ``"inputs": {PATH: {"sigma": s}}``, a number of the design document (``fins.rudder.area_m2``)
+    normal about its value with relative σ.
 
     Parameters
     ----------
@@ -397,6 +475,8 @@ def parse_model(doc: Any, override: Mapping[str, float], path: str = "uncertaint
         The design's ``derivatives_override`` [SI].
     path : str
         The object's path in the request, for the errors.
+    design : Mapping[str, Any] or None
+        The design document, where ``inputs`` paths are looked up.
 
     Returns
     -------
@@ -415,8 +495,8 @@ def parse_model(doc: Any, override: Mapping[str, float], path: str = "uncertaint
     if not isinstance(doc, Mapping):
         raise DesignError(path, doc, "an object")
     for key in doc:
-        if key not in ("families", "derivatives"):
-            raise DesignError(f"{path}.{key}", doc[key], "one of the keys families, derivatives")
+        if key not in ("families", "derivatives", "inputs"):
+            raise DesignError(f"{path}.{key}", doc[key], "one of the keys families, derivatives, inputs")
     families = doc.get("families") or {}
     if not isinstance(families, Mapping):
         raise DesignError(f"{path}.families", families, "an object of family or input: {sigma}")
@@ -433,7 +513,27 @@ def parse_model(doc: Any, override: Mapping[str, float], path: str = "uncertaint
     derivatives = _derivatives(doc.get("derivatives"), override, f"{path}.derivatives")
     uncertain = {n for d in derivatives for n in d.names}
     exact = tuple(sorted(n for n in override if n not in uncertain))
-    return UncertaintyModel(sigmas, sources, derivatives, exact)
+    inputs = _design_inputs(doc.get("inputs"), design or {}, f"{path}.inputs")
+    return UncertaintyModel(sigmas, sources, derivatives, exact, inputs)
+
+
+def _design_inputs(doc: Any, design: Mapping[str, Any], path: str) -> tuple[DesignInput, ...]:
+    if doc is None:
+        return ()
+    if not isinstance(doc, Mapping):
+        raise DesignError(path, doc, "an object {PATH: {sigma}} of numbers of the design document")
+    out = []
+    for key, spec in doc.items():
+        where = f"{path}.{key}"
+        node: Any = design
+        for part in str(key).split("."):
+            node = node.get(part) if isinstance(node, Mapping) else None
+        if isinstance(node, bool) or not isinstance(node, int | float):
+            raise DesignError(
+                where, key, "the dotted path of a number of the design document (fins.rudder.area_m2)"
+            )
+        out.append(DesignInput(str(key), float(node), _sigma(spec, where)))
+    return tuple(out)
 
 
 def _sigma(spec: Any, where: str) -> float:

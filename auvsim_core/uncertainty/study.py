@@ -259,9 +259,8 @@ class UncertaintyStudy:
 
     @property
     def groups(self) -> list[str]:
-        """The family of each column (an uncertain derivative: ``derivatives_override``)."""
-        extra = self.dimension - len(INPUTS)
-        return [i.family for i in INPUTS] + ["derivatives_override"] * extra
+        """The family of each column (``derivatives_override``, ``design_inputs`` after the inputs')."""
+        return self.models[0].groups
 
     @property
     def sobol_base(self) -> int:
@@ -273,8 +272,7 @@ class UncertaintyStudy:
     def varied_groups(self) -> list[str]:
         """The groups with a spread in any design (those the indices report)."""
         spread = {i.family for m in self.models for i in INPUTS if m.sigmas[i.name] > 0}
-        if self.dimension > len(INPUTS):
-            spread.add("derivatives_override")
+        spread |= set(self.groups[len(INPUTS) :])
         return [g for g in dict.fromkeys(self.groups) if g in spread]
 
     def all_samples(self) -> list[Sample]:
@@ -348,21 +346,29 @@ class UncertaintyStudy:
         """
         z = np.asarray(sample.z, dtype=float)
         outcomes = tuple(
-            _run(design, scenario, model, z)
+            _run(design, scenario, model, z, self.scenario_document)
             for design, scenario, model in zip(self.designs, self.scenarios, self.models, strict=True)
         )
         return SampleResult(sample.index, sample.block, sample.z, outcomes)
 
 
-def _run(design: Design, scenario: Scenario, model: UncertaintyModel, z: np.ndarray) -> Outcome:
+def _run(
+    design: Design, scenario: Scenario, model: UncertaintyModel, z: np.ndarray, scenario_doc: dict[str, Any]
+) -> Outcome:
+    from auvsim_core.design import parse_design
     from auvsim_core.dynamics.model import VehicleModel
     from auvsim_core.hydro.derivatives import estimate_derivatives
+    from auvsim_core.maneuvers.scenario import parse_scenario
     from auvsim_core.metrics import measure
     from auvsim_core.stability import stability
 
     stable: dict[str, bool | None] = {"horizontal": None, "vertical": None}
     roots: dict[str, float | None] = dict.fromkeys(STABILITY_METRICS)
     try:
+        if model.design_inputs:  # the design's own numbers drawn: parsed (validated) again
+            drawn = model.design_document(design.document, z)
+            design = parse_design(drawn)
+            scenario = parse_scenario({**scenario_doc, "design": drawn})
         overrides = model.overrides(design.derivatives_override, z)
         sampled = dataclasses.replace(design, derivatives_override=overrides) if model.derivatives else design
         derivatives = estimate_derivatives(sampled, factors=model.factors(z))
@@ -436,7 +442,9 @@ def parse_uncertainty_study(doc: Any) -> UncertaintyStudy:
             raise exc.under("scenario.") from None
         designs.append(design)
         scenarios.append(scenario)
-        models.append(parse_model(doc.get("uncertainty"), design.derivatives_override))
+        models.append(
+            parse_model(doc.get("uncertainty"), design.derivatives_override, design=design.document)
+        )
     samples = _integer(doc, "samples", DEFAULT_SAMPLES, MIN_SAMPLES, MAX_SAMPLES)
     seed = _integer(doc, "seed", 0, 0, 2**63 - 1)
     indices = doc.get("indices", "rbd_fast")

@@ -42,7 +42,8 @@ class UncertaintyCreate(BaseModel):
     uncertainty: dict[str, Any] | None = Field(
         default=None,
         description='user spreads: {"families": {FAMILY: {"sigma"}}, "derivatives": {NAME: {"sigma"}} or '
-        '[{"names", "standard_errors", "correlation"}]} (an overridden derivative without one is exact)',
+        '[{"names", "standard_errors", "correlation"}], "inputs": {DESIGN_PATH: {"sigma"}}} (an overridden '
+        "derivative without one is exact)",
     )
     indices: Literal["rbd_fast", "sobol", "none"] = Field(
         default="rbd_fast",
