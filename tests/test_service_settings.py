@@ -67,6 +67,13 @@ def test_study_settings_default_to_the_job_workers() -> None:
         Settings.from_env({"AUVSIM_STUDY_WORKERS": "-1"})
 
 
+def test_the_uncertainty_sample_bound() -> None:
+    assert Settings.from_env({}).uncertainty_max_samples == 4096
+    assert Settings.from_env({"AUVSIM_UNCERTAINTY_MAX_SAMPLES": "100"}).uncertainty_max_samples == 100
+    with pytest.raises(SettingsError, match=r"AUVSIM_UNCERTAINTY_MAX_SAMPLES = 4: must be an integer in \[8"):
+        Settings.from_env({"AUVSIM_UNCERTAINTY_MAX_SAMPLES": "4"})
+
+
 def test_the_dask_scheduler_is_an_address_or_nothing() -> None:
     assert Settings.from_env({}).dask_scheduler == ""  # the local processes
     address = "tcp://10.0.0.5:8786"
