@@ -423,9 +423,9 @@ def parse_uncertainty_study(doc: Any) -> UncertaintyStudy:
     if ("design" in doc) == ("designs" in doc):
         raise DesignError("design", doc.get("design"), "given, or designs (a comparison), not both")
     given = [doc["design"]] if "design" in doc else doc["designs"]
-    where = ["design"] if "design" in doc else [f"designs[{k}]" for k in range(len(given))]
     if not isinstance(given, list) or not 1 <= len(given) <= 20:
         raise DesignError("designs", given, "a list of 1 to 20 designs")
+    where = ["design"] if "design" in doc else [f"designs[{k}]" for k in range(len(given))]
     labels = _labels(doc, given)
     scenario_doc = library.document("scenarios", doc.get("scenario"), "scenario")
     scenario_doc.pop("design", None)
