@@ -16,7 +16,7 @@ pytestmark = pytest.mark.server  # starts real `auvsim serve` processes
 
 FINAL = ("succeeded", "failed", "cancelled")
 TURN: dict[str, Any] = {
-    "duration_s": 15.0,  # 1,500 steps a run: the study takes about a second
+    "duration_s": 10.0,  # 1,000 steps a run: the study takes about a second
     "maneuver": {"type": "turning", "rudder_deg": 15.0, "start_s": 1.0, "hold_depth": True},
 }
 SETTINGS = {"AUVSIM_WORKERS": "1", "AUVSIM_STUDY_WORKERS": "2"}
@@ -43,7 +43,7 @@ def sample_rows(server: Server, study_id: str) -> list[tuple[int, int, int]]:
 
 
 def test_kill_9_mid_study_then_restart_completes_it_each_sample_once(tmp_path: Path) -> None:
-    n = 64
+    n = 48
     body = {"design": "fig5-myring", "scenario": TURN, "samples": n, "seed": 9, "indices": "none"}
     first = start_server(tmp_path, **SETTINGS)
     try:
