@@ -7,7 +7,13 @@ from __future__ import annotations
 import logging
 
 from auvsim_core import api
-from service.jobs import derivative_worker, lifeline, study_worker, worker  # noqa: F401  (imported to be inherited)
+from service.jobs import (  # noqa: F401  (imported to be inherited)
+    derivative_worker,
+    lifeline,
+    study_worker,
+    uncertainty_worker,
+    worker,
+)
 
 lifeline.leave_stop_signals()
 
