@@ -8,9 +8,11 @@ the comparisons. ``summarize(study, results) -> dict`` is the public result (doc
   std(ddof=1) / √4, the largest of the three.
 - ``stable_share``: per plane, the samples whose straight run is stable over all the samples (a
   sample whose derivatives could not be estimated counts as not stable).
-- ``indices``: by family. ``rbd_fast``: SALib's RBD-FAST first-order index of each input on the LHS
-  samples (Plischke 2010; any sampling design), a family's the sum of its inputs' (exact for an
-  additive model, otherwise an approximation), no total index. ``sobol``: SALib's Sobol' analysis
+- ``indices``: by family, for each metric that has them (``indices_skipped`` says why one has
+  none: the same on every sample, or defined on too few). ``rbd_fast``: SALib's RBD-FAST
+  first-order index of each input on the LHS samples (Plischke 2010; any sampling design), a
+  family's the sum of its inputs' (exact for an additive model, otherwise an approximation), no
+  total index. ``sobol``: SALib's Sobol' analysis
   of its own design by family (Saltelli 2002, Jansen's total; first order and total).
 - ``fan``: the trajectory's percentile bands (5, 50 and 95 %) at each of the kept rows, over the
   runs that finished: the plan view (x, y, each banded apart), the depth and the yaw rate, against
@@ -222,10 +224,15 @@ def _design(
         for plane in ("horizontal", "vertical")
     }
     indices: dict[str, Any] = {}
+    skipped: dict[str, str] = {}
     wanted = study.varied_groups
     if study.indices != "none" and wanted:
         for name in names:
-            indices[name] = _indices(study, design, name, lhs, sobol, wanted)
+            rows, why = _indices(study, design, name, lhs, sobol, wanted)
+            if rows is None:
+                skipped[name] = why
+            else:
+                indices[name] = rows
     return {
         "metrics": metrics,
         "fan": fan([r.outcomes[design] for r in lhs]),
@@ -234,6 +241,7 @@ def _design(
         "stable_count": {p: round(share[p] * len(lhs)) for p in share},
         "runs_failed": sum(1 for r in lhs if not r.outcomes[design].ok),
         "indices": indices,
+        "indices_skipped": skipped,
     }
 
 
@@ -272,22 +280,25 @@ def _indices(
     lhs: Sequence[SampleResult],
     sobol: Sequence[SampleResult],
     wanted: Sequence[str],
-) -> list[dict[str, Any]] | None:
+) -> tuple[list[dict[str, Any]] | None, str]:
+    """A metric's indices, or None and why there are none."""
     groups = study.groups
     if study.indices == "sobol":
         y = np.array([np.nan if v is None else v for v in _values(sobol, design, name)], dtype=float)
-        if len(y) == 0 or not np.all(np.isfinite(y)) or np.ptp(y) == 0:
-            return None  # undefined on some row of the design (or constant): SALib's estimator needs all
-        return sobol_indices(y, groups, wanted)
+        if len(y) == 0 or not np.all(np.isfinite(y)):
+            return None, "undefined on some run of the Sobol design (its estimator needs every run)"
+        if np.ptp(y) == 0:
+            return None, "the same on every run"
+        return sobol_indices(y, groups, wanted), ""
     values = _values(lhs, design, name)
     keep = [k for k, v in enumerate(values) if v is not None and math.isfinite(v)]
     if len(keep) < 2 * RBD_HARMONICS + 1:
-        return None
+        return None, f"defined on {len(keep)} samples, RBD-FAST needs {2 * RBD_HARMONICS + 1}"
     y = np.array([values[k] for k in keep], dtype=float)
     if np.ptp(y) == 0:
-        return None
+        return None, "the same on every sample"
     z = np.array([lhs[k].z for k in keep])
-    return rbd_fast_indices(z, y, groups, wanted, study.seed)
+    return rbd_fast_indices(z, y, groups, wanted, study.seed), ""
 
 
 def _difference(study: UncertaintyStudy, design: int, lhs: Sequence[SampleResult]) -> dict[str, Any]:
