@@ -35,6 +35,7 @@ STUDIES = {  # a small study of each kind, as each family's POST takes it
         "max_evaluations": 5,
         "popsize": 5,
     },
+    "uncertainties": {"design": "fig5-myring", "samples": 8, "indices": "none"},
 }
 BODIES = {"save_optimization_design": {}}  # what an operation with a body is sent (else a design)
 QUERY = {"x": "maneuver.rudder_deg", "y": "advance_m"}  # a required query parameter's value
