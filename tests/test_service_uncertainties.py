@@ -66,6 +66,9 @@ def test_a_study_is_queued_with_its_designs_and_scenario_inline(client: TestClie
     assert study["id"] in [row["id"] for row in listed]
     cancelled = client.post(f"/uncertainties/{study['id']}/cancel")
     assert (cancelled.status_code, cancelled.json()["status"]) == (202, "cancelled")
+    events = client.get(study["links"]["events"])  # an ended study: its state, one end event
+    assert events.status_code == 200 and events.text.count("event: end") == 1, events.text
+    assert '"status":"cancelled"' in events.text
 
 
 @pytest.mark.parametrize(
