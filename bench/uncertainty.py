@@ -7,8 +7,9 @@ with ``--samples`` Latin-hypercube samples of the default uncertainty model (doc
 - the turn posted to ``POST /uncertainties`` of a real ``auvsim serve`` (the API tests' harness,
   ``tests/api_support.py``, a fresh data folder, ``--workers`` study worker processes): ``wall_s``
   from the POST to ``succeeded`` (polled every 50 ms), after a 16-sample study that warms the workers;
-- the depth change and the helix run here on a local pool of ``--workers`` processes
-  (``api.run_uncertainty``), their wall time with the pool's start.
+- the turn again, the depth change and the helix here on a local pool of ``--workers`` processes
+  (``api.run_uncertainty``), their wall time with the pool's start;
+- 20 samples of the turn one by one in this process: the mean CPU time of one sample.
 
 Beside each wall time, the CPU time it took (the service's process tree during the study, from
 /proc; a local run's own and its reaped workers'): on a machine shared with other work the wall time
@@ -100,6 +101,16 @@ def locally(scenario: str, samples: int, workers: int) -> tuple[dict[str, Any], 
     return result, time.perf_counter() - began, _cpu_s() - cpu
 
 
+def one_sample_ms(n: int = 20) -> float:
+    """The mean CPU time of one sample of the turn, evaluated in this process [ms]."""
+    study = api.parse_uncertainty_study({**request("turning", n + 1), "indices": "none"})
+    samples = study.all_samples()
+    study.evaluate(samples[:1])  # the design's first run loads what it needs
+    began = time.process_time()
+    study.evaluate(samples[1:])
+    return 1000.0 * (time.process_time() - began) / n
+
+
 def figures(scenario: str, result: dict[str, Any], wall_s: float, cpu_s: float, where: str) -> dict[str, Any]:
     """The figures of one maneuver."""
     drivers = sorted(result["indices"].get(DRIVEN[scenario]) or [], key=lambda r: -r["first_order"])
@@ -148,11 +159,16 @@ def main() -> None:
     api.warm_up()
     turn, wall, cpu = through_service(args.samples, args.workers)
     rows = [figures("turning", turn, wall, cpu, "service")]
-    for scenario in ("depth-change", "helical"):
+    for scenario in ("turning", "depth-change", "helical"):
         result, wall, cpu = locally(scenario, args.samples, args.workers)
         rows.append(figures(scenario, result, wall, cpu, "local pool"))
-    print(json.dumps(rows) if args.json else text(rows, args.workers))
+    one = one_sample_ms()
+    if args.json:
+        print(json.dumps({"maneuvers": rows, "one_turn_sample_cpu_ms": one}))
+    else:
+        print(text(rows, args.workers))
+        print(f"one sample of the turn in this process: {one:.0f} ms of CPU (mean of 20)")
 
 
-if __name__ == "__main__":
+if __name__ == "__main__":  # the local pool's workers are spawned: they import this module
     main()
