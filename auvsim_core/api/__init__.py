@@ -71,8 +71,18 @@ from auvsim_core.explore import (  # no simulator at import: the studies' docume
 )
 from auvsim_core.explore.optimize import optimize  # from its module of the same name: the package's
 from auvsim_core.explore.tornado import tornado  # `optimize` and `tornado` read as the modules in the docs
+from auvsim_core.export.uncertainty import uncertainty_text
 from auvsim_core.simulation.trajectory import Trajectory  # numpy only
 from auvsim_core.stability import MIN_SPEED_M_S as MIN_STABILITY_SPEED_M_S  # numpy only
+from auvsim_core.uncertainty import Outcome as SampleOutcome  # no simulator at import
+from auvsim_core.uncertainty import (
+    Sample,
+    SampleResult,
+    UncertaintyStudy,
+    parse_uncertainty_study,
+    run_uncertainty,
+    summarize,
+)
 from auvsim_core.validate import Stored, read_stored
 
 __all__ = [
@@ -88,6 +98,9 @@ __all__ = [
     "OptimizationResult",
     "Point",
     "PointResult",
+    "Sample",
+    "SampleOutcome",
+    "SampleResult",
     "SimulationCancelled",
     "SimulationError",
     "SimulationResult",
@@ -96,6 +109,7 @@ __all__ = [
     "StudyResult",
     "Tornado",
     "Trajectory",
+    "UncertaintyStudy",
     "UnknownFieldError",
     "csv_cell",
     "derivatives",
@@ -120,17 +134,21 @@ __all__ = [
     "optimize",
     "parse_scenario",
     "parse_study",
+    "parse_uncertainty_study",
     "plot_trajectory",
     "read_stored",
     "read_trajectory_text",
     "run_study",
+    "run_uncertainty",
     "scenario_schemas",
     "simulate",
     "stability",
     "study_names",
+    "summarize",
     "table_model_version",
     "tornado",
     "trajectory_npz",
     "trajectory_text",
+    "uncertainty_text",
     "warm_up",
 ]
