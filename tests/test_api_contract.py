@@ -95,11 +95,13 @@ def test_another_teams_ids_are_404_on_every_route(keyed: Server) -> None:
             made = alpha.post(f"/{family}", json={"scenario": scenario, **study})
             assert made.status_code == 202, made.text
             studies[family] = made.json()["id"]
-    ids = {"design_id": design["id"], "job_id": job.json()["id"], "index": "0"}
+    ids = {"design_id": design["id"], "job_id": job.json()["id"], "index": "0", "target": "gz-sim"}
     checked = set()
     with keyed.client(KEYS["beta"]) as beta:
         for path, method, operation in operations(document()):
-            if "{" not in path:
+            if "{" not in path.replace(
+                "{target}", ""
+            ):  # no id in it (POST /exports/{target}: a design inline)
                 continue
             family = path.split("/")[1]
             url = path.format(**ids, study_id=studies.get(family, ""))
@@ -117,7 +119,14 @@ def test_another_teams_ids_are_404_on_every_route(keyed: Server) -> None:
         assert_problem(
             beta.post("/jobs", json={"design_id": ids["design_id"], "scenario": scenario}), 422, "design_id"
         )
-    assert {"get_design", "delete_design", "get_job_trajectory", "stream_job_events", "cancel_job"} <= checked
+    assert {
+        "get_design",
+        "delete_design",
+        "get_design_export",
+        "get_job_trajectory",
+        "stream_job_events",
+        "cancel_job",
+    } <= checked
     assert {
         "get_sweep_results",
         "cancel_comparison",
