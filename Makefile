@@ -9,7 +9,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: install run test lint typecheck browser postgres sdformat openapi bench container-test clean docs lock
+.PHONY: install run test lint typecheck browser postgres sdformat octave openapi bench container-test clean docs lock
 
 LOCK := --quiet --generate-hashes --strip-extras --allow-unsafe --no-emit-index-url --no-emit-find-links
 
@@ -72,6 +72,16 @@ sdformat:
 	    exit 1; \
 	  fi; }
 
+# GNU Octave (Debian's octave) for the MSS export's check (tests/test_export_mss.py).
+octave:
+	@command -v octave >/dev/null || { \
+	  if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+	    apt-get update && apt-get install -y --no-install-recommends octave; \
+	  else \
+	    echo "the MSS export's check needs GNU Octave: run  sudo apt-get install -y octave" >&2; \
+	    exit 1; \
+	  fi; }
+
 # The suite on TEST_WORKERS processes, each given whole test files (a module's real servers are
 # shared by its tests), the longest files first (tests/conftest.py orders them by the last CI run's
 # times, bench/ci.py), each file's tests in a random order (pytest-randomly; the seed is printed,
@@ -80,7 +90,7 @@ sdformat:
 # the suite's time is spent waiting on real processes (a server's start, a restart, a lease) with a
 # core idle. The JUnit file gives bench/ci.py each file's time.
 TEST_WORKERS ?= 3
-test: install lint typecheck browser postgres sdformat
+test: install lint typecheck browser postgres sdformat octave
 	$(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadfile --no-loadscope-reorder --durations=20 --junitxml=test-artifacts/junit.xml
 
 # Lock files from pyproject.toml's ranges (pip-tools): base (the image: the service with PostgreSQL's

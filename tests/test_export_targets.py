@@ -31,8 +31,9 @@ def test_catalog_lists_the_registry(client: TestClient) -> None:
     assert got.status_code == 200
     assert got.json() == api.export_targets()
     names = [t["name"] for t in got.json()]
-    assert names == ["gz-sim", "gz-sim-legacy", "uuv"]
-    assert all(t["media_type"] == "application/xml" and t["dropped"] for t in got.json())
+    assert names == ["gz-sim", "gz-sim-legacy", "uuv", "mss"]
+    assert all(t["dropped"] for t in got.json())
+    assert {t["name"]: t["media_type"] for t in got.json()}["mss"] == "text/x-matlab"
 
 
 def test_inline_export_is_the_cores_file_and_an_unknown_target_is_named(client: TestClient) -> None:
@@ -48,6 +49,14 @@ def test_inline_export_is_the_cores_file_and_an_unknown_target_is_named(client: 
     assert body["field"] == "target" and "gz-sim, gz-sim-legacy" in body["detail"], body
     slow = client.post("/exports/gz-sim", json=design_doc("fig5-myring"), params={"speed_m_s": 0})
     assert slow.status_code == 422
+
+
+def test_the_mss_file_is_named_as_its_function(client: TestClient) -> None:
+    # MATLAB and Octave call a function file by its name, which must be an identifier
+    got = client.post("/exports/mss", json=design_doc("fig5-myring"), params={"speed_m_s": 1.0})
+    assert got.status_code == 200, got.text
+    assert 'filename="fig5_myring.m"' in got.headers["content-disposition"]
+    assert got.text.startswith("function [xdot, U, M, P] = fig5_myring(x, ui)")
 
 
 def test_stored_design_export_warns_of_explicit_added_mass(client: TestClient) -> None:

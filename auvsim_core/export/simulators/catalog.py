@@ -12,7 +12,7 @@ from functools import partial
 
 from auvsim_core.design import MAX_SPEED_M_S, Design
 from auvsim_core.errors import DesignError, SimulationError
-from auvsim_core.export.simulators import gz_sim, uuv
+from auvsim_core.export.simulators import gz_sim, mss, uuv
 from auvsim_core.export.simulators.file import Export
 from auvsim_core.export.simulators.vehicle import ExportVehicle, Reduction, export_vehicle
 
@@ -37,6 +37,8 @@ class Target:
         What the target cannot hold of AUVSIM's model.
     write : callable
         ``(vehicle) -> str``: the file.
+    stem : callable
+        ``(design name) -> str``: the file name without its extension (MSS: the function's name).
     """
 
     name: str
@@ -46,6 +48,7 @@ class Target:
     docs: str
     reductions: tuple[Reduction, ...]
     write: Callable[[ExportVehicle], str]
+    stem: Callable[[str], str] = str
 
     def to_dict(self) -> dict[str, object]:
         """The JSON of ``GET /catalog/export-targets`` for this target.
@@ -99,6 +102,17 @@ TARGETS: dict[str, Target] = {
             uuv.REDUCTIONS,
             uuv.write_xacro,
         ),
+        Target(
+            "mss",
+            "MSS (Fossen's Marine Systems Simulator, MATLAB or GNU Octave): a vehicle function in the layout "
+            "of npsauv.m, the nondimensional SNAME set",
+            "text/x-matlab",
+            "m",
+            "exports.md#mss",
+            mss.REDUCTIONS,
+            mss.write_m,
+            mss.function_name,
+        ),
     )
 }
 """Every export target by name, in the catalog's order."""
@@ -140,4 +154,4 @@ def export(design: Design, target: str, speed_m_s: float | None = None) -> Expor
         raise DesignError(
             "design", design.name, f"a design whose model runs the paper's 15 deg turn (the shares): {exc}"
         ) from exc
-    return Export(text, f"{design.name}.{entry.extension}", entry.media_type)
+    return Export(text, f"{entry.stem(design.name)}.{entry.extension}", entry.media_type)

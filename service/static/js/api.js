@@ -161,13 +161,21 @@ export async function followEvents(path, onEvent, signal) {
   }
 }
 
-// Save a response body as a file (downloads of the txt / csv / json tables).
+// The file name a response's Content-Disposition gives (its UTF-8 form), or "".
+function servedFilename(response) {
+  const header = response.headers.get("content-disposition") || "";
+  const exact = /filename\*=UTF-8''([^;]+)/.exec(header);
+  return exact ? decodeURIComponent(exact[1]) : "";
+}
+
+// Save a response body as a file (downloads of the txt / csv / json tables); filename null: the
+// server's (a simulator export, whose name the target decides).
 export async function download(method, path, body, filename, query) {
   const response = await send(method, path, { body, query, raw: true });
   const blob = await response.blob();
   const a = document.createElement("a");
   a.href = URL.createObjectURL(blob);
-  a.download = filename;
+  a.download = filename ?? servedFilename(response);
   document.body.append(a);
   a.click();
   a.remove();

@@ -66,7 +66,7 @@ $("#deriv-export").addEventListener("click", async () => {
   const target = exportTargets?.find((t) => t.name === $("#deriv-export-target").value);
   if (!design || !target) return;
   try {
-    await download("POST", `/exports/${target.name}`, design, `${design.name}.${target.extension}`);
+    await download("POST", `/exports/${target.name}`, design, null); // the target names the file
   } catch (err) {
     report(err, "design", $("#deriv-error"));
   }
