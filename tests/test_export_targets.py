@@ -31,7 +31,7 @@ def test_catalog_lists_the_registry(client: TestClient) -> None:
     assert got.status_code == 200
     assert got.json() == api.export_targets()
     names = [t["name"] for t in got.json()]
-    assert names == ["gz-sim", "gz-sim-legacy", "uuv", "mss"]
+    assert names == ["gz-sim", "gz-sim-legacy", "uuv", "mss", "pvs"]
     assert all(t["dropped"] for t in got.json())
     assert {t["name"]: t["media_type"] for t in got.json()}["mss"] == "text/x-matlab"
 

@@ -12,7 +12,7 @@ from functools import partial
 
 from auvsim_core.design import MAX_SPEED_M_S, Design
 from auvsim_core.errors import DesignError, SimulationError
-from auvsim_core.export.simulators import gz_sim, mss, uuv
+from auvsim_core.export.simulators import gz_sim, mss, pvs, uuv
 from auvsim_core.export.simulators.file import Export
 from auvsim_core.export.simulators.vehicle import ExportVehicle, Reduction, export_vehicle
 
@@ -111,6 +111,17 @@ TARGETS: dict[str, Target] = {
             "exports.md#mss",
             mss.REDUCTIONS,
             mss.write_m,
+            mss.function_name,
+        ),
+        Target(
+            "pvs",
+            "Python Vehicle Simulator: a vehicle module in the shape of vehicles/remus100.py (its dynamics "
+            "method and the attributes simulate reads), dimensional coefficients",
+            "text/x-python",
+            "py",
+            "exports.md#pvs",
+            pvs.REDUCTIONS,
+            pvs.write_py,
             mss.function_name,
         ),
     )

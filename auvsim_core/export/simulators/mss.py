@@ -15,6 +15,7 @@ at their effective angles. The file is self-contained: its helpers are subfuncti
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping
 
 import numpy as np
 
@@ -84,20 +85,22 @@ def term_scale(name: str) -> tuple[int, bool]:
     return 2 + moment + sum(f in RATES for f in factors), len(factors) == 1
 
 
-def term_expression(name: str) -> str:
-    """The term's velocity product in the file (``u_r*abs(u_r)`` for the damping's a|a|).
+def term_expression(name: str, variables: Mapping[str, str] = VELOCITY_VARS) -> str:
+    """The term's velocity product as code (``u_r*abs(u_r)`` for the damping's a|a|).
 
     Parameters
     ----------
     name : str
         A hull term of ``dynamics.model.TERMS`` (not a fin term).
+    variables : mapping of str to str
+        The code's name of each velocity letter (u, v, w, p, q, r).
 
     Returns
     -------
     str
         The product, as ``rhs.hydrodynamic_forces`` forms it.
     """
-    a = [VELOCITY_VARS[f] for f in name[1:]]
+    a = [variables[f] for f in name[1:]]
     if len(a) == 2 and a[0] == a[1] and name in DAMPING_TERMS:
         return f"{a[0]}*abs({a[1]})"
     return "*".join(a)
