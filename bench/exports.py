@@ -1,10 +1,11 @@
 """The simulator exports' round trips and dropped shares, per target, on fig5-myring and remus100.
 
-python bench/exports.py
+python bench/exports.py [TARGET ...]   (all the registry's targets when none is named)
 
 For each target and design: the file is written at 1 m/s and flown through the target's force law
-as tests/test_export_gz_sim.py and tests/test_export_uuv.py write it from the target's source (fed
-only from the file), with the
+as tests/test_export_gz_sim.py, tests/test_export_uuv.py and tests/test_export_mss.py write it from
+the target's source (fed only from the file; MSS's as Octave reads it; PVS's module flown by PVS's
+loop as tests/test_export_pvs.py transcribes it), with the
 fin angles of AUVSIM's run of the kept model; the 15 deg turn's tactical diameter and the 15/20
 zigzag's first two overshoots (fins at most 15 deg, switch at 20 deg) of the round trip, of
 AUVSIM's kept model and of AUVSIM's full model; then each dropped item's share over the paper's
@@ -22,6 +23,9 @@ import tempfile
 from collections.abc import Callable
 from typing import Any
 
+import numpy as np
+import test_export_mss
+import test_export_pvs
 import test_export_uuv
 from test_export_gz_sim import (  # the force laws live in the tests, independent of the core
     TURN,
@@ -51,7 +55,39 @@ def gz_flyer(text: str) -> Callable[..., dict[str, Any]]:
     return lambda t, rudder, stern, speed: fly(sim, t, rudder, stern, speed)
 
 
-FLYERS = {"gz-sim": gz_flyer, "gz-sim-legacy": gz_flyer, "uuv": uuv_flyer}
+def mss_flyer(text: str) -> Callable[..., dict[str, Any]]:
+    folder = Path(tempfile.mkdtemp())
+    name = text.split("(", 1)[0].split("=")[-1].strip()  # function [xdot, U, M, P] = <name>(x, ui)
+    (folder / f"{name}.m").write_text(text)
+    read = test_export_mss.octave(folder, name, np.zeros((1, 12)), np.zeros((1, 3)))  # Octave reads it
+    sim = test_export_mss.MssVehicle(read["P"])
+    return lambda t, rudder, stern, speed: test_export_mss.fly(sim, t, rudder, stern)
+
+
+def pvs_flyer(text: str) -> Callable[..., dict[str, Any]]:
+    folder = Path(tempfile.mkdtemp())
+    name = text.split("\nclass ", 1)[1].split(":", 1)[0]
+
+    def flown(t: np.ndarray, rudder: np.ndarray, stern: np.ndarray, speed: float) -> dict[str, Any]:
+        # PVS's loop at 0.01 s, the fin angles given as commands (its actuator follows them)
+        sim = test_export_pvs.make(folder, text, name)
+        n_rpm = sim.n_trim
+        steps = round(t[-1] / test_export_pvs.DT)
+        path = test_export_pvs.simulate(
+            sim, steps, lambda time: np.array([np.interp(time, t, rudder), np.interp(time, t, stern), n_rpm])
+        )
+        return {k: t if k == "t" else np.interp(t, path["t"], v) for k, v in path.items()}
+
+    return flown
+
+
+FLYERS = {
+    "gz-sim": gz_flyer,
+    "gz-sim-legacy": gz_flyer,
+    "uuv": uuv_flyer,
+    "mss": mss_flyer,
+    "pvs": pvs_flyer,
+}
 """Each target's force law (the tests'), built from the file."""
 
 
@@ -86,7 +122,7 @@ def round_trip(target: str, name: str) -> None:
 
 
 def main() -> None:
-    for target in TARGETS:
+    for target in sys.argv[1:] or TARGETS:  # python bench/exports.py [TARGET ...]
         for name in ("fig5-myring", "remus100"):
             round_trip(target, name)
 

@@ -193,31 +193,33 @@ def test_octave_evaluates_the_file_and_the_transcription_is_its_law(fig5: tuple)
     assert gaps(sim, vehicle, x, ui).max() < 1e-9  # and the file's law is the kept model's
 
 
+def fly(sim: MssVehicle, t: np.ndarray, rudder: np.ndarray, stern: np.ndarray) -> dict[str, np.ndarray]:
+    """The file's vehicle from a level straight run at U0 and 5 m, at the trim rpm, AUVSIM's fin angles."""
+    n_rpm = sim.p["n_trim"]
+
+    def rhs(time: float, y: np.ndarray) -> np.ndarray:
+        return sim.xdot(y, np.interp(time, t, rudder), np.interp(time, t, stern), n_rpm)
+
+    y0 = np.zeros(12)
+    y0[0], y0[8] = sim.p["U0"], 5.0
+    sol = solve_ivp(rhs, (t[0], t[-1]), y0, t_eval=t, rtol=1e-5, atol=1e-7, max_step=0.5)
+    assert sol.success
+    return {"t": sol.t, "x": sol.y[6], "y": sol.y[7], "psi_deg": np.degrees(sol.y[11])}
+
+
 def test_round_trip_turn_and_zigzag(fig5: tuple) -> None:
     vehicle, read, _, _ = fig5
     sim = MssVehicle(read["P"])
-    n_rpm = read["P"]["n_trim"]
-
-    def fly(t: np.ndarray, rudder: np.ndarray, stern: np.ndarray) -> dict[str, np.ndarray]:
-        def rhs(time: float, y: np.ndarray) -> np.ndarray:
-            return sim.xdot(y, np.interp(time, t, rudder), np.interp(time, t, stern), n_rpm)
-
-        y0 = np.zeros(12)
-        y0[0], y0[8] = 1.0, 5.0
-        sol = solve_ivp(rhs, (t[0], t[-1]), y0, t_eval=t, rtol=1e-5, atol=1e-7, max_step=0.5)
-        assert sol.success
-        return {"t": sol.t, "x": sol.y[6], "y": sol.y[7], "psi_deg": np.degrees(sol.y[11])}
-
     turn = auvsim_run(vehicle, TURN, 30.0)
     cols = turn.run.columns
-    path = fly(cols.kernel("t")[::20], cols.kernel("rudder")[::20], cols.kernel("stern")[::20])
+    path = fly(sim, cols.kernel("t")[::20], cols.kernel("rudder")[::20], cols.kernel("stern")[::20])
     assert tactical_diameter(path, TURN["start_s"]) == pytest.approx(
         turn.metrics["tactical_diameter_m"], rel=0.05
     )
     zig = auvsim_run(vehicle, ZIGZAG, 20.0)  # the third reversal at 17.5 s closes the second swing
     cols = zig.run.columns
     t = cols.kernel("t")[::20]
-    path = fly(t, cols.kernel("rudder")[::20], cols.kernel("stern")[::20])
+    path = fly(sim, t, cols.kernel("rudder")[::20], cols.kernel("stern")[::20])
     theirs = overshoots(path, t, cols.kernel("rudder_cmd")[::20], ZIGZAG["switch_deg"], ZIGZAG["start_s"])[:2]
     ours = zig.metrics["overshoot_angles_deg"][:2]
     assert len(ours) == 2 and np.abs(np.array(theirs) - ours).max() < 1.0  # the issue's bound: 1°
