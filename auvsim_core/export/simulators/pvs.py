@@ -13,6 +13,8 @@ the kept model's dimensional coefficients (SNAME, SI, origin at the CB) and its 
 
 from __future__ import annotations
 
+import numpy as np
+
 from auvsim_core.dynamics.model import FIN_TERMS, TERMS
 from auvsim_core.export.simulators.mss import function_name, term_expression
 from auvsim_core.export.simulators.vehicle import (
@@ -63,8 +65,8 @@ def write_py(vehicle: ExportVehicle) -> str:
     for t in hull:
         force[t[0]].append(f"self.{t} * {term_expression(t, VARIABLES)}")
 
-    def rows(matrix: object) -> str:
-        return ",\n".join("            [" + ", ".join(_f(x) for x in row) + "]" for row in matrix)  # type: ignore[attr-defined]
+    def rows(matrix: np.ndarray) -> str:
+        return ",\n".join("            [" + ", ".join(_f(x) for x in row) + "]" for row in matrix)
 
     notes = (
         "frames: SNAME body axes (x forward, y starboard, z down), origin at the centre of buoyancy; NED "
@@ -125,6 +127,7 @@ class {name}:
     """The AUV '{design.name}' (AUVSIM's model, dimensional SNAME coefficients)."""
 
     def __init__(self, controlSystem="stepInput", r_rudder=15.0, r_start=2.0):
+        # controlSystem: PVS's constructor argument; the one control method written is stepInput
         self.D2R = math.pi / 180
         self.controlMode = "stepInput"
         self.controlDescription = (
