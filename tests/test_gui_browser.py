@@ -17,6 +17,7 @@ from api_support import Server, make_key, running, start_server, wait_final
 from browser_support import TIMEOUT_MS, Page, gui_server, launched_browser, screenshot  # noqa: F401 (fixtures)
 
 from auvsim_core import api, library
+from auvsim_core.export.simulators.mss import function_name
 
 pytestmark = pytest.mark.server  # starts real `auvsim serve` processes and a browser
 
@@ -196,6 +197,10 @@ def test_the_derivatives_tab_downloads_the_design_for_gz_sim(gui: Page) -> None:
     text = Path(download.path()).read_text()
     assert text.startswith('<?xml version="1.0"?>') and "export for gz-sim" in text
     assert "<fluid_added_mass>" in text
+    gui.page.select_option("#deriv-export-target", "mss")  # a target that names its file itself
+    with gui.page.expect_download(timeout=TIMEOUT_MS) as done:
+        gui.page.click("#deriv-export")
+    assert done.value.suggested_filename == f"{function_name(gui.field('design:name').input_value())}.m"
     assert not gui.page_errors and not gui.console_errors, (gui.page_errors, gui.console_errors)
 
 
