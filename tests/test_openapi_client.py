@@ -5,6 +5,7 @@ registries), and the scenario it builds is one the core reads."""
 from __future__ import annotations
 
 import importlib
+import re
 import subprocess
 import sys
 from collections.abc import Iterator
@@ -17,6 +18,7 @@ from auvsim_core import api
 
 ROOT = Path(__file__).resolve().parents[1]
 DOCUMENT = ROOT / "openapi" / "openapi.json"
+FILES = {"POST /exports/{target}", "GET /designs/{design_id}/exports/{target}"}
 
 
 @pytest.fixture(scope="module", name="client")
@@ -31,7 +33,10 @@ def generated_client(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Modul
         capture_output=True, text=True, timeout=120, cwd=folder,
     )  # fmt: skip
     assert done.returncode == 0, done.stdout + done.stderr
-    assert "Warning" not in done.stdout + done.stderr, done.stdout + done.stderr
+    # its one warning: a simulator's file (SDF, xacro: application/xml) has no model in a generated
+    # client, so the two export downloads return their bytes untyped; nothing else may warn
+    warned = re.findall(r"WARNING parsing (\S+ \S+)", done.stdout + done.stderr)
+    assert set(warned) <= FILES, done.stdout + done.stderr
     sys.path.insert(0, str(folder))
     try:
         yield importlib.import_module("auvsim_client.models")

@@ -88,8 +88,14 @@ ExportSpeed = Annotated[
     float | None,
     Query(gt=0.0, le=api.MAX_SPEED_M_S, description="speed of the trim and the speed-dependent terms [m/s]"),
 ]
-EXPORT_RESPONSES = {
-    200: {"content": {"application/xml": {}}, "description": "the file the simulator reads"},
+EXPORT_RESPONSES = {  # each target's media type, from the targets' registry
+    200: {
+        "content": {
+            media: {"schema": {"type": "string"}}
+            for media in sorted({t["media_type"] for t in api.export_targets()})
+        },
+        "description": "the file the simulator reads",
+    },
     **problem_responses(409),
 }
 
