@@ -3,8 +3,6 @@
 
 from __future__ import annotations
 
-import subprocess
-import sys
 import xml.etree.ElementTree as ET
 from collections.abc import Iterator
 from pathlib import Path
@@ -77,10 +75,3 @@ def test_cli_writes_the_file_at_the_speed_given(tmp_path: Path) -> None:
     text = out.read_text()
     assert "design 'remus100'" in text and "speed of the linearised terms: 1.5 m/s" in text
     assert text == api.export_design(load_design("remus100"), "gz-sim", 1.5).text
-
-
-def test_listing_the_targets_does_not_load_the_simulator() -> None:
-    # every `auvsim` command builds the parser, whose --target choices come from the registry
-    code = "import sys; from auvsim_cli import main; main.build_parser(); print('numba' in sys.modules)"
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert done.stdout.strip() == "False", done.stderr

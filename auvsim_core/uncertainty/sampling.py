@@ -13,7 +13,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.stats import norm, qmc
 
 BLOCKS = 4
 """Independent LHS blocks: the Monte-Carlo error is their statistics' scatter."""
@@ -82,6 +81,9 @@ def lhs_samples(n: int, dimension: int, seed: int) -> list[Sample]:
     >>> a == b, [s.block for s in a]
     (True, [0, 0, 1, 1, 2, 2, 3, 3])
     """
+    # here, not at the top: scipy.stats costs 1.3 s of import, and every process reads this module
+    from scipy.stats import norm, qmc
+
     children = np.random.SeedSequence(seed).spawn(BLOCKS)
     out: list[Sample] = []
     for block, (size, child) in enumerate(zip(block_sizes(n), children, strict=True)):
@@ -135,6 +137,7 @@ def sobol_samples(base: int, groups: list[str], seed: int, first_index: int) -> 
         Block -1, in SALib's order (what ``sobol.analyze`` expects).
     """
     from SALib.sample import sobol as sobol_sample
+    from scipy.stats import norm
 
     u = sobol_sample.sample(sobol_problem(groups), base, calc_second_order=False, seed=seed)
     z = norm.ppf(np.clip(u, 1e-12, 1.0 - 1e-12))
