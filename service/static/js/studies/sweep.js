@@ -37,6 +37,7 @@ export async function showSweep(s) {
 let drawing = 0; // the latest drawSweep: an older one's answer arriving late is dropped
 export async function drawSweep() {
   const mine = ++drawing;
+  delete $("#sweep-view").dataset.drawn; // until this draw is done the views show an older one
   const sw = state.sweep;
   const metric = $("#sweep-metric").value;
   const x = $("#sweep-x").value;
