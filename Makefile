@@ -87,8 +87,8 @@ octave:
 # times, bench/ci.py), each file's tests in a random order (pytest-randomly; the seed is printed,
 # `-p randomly -p "randomly_seed=N"` replays it); the 20 slowest tests listed at the end
 # (docs/development.md says why each takes its time). One process a core: three on this 2-core
-# machine made the suite slower (bench/ci.py: pytest 490 s on 3 against 435 s on 2, same commit),
-# its tests being mostly CPU, not waits. The JUnit file gives bench/ci.py each file's time.
+# machine gained nothing (bench/ci.py's clean clones: pytest 490 s on 3, 487 s on 2), the tests'
+# time being mostly CPU, not waits. The JUnit file gives bench/ci.py each file's time.
 # mypy (one process, 20 s on a fresh clone) runs beside pytest, on the CPU its waits leave idle; its
 # report comes after pytest's, and either failing fails the target.
 TEST_WORKERS ?= 2
