@@ -33,9 +33,9 @@ PROPELLER_TORQUE_MODELS = ("kq", "none")
 PROPELLER_HANDS = ("right", "left")
 PRESETS = ("paper",)
 MAX_SPEED_M_S = 20.0
+"""Largest speed of a design, a scenario or a stability analysis [m/s]."""
 MAX_DEFLECTION_DEG = 45.0
 """The largest ``fins.max_deflection_deg`` a design may give [deg]."""
-"""Largest speed of a design, a scenario or a stability analysis [m/s]."""
 KEYS = (
     "name", "description", "hull", "mass", "fins", "propeller", "fluid", "method", "speed_m_s",
     "derivatives_override", "hydro",
