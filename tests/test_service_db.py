@@ -7,6 +7,8 @@ from __future__ import annotations
 import functools
 import json
 import sqlite3
+import subprocess
+import sys
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -95,6 +97,29 @@ def test_postgresql_writers_take_turns_readers_do_not(db: Database) -> None:
             session.exec(text("SELECT count(*) FROM team")).one()  # type: ignore[call-overload]  # no write yet
             assert not free()
         assert free()  # released at commit
+
+
+def test_the_head_read_from_the_file_names_is_alembics_and_each_file_is_its_revision() -> None:
+    from alembic.script import ScriptDirectory
+
+    config = Config()
+    config.set_main_option("script_location", str(migrations.FOLDER))
+    scripts = ScriptDirectory.from_config(config)
+    assert migrations.head() == scripts.get_current_head()
+    for script in scripts.walk_revisions():
+        assert Path(script.path).name.startswith(f"{script.revision}_"), script.path
+
+
+def test_a_database_at_head_is_left_alone_without_importing_alembic(tmp_path: Path) -> None:
+    url = f"sqlite:///{tmp_path / 'auvsim.db'}"
+    at_head = (
+        "import sys; from service import migrations; from service.db import Database; "
+        f"print(migrations.upgrade(Database({url!r}).engine), 'alembic' in sys.modules)"
+    )
+    fresh = subprocess.run([sys.executable, "-c", at_head], capture_output=True, text=True, check=True)
+    again = subprocess.run([sys.executable, "-c", at_head], capture_output=True, text=True, check=True)
+    assert fresh.stdout.split() == [migrations.head(), "True"]  # a new database: Alembic migrates it
+    assert again.stdout.split() == [migrations.head(), "False"]
 
 
 def test_migrations_build_the_models_schema_and_are_idempotent(blank: Database) -> None:

@@ -5,26 +5,33 @@ build the schema on SQLite and on PostgreSQL. Several replicas starting at once 
 database migrate one after the other: the upgrade runs in one transaction that first takes the
 writers' lock (:data:`service.db.WRITE_LOCK_KEY`), so the next one finds the schema at head.
 
-A new revision: add ``versions/NNNN_what.py`` with ``down_revision`` the previous one (``alembic
-revision`` with ``script_location`` set to this folder).
+A new revision: add ``versions/NNNN_what.py`` whose ``revision`` is its ``NNNN`` and whose
+``down_revision`` is the previous one (``alembic revision`` with ``script_location`` set to this
+folder; tests/test_service_db.py holds the names to the revisions).
+
+A database already at head is left alone without importing Alembic (a quarter of a second of a
+start's CPU): every restart of a service finds it so.
 """
 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from alembic import command
-from alembic.config import Config
-from alembic.runtime.migration import MigrationContext
-from alembic.script import ScriptDirectory
-from sqlalchemy import Engine
+from sqlalchemy import Engine, inspect, text
 
 from service.db import WRITE_LOCK_KEY
 
+if TYPE_CHECKING:
+    from alembic.config import Config
+
 FOLDER = Path(__file__).resolve().parent
+VERSION_TABLE = "alembic_version"  # Alembic's default, where it keeps a database's revision
 
 
 def _config() -> Config:
+    from alembic.config import Config
+
     config = Config()
     config.set_main_option("script_location", str(FOLDER))
     return config
@@ -32,23 +39,29 @@ def _config() -> Config:
 
 def upgrade(engine: Engine) -> str:
     """Apply every pending revision to ``engine``'s database; return the head revision."""
+    newest = head()
+    if current(engine) == newest:
+        return newest
+    from alembic import command
+
     config = _config()
     with engine.begin() as connection:
         if connection.dialect.name == "postgresql":
             connection.exec_driver_sql(f"SELECT pg_advisory_xact_lock({WRITE_LOCK_KEY})")
         config.attributes["connection"] = connection
         command.upgrade(config, "head")
-    return head()
+    return newest
 
 
 def head() -> str:
-    """The newest revision of the code."""
-    revision = ScriptDirectory.from_config(_config()).get_current_head()
-    assert revision is not None
-    return revision
+    """The newest revision of the code: the highest ``NNNN`` of ``versions/NNNN_*.py``."""
+    return max(path.name[:4] for path in (FOLDER / "versions").glob("[0-9][0-9][0-9][0-9]_*.py"))
 
 
 def current(engine: Engine) -> str | None:
-    """The revision the database is at (None before the first migration)."""
+    """The revision the database is at (None before the first migration), read from Alembic's
+    version table."""
     with engine.connect() as connection:
-        return MigrationContext.configure(connection).get_current_revision()
+        if not inspect(connection).has_table(VERSION_TABLE):
+            return None
+        return connection.execute(text(f"SELECT version_num FROM {VERSION_TABLE}")).scalar()
