@@ -62,6 +62,16 @@ def running_load(table: Any) -> Any:
     )
 
 
+def any_queued(db: Database, table: Any) -> bool:
+    """Whether ``table`` has a queued row: a plain read, outside the writers' queue, so that an idle
+    dispatcher's pass (one a second per kind) neither takes the write lock nor a write transaction."""
+    with db.read() as session:
+        return (
+            session.exec(select(table.pk).where(table.status == JobStatus.queued.value).limit(1)).first()
+            is not None
+        )
+
+
 def claim(db: Database, table: Any, payload: Any, *, idle_teams: bool = False, **values: Any) -> Taken | None:
     """Take a queued row of ``table``: of the team with the fewest running rows, the oldest
     (``idle_teams``: only of a team with none running). The row becomes running, attempts + 1,

@@ -92,7 +92,10 @@ class Withdrawn(Exception):
 
 def claim_next(db: Database, kind: Kind, *, idle_teams: bool = False) -> Claim | None:
     """Take a queued row of ``kind`` (:func:`rows.claim`; ``idle_teams``: only of a team running
-    none of the table), its payload decoded; None when none is queued. Its ``before_claim`` runs first."""
+    none of the table), its payload decoded; None when none is queued. Its ``before_claim`` runs first
+    (it concerns queued rows only: with none queued, neither it nor the claim's write runs)."""
+    if not rows.any_queued(db, kind.table):
+        return None
     if kind.before_claim is not None:
         kind.before_claim(db)
     extra: dict[str, Any] = {"progress": 0.0} if hasattr(kind.table, "progress") else {}
