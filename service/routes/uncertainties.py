@@ -12,7 +12,7 @@ from __future__ import annotations
 import json
 from collections.abc import AsyncIterator
 from functools import partial
-from typing import Annotated
+from typing import Annotated, get_args
 
 from fastapi import APIRouter, Depends, Header, Response
 from fastapi.sse import EventSourceResponse, ServerSentEvent
@@ -32,6 +32,7 @@ from service.routes.runs import follow, newest_first, queue_once, subscribed
 from service.schemas.jobs import JobStatusName
 from service.schemas.uncertainties import (
     UncertaintyCreate,
+    UncertaintyLimits,
     UncertaintyLinks,
     UncertaintyPage,
     UncertaintyPublic,
@@ -170,6 +171,19 @@ def list_uncertainties(
         services, Uncertainty, [Uncertainty.team_pk == team.pk], status, limit, cursor
     )
     return UncertaintyPage(items=[summary(r) for r in page], next_cursor=next_cursor)
+
+
+@router.get("/limits", response_model=UncertaintyLimits)
+def uncertainty_limits(services: ServicesDep, team: TeamDep) -> UncertaintyLimits:
+    """What one study may ask for here: its most samples (the GUI bounds its input by it), the
+    samples of a request that gives none, and the estimators of the indices (the default first)."""
+    fields = UncertaintyCreate.model_fields
+    return UncertaintyLimits(
+        max_samples=services.settings.uncertainty_max_samples,
+        default_samples=fields["samples"].default,
+        indices_methods=[fields["indices"].default]
+        + [m for m in get_args(fields["indices"].annotation) if m != fields["indices"].default],
+    )
 
 
 @router.get("/{study_id}", response_model=UncertaintyPublic)

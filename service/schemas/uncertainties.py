@@ -52,6 +52,18 @@ class UncertaintyCreate(BaseModel):
     )
 
 
+class UncertaintyLimits(BaseModel):
+    """What this service lets one uncertainty study ask for (the GUI's sample input is bounded by it)."""
+
+    max_samples: int = Field(
+        description="most samples of one study, its Sobol design's included (AUVSIM_UNCERTAINTY_MAX_SAMPLES)"
+    )
+    default_samples: int = Field(description="the samples of a request that gives none")
+    indices_methods: list[str] = Field(
+        description="the estimators of the indices by family, the default first"
+    )
+
+
 class UncertaintyLinks(BaseModel):
     self: str
     cancel: str

@@ -8,6 +8,7 @@ import { clearErrors } from "../form/errors.js";
 import { drawHull } from "../hull.js";
 import { refreshDerivatives } from "./derivatives.js";
 import { designOrError, form, report, state } from "./state.js";
+import { stableShareFor } from "./uncertainty.js";
 
 export function syncVisibility() {
   const family = form.querySelector('[data-path="design:hull.family"]').value;
@@ -51,7 +52,10 @@ export async function refreshPreview() {
   }
   try {
     const stability = await api.post("/stability", design, { query: { speed_m_s: design.speed_m_s || 1 } });
-    if (mine === generation) stabilityTable(stability);
+    if (mine === generation) {
+      state.stability = { answer: stability, designJSON: JSON.stringify(design) };
+      refreshStability();
+    }
   } catch (err) {
     if (mine !== generation) return;
     $("#stability-table").replaceChildren(el("tr", {}, el("td", { text: explain(err) })));
@@ -81,15 +85,20 @@ function geometryTable(g, design) {
   ]);
 }
 
-function stabilityTable(s) {
+// The stability table of the last answer; beside each plane's verdict, the share of an uncertainty
+// study's samples stable in it when the study's design is the one typed.
+export function refreshStability() {
+  if (!state.stability) return;
+  const { answer: s, designJSON } = state.stability;
   const t = $("#stability-table");
   t.replaceChildren();
   for (const [plane, title] of [["horizontal", "Sway–yaw"], ["vertical", "Heave–pitch"]]) {
     const p = s[plane];
     const roots = p.eigenvalues.map((e) => (Math.abs(e.im) > 1e-9 ? `${fmt(e.re, 3)} ± ${fmt(Math.abs(e.im), 3)}i` : fmt(e.re, 3)));
     const uniq = [...new Set(roots)];
+    const share = stableShareFor(designJSON, plane);
     t.append(
-      el("tr", { class: p.stable ? "ok" : "bad" }, el("th", { scope: "row", text: title }), el("td", { colspan: 2, text: p.verdict })),
+      el("tr", { class: p.stable ? "ok" : "bad" }, el("th", { scope: "row", text: title }), el("td", { colspan: 2, text: p.verdict }, share ? el("span", { class: "stable-share", "data-plane": plane, text: ` (uncertainty: ${share})` }) : null)),
       el("tr", {}, el("th", { scope: "row", text: "eigenvalues" }), el("td", { text: uniq.join(", ") }), el("td", { class: "unit", text: "1/s" })),
     );
   }

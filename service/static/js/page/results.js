@@ -6,6 +6,7 @@ import { api, download, explain } from "../api.js";
 import { $, banner, el, fmt, headRow } from "../dom.js";
 import { PathView3D, drawPlan, drawTimeSeries } from "../plots.js";
 import { state } from "./state.js";
+import { designLabels, designPart, drawUncertainty, intervalNode, shownUncertainty } from "./uncertainty.js";
 import { onShown, showTab } from "./tabs.js";
 
 async function loadRun(jobId) {
@@ -20,11 +21,18 @@ async function loadRun(jobId) {
 }
 
 // Runs in the result view, {id, label, data, metrics, scenario} each (a job's also its ``job``),
-// under ``title`` (null: "Results: …" or "Comparison of n runs").
-export function showRuns(runs, title) {
+// under ``title`` (null: "Results: …" or "Comparison of n runs"); ``owner`` names them for an
+// uncertainty study started beside them (a job's id, a comparison's; by default their ids).
+export function showRuns(runs, title, owner = runs.map((r) => r.id).join(" ")) {
   state.runs = runs;
   state.runsTitle = title;
+  state.runsOwner = owner;
   showTab("results");
+}
+
+// The result view drawn again if it is shown (an uncertainty study's result has come).
+export function redrawRuns() {
+  if (!$("#tab-results").hidden && (state.runs.length || shownUncertainty())) drawRuns();
 }
 
 // Jobs' runs in the result view: one, or several compared.
@@ -38,18 +46,23 @@ export async function openJobs(ids) {
 
 function drawRuns() {
   const runs = state.runs;
-  $("#result-empty").hidden = runs.length > 0;
-  $("#result-body").hidden = runs.length === 0;
+  const unc = shownUncertainty();
+  $("#result-empty").hidden = runs.length > 0 || !!unc;
+  $("#result-body").hidden = runs.length === 0 && !unc;
   $("#result-title").textContent = state.runsTitle || (runs.length > 1 ? `Comparison of ${runs.length} runs` : `Results: ${runs[0].label}`);
   for (const f of ["txt", "csv", "json"]) $(`#dl-${f}`).disabled = runs.length !== 1 || !runs[0].job;
   $("#result-summary").replaceChildren(...runs.map((r) => el("li", { text: `${r.label}: ${describe(r.scenario)}` })));
-  requestAnimationFrame(() => {
-    drawPlan($("#plan"), runs);
-    state.view3d ||= new PathView3D($("#view3d"));
-    state.view3d.show(runs);
-    state.charts = drawTimeSeries($("#charts"), runs, state.charts);
-  });
-  metricsTable(runs);
+  $("#run-charts").hidden = runs.length === 0;
+  if (runs.length) {
+    requestAnimationFrame(() => {
+      drawPlan($("#plan"), runs);
+      state.view3d ||= new PathView3D($("#view3d"));
+      state.view3d.show(runs);
+      state.charts = drawTimeSeries($("#charts"), runs, state.charts);
+    });
+  }
+  metricsTable(runs, unc);
+  drawUncertainty(unc);
 }
 
 // One line for a run's inputs: the maneuver's settings, speed, duration, step, current.
@@ -75,23 +88,34 @@ function metricUnit(name) {
   return [name, "–"];
 }
 
-function metricsTable(runs) {
+// The runs' metrics side by side; with an uncertainty study's result (``unc``), each design's
+// interval under its run's value (a column per design when no run is shown), and the metrics the
+// study alone has (the slowest roots) in rows of their own, with the study's units.
+function metricsTable(runs, unc) {
+  const r = unc?.result;
+  const columns = runs.length ? runs.map((run) => run.label) : designLabels(r);
   const names = [];
-  for (const r of runs) for (const k of Object.keys(r.metrics)) if (!["maneuver", "undefined"].includes(k) && !names.includes(k)) names.push(k);
+  const add = (k) => !["maneuver", "undefined"].includes(k) && !names.includes(k) && names.push(k);
+  for (const run of runs) Object.keys(run.metrics).forEach(add);
+  if (r) columns.forEach((_, i) => Object.keys(designPart(r, i)?.metrics || {}).forEach(add));
   const body = el("tbody");
   for (const name of names) {
-    const [label, unit] = metricUnit(name);
-    const cells = runs.map((r) => {
-      const v = r.metrics[name];
+    const [label, guessed] = metricUnit(name);
+    const unit = r?.units[name] ?? guessed; // the study's unit where it has the metric
+    const cells = columns.map((_, i) => {
+      const run = runs[i];
+      const interval = r ? intervalNode(designPart(r, i)?.metrics[name], r.samples) : null;
+      const v = run?.metrics[name];
+      if (!run) return el("td", {}, interval);
       if (v === null || v === undefined) {
-        const why = r.metrics.undefined?.[name];
-        return el("td", { class: "undefined", text: why ? `undefined: ${why}` : "–" });
+        const why = run.metrics.undefined?.[name];
+        return el("td", { class: "undefined" }, why ? `undefined: ${why}` : "–", interval);
       }
-      return el("td", { text: Array.isArray(v) ? v.map((x) => fmt(x)).join(", ") : fmt(v, 5) });
+      return el("td", {}, Array.isArray(v) ? v.map((x) => fmt(x)).join(", ") : fmt(v, 5), interval);
     });
     body.append(el("tr", { "data-metric": name }, el("th", { scope: "row", text: label.replaceAll("_", " ") }), el("td", { class: "unit", text: unit }), ...cells));
   }
-  $("#metrics-table").replaceChildren(headRow(["Metric", "Unit", ...runs.map((r) => r.label)]), body);
+  $("#metrics-table").replaceChildren(headRow(["Metric", "Unit", ...columns]), body);
 }
 
 for (const format of ["txt", "csv", "json"]) {
@@ -107,6 +131,6 @@ for (const format of ["txt", "csv", "json"]) {
 }
 window.addEventListener("resize", () => {
   clearTimeout(state.resize);
-  state.resize = setTimeout(() => !$("#tab-results").hidden && state.runs.length && drawRuns(), 250);
+  state.resize = setTimeout(redrawRuns, 250);
 });
-onShown("results", () => state.runs.length && drawRuns());
+onShown("results", redrawRuns);

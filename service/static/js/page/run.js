@@ -1,12 +1,17 @@
 // RUN: the form's scenario submitted as a job (POST /jobs), followed by its events with a progress
-// bar and a Cancel button, its results opened when it succeeds.
+// bar and a Cancel button, its results opened when it succeeds; "with uncertainty", an uncertainty
+// study of the same design and scenario beside it (its samples as asked), attached to the job's
+// results when it ends.
 
 import { ApiError, api, explain, followEvents } from "../api.js";
 import { $, banner, fmt } from "../dom.js";
-import { clearErrors } from "../form/errors.js";
+import { clearErrors, markInvalid } from "../form/errors.js";
 import { readScenario } from "../form/documents.js";
 import { openJobs } from "./results.js";
 import { designOrError, form, report, state } from "./state.js";
+import { startUncertainty, uncertaintyBar } from "./uncertaintyrun.js";
+
+const uncertainty = uncertaintyBar($("#unc-run"), "unc");
 
 form.addEventListener("submit", async (e) => {
   e.preventDefault();
@@ -21,6 +26,14 @@ form.addEventListener("submit", async (e) => {
     const job = await api.create("/jobs", { scenario });
     state.job = job.id;
     follow(job.id);
+    if ($("#with-uncertainty").checked) {
+      const samples = $("#unc-samples");
+      samples.removeAttribute("aria-invalid");
+      const body = { design, scenario: readScenario(form), samples: Number(samples.value) };
+      startUncertainty(uncertainty, body, job.id, [JSON.stringify(design)], (err) =>
+        err.field === "samples" ? markInvalid(samples, err.message) : report(err, "job", $("#form-error")),
+      );
+    }
   } catch (err) {
     $("#run").disabled = false;
     $("#run-status").textContent = "";

@@ -8,7 +8,10 @@ import { readDesign } from "../form/documents.js";
 import { problemPath, showError } from "../form/errors.js";
 
 export const form = $("#design-form");
-export const state = { families: [], design: null, job: null, follow: null, charts: [], runs: [], runsTitle: null, view3d: null, derivatives: null };
+export const state = {
+  families: [], design: null, job: null, follow: null, charts: [], runs: [], runsTitle: null, runsOwner: null, view3d: null, derivatives: null,
+  uncertainty: null, uncCharts: [], uncertaintyLimits: null, stability: null,
+};
 window.auvsim = state; // for the browser tests and the curious
 
 // An error from the API beside the field it names; otherwise in ``fallback``.

@@ -24,5 +24,5 @@ export async function showComparison(s, open) {
   const failed = Object.entries(table.errors || {}).map(([label, why]) => `${label}: ${why}`);
   $("#comparison-note").textContent = `${table.designs.join(", ")} through ${doc.scenario.maneuver?.type || "the"} maneuver, ${doc.scenario.duration_s} s.${failed.length ? ` Failed — ${failed.join("; ")}` : ""}`;
   $("#cmp-show").disabled = !runs.length;
-  if (open && runs.length) page.showRuns(runs, heading);
+  if (open && runs.length) page.showRuns(runs, heading, s.id);
 }

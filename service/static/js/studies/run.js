@@ -34,13 +34,14 @@ export function runBar(kind) {
   bars[kind] = bar;
 }
 
-async function submit(kind, formNode, body) {
+async function submit(kind, formNode, body, after) {
   const bar = bars[kind];
   bar.submit.disabled = true;
   bar.status.textContent = "submitting…";
   try {
     const study = await api.create(FAMILIES[kind].path, body);
     follow(kind, study);
+    after?.(study, body);
   } catch (err) {
     bar.submit.disabled = false;
     bar.status.textContent = "";
@@ -100,7 +101,9 @@ export function named(body, input) {
   return name ? { name, ...body } : body;
 }
 
-export function onSubmit(kind, build) {
+// ``build(scenario)``: the study's body (or null); ``after(study, body)``: what follows its
+// creation (a comparison's uncertainty study).
+export function onSubmit(kind, build, after) {
   const formNode = $(`#${kind}-form`);
   formNode.addEventListener("submit", (e) => {
     e.preventDefault();
@@ -108,6 +111,6 @@ export function onSubmit(kind, build) {
     const scenario = base(formNode);
     if (!scenario) return;
     const body = build(scenario);
-    if (body) submit(kind, formNode, body);
+    if (body) submit(kind, formNode, body, after);
   });
 }

@@ -12,7 +12,7 @@ export const FAMILIES = {
   optimization: { path: "/optimizations", noun: "optimisation", submit: "Run the optimisation" },
 };
 export const state = { fields: [], names: {}, sweep: null, tornado: null, comparison: null, optimization: null, charts: {} };
-export const page = {}; // what the page gives: { form, readBase, showRuns, openDesign, markDesignField }
+export const page = {}; // what the page gives: { form, readBase, showRuns, openDesign, markDesignField, uncertainty }
 
 export const nameOf = (path) => state.names[path] || path;
 

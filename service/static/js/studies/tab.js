@@ -6,6 +6,7 @@
 
 import { api, explain } from "../api.js";
 import { $, banner } from "../dom.js";
+import { markInvalid } from "../form/errors.js";
 import { refreshFields } from "./fields.js";
 import { refreshDesigns, refreshList } from "./list.js";
 import { showOptimization } from "./optimization.js";
@@ -40,7 +41,8 @@ export function initStudies(given) {
   $("#sweep-x").addEventListener("change", drawSweep);
   $("#tornado-metric").addEventListener("change", drawTornadoNow);
   $("#cmp-refresh").addEventListener("click", refreshDesigns);
-  $("#cmp-show").addEventListener("click", () => state.comparison && page.showRuns(state.comparison.runs, state.comparison.heading));
+  $("#cmp-show").addEventListener("click", () => state.comparison && page.showRuns(state.comparison.runs, state.comparison.heading, state.comparison.id));
+  const cmpUncertainty = page.uncertainty.bar($("#cmp-unc-run"), "cmp-unc");
   $("#refresh-studies").addEventListener("click", refreshList);
   $("#opt-open").addEventListener("click", () => state.optimization?.out?.best && page.openDesign(state.optimization.out.best.design));
   $("#opt-save").addEventListener("click", async () => {
@@ -75,11 +77,29 @@ export function initStudies(given) {
     if (metrics.length) body.metrics = metrics;
     return named(body, $("#sens-name"));
   });
-  onSubmit("comparison", (scenario) => {
-    const { design, ...rest } = scenario;
-    const designs = [...document.querySelectorAll("#cmp-designs input:checked")].map((b) => (b.value ? { design_id: b.value } : design));
-    return named({ scenario: rest, designs }, $("#cmp-name"));
-  });
+  onSubmit(
+    "comparison",
+    (scenario) => {
+      const { design, ...rest } = scenario;
+      const designs = [...document.querySelectorAll("#cmp-designs input:checked")].map((b) => (b.value ? { design_id: b.value } : design));
+      return named({ scenario: rest, designs }, $("#cmp-name"));
+    },
+    // with uncertainty: the same designs (the saved ones' documents) on the same samples
+    async (study, body) => {
+      if (!$("#cmp-uncertainty").checked) return;
+      const samples = $("#cmp-unc-samples");
+      samples.removeAttribute("aria-invalid");
+      try {
+        const designs = await Promise.all(body.designs.map(async (d) => (d.design_id ? (await api.get(`/designs/${d.design_id}`)).document : d)));
+        const request = { designs, scenario: body.scenario, samples: Number(samples.value) };
+        page.uncertainty.start(cmpUncertainty, request, study.id, designs.map((d) => JSON.stringify(d)), (err) =>
+          err.field === "samples" ? markInvalid(samples, err.message) : banner($("#study-error"), explain(err)),
+        );
+      } catch (err) {
+        banner($("#study-error"), explain(err));
+      }
+    },
+  );
   onSubmit("optimization", (scenario) => {
     const chosen = [...variables.querySelectorAll(".path-row")].map((r) => ({
       path: r.querySelector(".row-path").value,

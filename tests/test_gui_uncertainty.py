@@ -1,0 +1,159 @@
+"""The GUI's uncertainty in headless Chromium against a real ``auvsim serve``: RUN "with
+uncertainty" on a short turn starts an uncertainty study beside the job (its sample input bounded by
+the service's limit), and when it ends the Results tab shows each metric's interval as the API
+gives it, the fan's bands with the result's values, the share stable per plane (also beside each
+verdict of "Design & run") and the families ranked per metric as the indices rank them; a comparison
+of two designs posted to the API, opened from the list of studies, ranks them on a metric with their
+difference's interval and verdict as the API gives them. The studies are tiny: 24 samples (RBD-FAST
+needs 21 defined) and 8 samples of a 20 s turn at dt 0.05 s (400 steps a run)."""
+
+from __future__ import annotations
+
+import copy
+import time
+from collections.abc import Iterator
+from typing import Any
+
+import pytest
+from api_support import Server
+from browser_support import Page, gui_server, launched_browser  # noqa: F401 (fixtures)
+
+from auvsim_core import library
+
+pytestmark = pytest.mark.server  # starts a real `auvsim serve` process and a browser
+
+STUDY_TIMEOUT_MS = 120_000  # the first study of a fresh server waits for its worker's warm-up
+SAMPLES = 24
+SHORT_TURN = {"duration_s": 20.0, "dt_s": 0.05, "maneuver": {"type": "turning", "rudder_deg": 15.0}}
+
+
+@pytest.fixture
+def gui(browser: Any, server: Server) -> Iterator[Page]:
+    page = Page(browser, server.url)
+    yield page
+    assert not page.page_errors and not page.console_errors, (page.page_errors, page.console_errors)
+    page.close()
+
+
+def js_number(v: float, digits: int = 4) -> str:
+    """A number as the page's ``fmt`` writes it: ``digits`` significant digits, no trailing zeros."""
+    rounded = float(f"{v:.{digits}g}")
+    return str(int(rounded)) if rounded == int(rounded) else repr(rounded)
+
+
+def test_run_with_uncertainty_shows_intervals_bands_shares_and_ranking(gui: Page, server: Server) -> None:
+    with server.client() as client:
+        limits = client.get("/uncertainties/limits").json()
+    assert limits["max_samples"] == 4096  # AUVSIM_UNCERTAINTY_MAX_SAMPLES's default (docs/uncertainty.md)
+    assert limits["indices_methods"][0] == "rbd_fast"  # the request's default estimator
+    gui.page.wait_for_selector('#unc-samples[max="4096"]', state="attached")
+
+    gui.field("scenario:maneuver.type").select_option("turning")
+    gui.fill("scenario:maneuver.turning.rudder_deg", 15)
+    gui.fill("scenario:duration_s", 20)
+    gui.fill("scenario:dt_s", 0.05)
+    gui.page.check("#with-uncertainty")
+    gui.page.fill("#unc-samples", str(SAMPLES))
+    gui.page.click("#run")
+    gui.page.wait_for_function(
+        "/succeeded|failed|cancelled/.test(document.querySelector('#unc-status').textContent)",
+        timeout=STUDY_TIMEOUT_MS,
+    )
+    status = gui.page.inner_text("#unc-status")
+    assert f"succeeded: {SAMPLES} samples" in status, status
+    gui.page.wait_for_selector("#uncertainty:not([hidden]) #unc-fan .uplot")
+    ident = gui.page.evaluate("window.auvsim.uncertainty.id")
+    with server.client() as client:
+        result = client.get(f"/uncertainties/{ident}").json()["result"]
+    assert result["samples"] == SAMPLES
+
+    # the metrics table: each metric's interval under the job's value, the API's numbers
+    shown = 0
+    for name, m in result["metrics"].items():
+        node = gui.page.locator(f'#metrics-table tr[data-metric="{name}"] .interval')
+        assert node.count() == 1, name
+        if m["median"] is None:
+            assert node.inner_text().startswith("undefined on every sample"), name
+            continue
+        for key in ("median", "p05", "p95"):
+            assert float(node.get_attribute(f"data-{key}")) == m[key], (name, key)
+        text = node.inner_text()
+        expected = f"median {js_number(m['median'])} (5–95 %: {js_number(m['p05'])} … {js_number(m['p95'])})"
+        assert text.startswith(expected), (text, expected)
+        assert (f"undefined {m['undefined']} of {SAMPLES}" in text) == (m["undefined"] > 0), text
+        title = node.get_attribute("title")
+        if m["mc_error"] is not None:
+            assert title.startswith(f"Monte-Carlo error {js_number(m['mc_error'], 2)};"), title
+        shown += 1
+    assert shown >= 3, result["metrics"]  # the turn's metrics and the two slowest roots
+
+    # the fan: per panel p95, median, p05 against the time, the result's values
+    fan = result["fan"]
+    data = gui.page.evaluate("window.auvsim.uncCharts.map((c) => c.data.map((s) => Array.from(s)))")
+    assert len(data) == 4
+    for series, key in zip(data, ("x_m", "y_m", "z_m", "r_deg_s"), strict=True):
+        assert series[0] == fan["t_s"]
+        assert series[1:] == [fan[key]["p95"], fan[key]["p50"], fan[key]["p05"]], key
+    bands = gui.page.evaluate("window.auvsim.uncCharts.map((c) => c.bands.map((b) => b.series))")
+    assert bands == [[[1, 3]]] * 4
+    assert fan["y_m"]["p95"][-1] > fan["y_m"]["p05"][-1]  # a band, not a line: the turn's spread
+
+    # the share stable per plane, in the section and beside the verdicts of "Design & run"
+    for plane in ("horizontal", "vertical"):
+        share = (
+            f"stable in {js_number(100 * result['stable_share'][plane], 3)} % of {SAMPLES} samples "
+            f"({result['stable_count'][plane]})"
+        )
+        assert gui.page.inner_text(f'#unc-stable td[data-plane="{plane}"]') == share
+        assert gui.page.locator(f'#stability-table .stable-share[data-plane="{plane}"]').text_content() == (
+            f" (uncertainty: {share})"
+        )
+
+    # the ranking: per metric with indices, the families ordered by their first-order index
+    assert result["indices_method"] == "rbd_fast" and result["indices"], result.get("indices_skipped")
+    for name, rows in result["indices"].items():
+        families = gui.page.eval_on_selector_all(
+            f'#unc-ranking .ranking[data-metric="{name}"] li', "(n) => n.map((li) => li.dataset.family)"
+        )
+        assert families == [r["name"] for r in sorted(rows, key=lambda r: -r["first_order"])], name
+
+
+def test_a_comparison_opened_from_the_list_ranks_the_designs_with_their_differences(
+    gui: Page, server: Server
+) -> None:
+    bigger = copy.deepcopy(library.load("designs", "fig5-myring"))
+    bigger["name"] = "twice the rudder"
+    bigger["fins"]["rudder"]["area_m2"] *= 2
+    body = {"designs": ["fig5-myring", bigger], "scenario": SHORT_TURN, "samples": 8, "indices": "none"}
+    with server.client() as client:
+        ident = client.post("/uncertainties", json=body).json()["id"]
+        deadline = time.monotonic() + STUDY_TIMEOUT_MS / 1000
+        while (study := client.get(f"/uncertainties/{ident}").json())["status"] in ("queued", "running"):
+            assert time.monotonic() < deadline, study
+            time.sleep(0.2)
+    assert study["status"] == "succeeded", study
+    result = study["result"]
+    labels = [d["label"] for d in result["designs"]]
+    assert labels == ["fig5-myring", "twice the rudder"]
+
+    gui.page.click('.tab[data-tab="studies"]')
+    gui.page.click(f'#study-list tr[data-study="{ident}"] button')
+    gui.page.wait_for_selector("#unc-comparison:not([hidden]) #unc-cmp-table tbody tr")
+    assert gui.page.locator("#run-charts").is_hidden()  # no run of its own: the study alone
+    metric = "advance_m"
+    gui.page.select_option("#unc-cmp-metric", metric)
+    medians = {d["label"]: d["metrics"][metric]["median"] for d in result["designs"]}
+    difference = result["differences"][0]["metrics"][metric]
+    rows = gui.page.locator("#unc-cmp-table tbody tr")
+    assert [rows.nth(k).get_attribute("data-design") for k in range(2)] == sorted(medians, key=medians.get)
+    other = gui.page.locator('#unc-cmp-table tr[data-design="twice the rudder"]')
+    shown = other.locator("td .interval").nth(1)
+    assert float(shown.get_attribute("data-p05")) == difference["p05"]
+    assert float(shown.get_attribute("data-p95")) == difference["p95"]
+    verdict = "resolved" if difference["resolved"] else "not resolved"
+    assert other.locator("td.verdict").inner_text() == verdict
+    # the metrics table: a column per design, each metric's interval as the API gives it
+    head = gui.page.locator("#metrics-table thead th").all_inner_texts()
+    assert head == ["Metric", "Unit", *labels]
+    cell = gui.page.locator(f'#metrics-table tr[data-metric="{metric}"] td .interval').nth(1)
+    assert float(cell.get_attribute("data-median")) == medians["twice the rudder"]
