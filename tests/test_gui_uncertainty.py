@@ -41,7 +41,27 @@ def js_number(v: float, digits: int = 4) -> str:
     return str(int(rounded)) if rounded == int(rounded) else repr(rounded)
 
 
-def test_run_with_uncertainty_shows_intervals_bands_shares_and_ranking(gui: Page, server: Server) -> None:
+def post_comparison(server: Server) -> str:
+    """A comparison of fig5-myring and the same with twice the rudder area, 8 samples, posted."""
+    bigger = copy.deepcopy(library.load("designs", "fig5-myring"))
+    bigger["name"] = "twice the rudder"
+    bigger["fins"]["rudder"]["area_m2"] *= 2
+    body = {"designs": ["fig5-myring", bigger], "scenario": SHORT_TURN, "samples": 8, "indices": "none"}
+    with server.client() as client:
+        ident: str = client.post("/uncertainties", json=body).json()["id"]
+    return ident
+
+
+def test_uncertainty_in_the_gui_intervals_bands_shares_ranking_and_a_comparison(
+    gui: Page, server: Server
+) -> None:
+    comparison = post_comparison(server)  # queued first: it runs while the page works
+    run_with_uncertainty(gui, server)
+    open_the_comparison(gui, server, comparison)
+
+
+def run_with_uncertainty(gui: Page, server: Server) -> None:
+    """RUN with uncertainty: the table's intervals, the fan's bands, the shares, the ranking."""
     with server.client() as client:
         limits = client.get("/uncertainties/limits").json()
     assert limits["max_samples"] == 4096  # AUVSIM_UNCERTAINTY_MAX_SAMPLES's default (docs/uncertainty.md)
@@ -68,22 +88,26 @@ def test_run_with_uncertainty_shows_intervals_bands_shares_and_ranking(gui: Page
     assert result["samples"] == SAMPLES
 
     # the metrics table: each metric's interval under the job's value, the API's numbers
+    cells = gui.page.eval_on_selector_all(
+        "#metrics-table tr[data-metric]",
+        """(rows) => Object.fromEntries(rows.map((tr) => [tr.dataset.metric,
+            [...tr.querySelectorAll('.interval')].map((n) => ({ text: n.textContent, title: n.title,
+              median: n.dataset.median, p05: n.dataset.p05, p95: n.dataset.p95 }))]))""",
+    )
     shown = 0
     for name, m in result["metrics"].items():
-        node = gui.page.locator(f'#metrics-table tr[data-metric="{name}"] .interval')
-        assert node.count() == 1, name
+        assert len(cells[name]) == 1, name
+        node = cells[name][0]
         if m["median"] is None:
-            assert node.inner_text().startswith("undefined on every sample"), name
+            assert node["text"] == f"undefined on every sample ({SAMPLES} of {SAMPLES})", name
             continue
         for key in ("median", "p05", "p95"):
-            assert float(node.get_attribute(f"data-{key}")) == m[key], (name, key)
-        text = node.inner_text()
+            assert float(node[key]) == m[key], (name, key)
         expected = f"median {js_number(m['median'])} (5–95 %: {js_number(m['p05'])} … {js_number(m['p95'])})"
-        assert text.startswith(expected), (text, expected)
-        assert (f"undefined {m['undefined']} of {SAMPLES}" in text) == (m["undefined"] > 0), text
-        title = node.get_attribute("title")
+        assert node["text"].startswith(expected), (node, expected)
+        assert (f"undefined {m['undefined']} of {SAMPLES}" in node["text"]) == (m["undefined"] > 0), node
         if m["mc_error"] is not None:
-            assert title.startswith(f"Monte-Carlo error {js_number(m['mc_error'], 2)};"), title
+            assert node["title"].startswith(f"Monte-Carlo error {js_number(m['mc_error'], 2)};"), node
         shown += 1
     assert shown >= 3, result["metrics"]  # the turn's metrics and the two slowest roots
 
@@ -111,22 +135,19 @@ def test_run_with_uncertainty_shows_intervals_bands_shares_and_ranking(gui: Page
 
     # the ranking: per metric with indices, the families ordered by their first-order index
     assert result["indices_method"] == "rbd_fast" and result["indices"], result.get("indices_skipped")
+    ranked = gui.page.eval_on_selector_all(
+        "#unc-ranking .ranking",
+        "(boxes) => Object.fromEntries(boxes.map((b) => [b.dataset.metric, "
+        "[...b.querySelectorAll('li')].map((li) => li.dataset.family)]))",
+    )
+    assert sorted(ranked) == sorted(result["indices"])
     for name, rows in result["indices"].items():
-        families = gui.page.eval_on_selector_all(
-            f'#unc-ranking .ranking[data-metric="{name}"] li', "(n) => n.map((li) => li.dataset.family)"
-        )
-        assert families == [r["name"] for r in sorted(rows, key=lambda r: -r["first_order"])], name
+        assert ranked[name] == [r["name"] for r in sorted(rows, key=lambda r: -r["first_order"])], name
 
 
-def test_a_comparison_opened_from_the_list_ranks_the_designs_with_their_differences(
-    gui: Page, server: Server
-) -> None:
-    bigger = copy.deepcopy(library.load("designs", "fig5-myring"))
-    bigger["name"] = "twice the rudder"
-    bigger["fins"]["rudder"]["area_m2"] *= 2
-    body = {"designs": ["fig5-myring", bigger], "scenario": SHORT_TURN, "samples": 8, "indices": "none"}
+def open_the_comparison(gui: Page, server: Server, ident: str) -> None:
+    """The comparison opened from the list: the designs ranked, the difference's interval, the verdict."""
     with server.client() as client:
-        ident = client.post("/uncertainties", json=body).json()["id"]
         deadline = time.monotonic() + STUDY_TIMEOUT_MS / 1000
         while (study := client.get(f"/uncertainties/{ident}").json())["status"] in ("queued", "running"):
             assert time.monotonic() < deadline, study
