@@ -3,14 +3,15 @@ uncertainty" on a short turn starts an uncertainty study beside the job (its sam
 the service's limit), and when it ends the Results tab shows each metric's interval as the API
 gives it, the fan's bands with the result's values, the share stable per plane (also beside each
 verdict of "Design & run") and the families ranked per metric as the indices rank them; a comparison
-of two designs posted to the API, opened from the list of studies, ranks them on a metric with their
-difference's interval and verdict as the API gives them. The studies are tiny: 24 samples (RBD-FAST
-needs 21 defined) and 8 samples of a 20 s turn at dt 0.05 s (400 steps a run)."""
+"with uncertainty" of the form's design and a saved one ranks them on a metric with their
+difference's interval and verdict as the API gives them, beside the comparison's runs and opened
+again from the list of studies. The studies are tiny: 24 samples (RBD-FAST needs 21 defined) and 8
+samples of a 20 s turn at dt 0.05 s (400 steps a run)."""
 
 from __future__ import annotations
 
 import copy
-import time
+import uuid
 from collections.abc import Iterator
 from typing import Any
 
@@ -24,7 +25,6 @@ pytestmark = pytest.mark.server  # starts a real `auvsim serve` process and a br
 
 STUDY_TIMEOUT_MS = 120_000  # the first study of a fresh server waits for its worker's warm-up
 SAMPLES = 24
-SHORT_TURN = {"duration_s": 20.0, "dt_s": 0.05, "maneuver": {"type": "turning", "rudder_deg": 15.0}}
 
 
 @pytest.fixture
@@ -41,23 +41,22 @@ def js_number(v: float, digits: int = 4) -> str:
     return str(int(rounded)) if rounded == int(rounded) else repr(rounded)
 
 
-def post_comparison(server: Server) -> str:
-    """A comparison of fig5-myring and the same with twice the rudder area, 8 samples, posted."""
-    bigger = copy.deepcopy(library.load("designs", "fig5-myring"))
-    bigger["name"] = "twice the rudder"
-    bigger["fins"]["rudder"]["area_m2"] *= 2
-    body = {"designs": ["fig5-myring", bigger], "scenario": SHORT_TURN, "samples": 8, "indices": "none"}
+def saved_bigger_rudder(server: Server) -> tuple[str, str]:
+    """fig5-myring with twice the rudder area, saved: its id and name."""
+    doc = copy.deepcopy(library.load("designs", "fig5-myring"))
+    doc["name"] = f"twice the rudder {uuid.uuid4().hex[:6]}"
+    doc["fins"]["rudder"]["area_m2"] *= 2
     with server.client() as client:
-        ident: str = client.post("/uncertainties", json=body).json()["id"]
-    return ident
+        made = client.post("/designs", json=doc)
+    assert made.status_code == 201, made.text
+    return str(made.json()["id"]), doc["name"]
 
 
 def test_uncertainty_in_the_gui_intervals_bands_shares_ranking_and_a_comparison(
     gui: Page, server: Server
 ) -> None:
-    comparison = post_comparison(server)  # queued first: it runs while the page works
     run_with_uncertainty(gui, server)
-    open_the_comparison(gui, server, comparison)
+    compare_with_uncertainty(gui, server, *saved_bigger_rudder(server))
 
 
 def run_with_uncertainty(gui: Page, server: Server) -> None:
@@ -145,36 +144,58 @@ def run_with_uncertainty(gui: Page, server: Server) -> None:
         assert ranked[name] == [r["name"] for r in sorted(rows, key=lambda r: -r["first_order"])], name
 
 
-def open_the_comparison(gui: Page, server: Server, ident: str) -> None:
-    """The comparison opened from the list: the designs ranked, the difference's interval, the verdict."""
-    with server.client() as client:
-        deadline = time.monotonic() + STUDY_TIMEOUT_MS / 1000
-        while (study := client.get(f"/uncertainties/{ident}").json())["status"] in ("queued", "running"):
-            assert time.monotonic() < deadline, study
-            time.sleep(0.2)
-    assert study["status"] == "succeeded", study
-    result = study["result"]
-    labels = [d["label"] for d in result["designs"]]
-    assert labels == ["fig5-myring", "twice the rudder"]
-
+def compare_with_uncertainty(gui: Page, server: Server, design_id: str, name: str) -> None:
+    """A comparison "with uncertainty" of the form's design and a saved one: its runs' metrics
+    table with each design's interval, the designs ranked with their difference's interval and
+    verdict as the API gives them; the study opened again from the list, alone."""
     gui.page.click('.tab[data-tab="studies"]')
-    gui.page.click(f'#study-list tr[data-study="{ident}"] button')
-    gui.page.wait_for_selector("#unc-comparison:not([hidden]) #unc-cmp-table tbody tr")
-    assert gui.page.locator("#run-charts").is_hidden()  # no run of its own: the study alone
+    gui.page.check("#kind-comparison")
+    gui.page.check('#cmp-designs input[value=""]')  # the design as typed
+    gui.page.check(f'#cmp-designs input[value="{design_id}"]')
+    gui.page.check("#cmp-uncertainty")
+    gui.page.fill("#cmp-unc-samples", "8")
+    gui.page.click("#comparison-run")
+    gui.page.wait_for_function(
+        "/succeeded|failed|cancelled/.test(document.querySelector('#cmp-unc-status').textContent)",
+        timeout=STUDY_TIMEOUT_MS,
+    )
+    assert "succeeded: 8 samples" in gui.page.inner_text("#cmp-unc-status")
+    gui.page.wait_for_selector(
+        "#tab-results:not([hidden]) #unc-comparison:not([hidden]) #unc-cmp-table tbody tr"
+    )
+    ident = gui.page.evaluate("window.auvsim.uncertainty.id")
+    with server.client() as client:
+        result = client.get(f"/uncertainties/{ident}").json()["result"]
+    labels = [d["label"] for d in result["designs"]]
+    assert labels == ["fig5-myring", name]
     metric = "advance_m"
-    gui.page.select_option("#unc-cmp-metric", metric)
     medians = {d["label"]: d["metrics"][metric]["median"] for d in result["designs"]}
     difference = result["differences"][0]["metrics"][metric]
-    rows = gui.page.locator("#unc-cmp-table tbody tr")
-    assert [rows.nth(k).get_attribute("data-design") for k in range(2)] == sorted(medians, key=medians.get)
-    other = gui.page.locator('#unc-cmp-table tr[data-design="twice the rudder"]')
-    shown = other.locator("td .interval").nth(1)
-    assert float(shown.get_attribute("data-p05")) == difference["p05"]
-    assert float(shown.get_attribute("data-p95")) == difference["p95"]
-    verdict = "resolved" if difference["resolved"] else "not resolved"
-    assert other.locator("td.verdict").inner_text() == verdict
-    # the metrics table: a column per design, each metric's interval as the API gives it
-    head = gui.page.locator("#metrics-table thead th").all_inner_texts()
-    assert head == ["Metric", "Unit", *labels]
-    cell = gui.page.locator(f'#metrics-table tr[data-metric="{metric}"] td .interval').nth(1)
-    assert float(cell.get_attribute("data-median")) == medians["twice the rudder"]
+
+    def check_ranking() -> None:
+        gui.page.select_option("#unc-cmp-metric", metric)
+        rows = gui.page.locator("#unc-cmp-table tbody tr")
+        assert [rows.nth(k).get_attribute("data-design") for k in range(2)] == sorted(
+            medians, key=medians.get
+        )
+        other = gui.page.locator(f'#unc-cmp-table tr[data-design="{name}"]')
+        shown = other.locator("td .interval").nth(1)
+        assert float(shown.get_attribute("data-p05")) == difference["p05"]
+        assert float(shown.get_attribute("data-p95")) == difference["p95"]
+        verdict = "resolved" if difference["resolved"] else "not resolved"
+        assert other.locator("td.verdict").inner_text() == verdict
+        # the metrics table: a column per design, each its interval under the run's value if any
+        assert gui.page.locator("#metrics-table thead th").all_inner_texts() == ["Metric", "Unit", *labels]
+        cell = gui.page.locator(f'#metrics-table tr[data-metric="{metric}"] td .interval').nth(1)
+        assert float(cell.get_attribute("data-median")) == medians[name]
+
+    check_ranking()  # beside the comparison's runs
+    assert gui.page.locator("#run-charts").is_visible()
+    rows = len(result["fan"]["t_s"])
+    every = -(-rows // 12)  # a cross every few rows, about 12 a path
+    gui.page.wait_for_selector(f'#plan[data-crosses="{2 * len(range(every, rows, every))}"]')  # each design's
+    gui.page.click('.tab[data-tab="studies"]')
+    gui.page.click(f'#study-list tr[data-study="{ident}"] button')
+    gui.page.wait_for_selector("#tab-results:not([hidden]) #unc-cmp-table tbody tr")
+    check_ranking()  # alone
+    assert gui.page.locator("#run-charts").is_hidden()  # no run of its own

@@ -74,14 +74,18 @@ export function drawTimeSeries(container, runs, charts = []) {
   return out;
 }
 
-// Equal-aspect x–y plot (plan view: east to the right, north up) on a canvas.
-export function drawPlan(canvas, runs) {
+// Equal-aspect x–y plot (plan view: east to the right, north up) on a canvas; ``fans`` (an
+// uncertainty study's, one per run, or null): each run's median path dotted, with the 5–95 % band
+// of east y and of north x as a cross at every few rows (the fan bands them apart: a cross, not a
+// region).
+export function drawPlan(canvas, runs, fans = []) {
   const ctx = setup(canvas);
   const { w, h } = canvas.dataset;
   const W = Number(w);
   const Hh = Number(h);
   const paths = runs.map((r) => ({ xs: r.data.series.y_m, ys: r.data.series.x_m }));
-  let [x0, x1, y0, y1] = bounds(paths);
+  const edges = fans.filter(Boolean).flatMap((f) => ["p05", "p95"].map((p) => ({ xs: f.y_m[p], ys: f.x_m[p] })));
+  let [x0, x1, y0, y1] = bounds([...paths, ...edges]);
   const m = { l: 56, r: 14, t: 14, b: 40 };
   const sx = (W - m.l - m.r) / (x1 - x0 || 1);
   const sy = (Hh - m.t - m.b) / (y1 - y0 || 1);
@@ -106,8 +110,30 @@ export function drawPlan(canvas, runs) {
     ctx.arc(X(p.xs[0]), Y(p.ys[0]), 3.5, 0, 2 * Math.PI);
     ctx.fill();
   });
+  let crosses = 0;
+  fans.forEach((f, i) => {
+    if (!f) return;
+    ctx.strokeStyle = COLORS[i % COLORS.length];
+    ctx.globalAlpha = 0.6;
+    ctx.lineWidth = 1.2;
+    ctx.setLineDash([2, 3]);
+    line(ctx, f.y_m.p50.map(X), f.x_m.p50.map(Y));
+    ctx.setLineDash([]);
+    const every = Math.max(1, Math.ceil(f.t_s.length / 12));
+    for (let k = every; k < f.t_s.length; k += every) {
+      ctx.beginPath();
+      ctx.moveTo(X(f.y_m.p05[k]), Y(f.x_m.p50[k]));
+      ctx.lineTo(X(f.y_m.p95[k]), Y(f.x_m.p50[k]));
+      ctx.moveTo(X(f.y_m.p50[k]), Y(f.x_m.p05[k]));
+      ctx.lineTo(X(f.y_m.p50[k]), Y(f.x_m.p95[k]));
+      ctx.stroke();
+      crosses++;
+    }
+    ctx.globalAlpha = 1;
+  });
   legend(ctx, runs, W - m.r, m.t);
   canvas.dataset.points = String(paths.reduce((n, p) => n + p.xs.length, 0));
+  canvas.dataset.crosses = String(crosses);
 }
 
 // A canvas sized to its parent's width (its height from ``height-css``) at the screen's pixel ratio,

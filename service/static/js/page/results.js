@@ -53,9 +53,10 @@ function drawRuns() {
   for (const f of ["txt", "csv", "json"]) $(`#dl-${f}`).disabled = runs.length !== 1 || !runs[0].job;
   $("#result-summary").replaceChildren(...runs.map((r) => el("li", { text: `${r.label}: ${describe(r.scenario)}` })));
   $("#run-charts").hidden = runs.length === 0;
+  $("#plan-caption").textContent = `Plan view (north up)${unc ? "; dotted: the median path of the uncertainty study, crosses: its 5–95 % bands of east y and north x" : ""}`;
   if (runs.length) {
     requestAnimationFrame(() => {
-      drawPlan($("#plan"), runs);
+      drawPlan($("#plan"), runs, unc ? runs.map((_, i) => designPart(unc.result, i)?.fan ?? null) : []);
       state.view3d ||= new PathView3D($("#view3d"));
       state.view3d.show(runs);
       state.charts = drawTimeSeries($("#charts"), runs, state.charts);
@@ -100,7 +101,8 @@ function metricsTable(runs, unc) {
   if (r) columns.forEach((_, i) => Object.keys(designPart(r, i)?.metrics || {}).forEach(add));
   const body = el("tbody");
   for (const name of names) {
-    const [label, guessed] = metricUnit(name);
+    // a run's metric named as the runs name it; one the study alone has, by its full name
+    const [label, guessed] = runs.some((run) => name in run.metrics) ? metricUnit(name) : [name, "–"];
     const unit = r?.units[name] ?? guessed; // the study's unit where it has the metric
     const cells = columns.map((_, i) => {
       const run = runs[i];

@@ -122,7 +122,7 @@ function comparison(r, labels) {
   rows.sort((a, b) => (a.m?.median ?? Infinity) - (b.m?.median ?? Infinity));
   const verdict = (d) => (d.p05 === null ? "undefined" : d.resolved ? "resolved" : "not resolved");
   $("#unc-cmp-table").replaceChildren(
-    headRow(["rank", "design", `${metric} [${r.units[metric]}]`, `difference to ${labels[0]}`, "5–95 % of the difference excludes 0?"]),
+    headRow(["rank", "design", `${metric.replaceAll("_", " ")} [${r.units[metric]}]`, `difference to ${labels[0]}`, "5–95 % of the difference excludes 0?"]),
     el(
       "tbody",
       {},
