@@ -6,15 +6,17 @@ import uPlot from "../vendor/uplot/uPlot.esm.js";
 import { el, fmt } from "./dom.js";
 import { COLORS, PANELS, width } from "./plots.js";
 
-// The fan's panels: its series (the result's ``fan`` keys), titled as the run's panels title them
-// (the plan view's two axes, the depth, the yaw rate); x and y are banded apart (not a joint region).
+// The fan's panels, a series of the result's ``fan`` each (those it has, in its order), titled as
+// the run's views title them (the plan view's two axes, the depth, the yaw rate); x and y are
+// banded apart (not a joint region). A series the page does not know is titled by its key.
 const label = (key) => PANELS.flatMap((p) => [...p.series, ...(p.series2 || [])]).find(([k]) => k === key)?.[1];
-export const FAN_PANELS = [
-  { key: "x_m", title: "Plan view: north x", y: "north x [m]" },
-  { key: "y_m", title: "Plan view: east y", y: "east y [m]" },
-  { key: "z_m", title: `Depth (${label("z_m")})`, y: "depth [m]", invert: true },
-  { key: "r_deg_s", title: `Yaw rate (${label("r_deg_s")})`, y: "[deg/s]" },
-];
+const TITLES = {
+  x_m: { title: "Plan view: north x", y: "north x [m]" },
+  y_m: { title: "Plan view: east y", y: "east y [m]" },
+  z_m: { title: `Depth (${label("z_m")})`, y: "depth [m]", invert: true },
+  r_deg_s: { title: `Yaw rate (${label("r_deg_s")})`, y: "[deg/s]" },
+};
+const fanPanels = (fan) => Object.keys(fan).filter((k) => fan[k]?.p50).map((key) => ({ key, title: key, y: key, ...TITLES[key] }));
 
 // A colour at a given opacity (the band's fill).
 const alpha = (hex, a) => `rgba(${[1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16)).join(",")},${a})`;
@@ -28,7 +30,7 @@ export function drawFan(container, fans, charts = []) {
   const shown = fans.filter((f) => f.fan);
   const out = [];
   if (!shown.length) return out;
-  for (const panel of FAN_PANELS) {
+  for (const panel of fanPanels(shown[0].fan)) {
     const box = el("figure", { class: "chart", "data-fan": panel.key }, el("figcaption", { text: `${panel.title}: median and 5–95 % band` }));
     container.append(box);
     const series = [{ label: "t [s]" }];

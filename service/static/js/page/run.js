@@ -29,6 +29,7 @@ form.addEventListener("submit", async (e) => {
     if ($("#with-uncertainty").checked) {
       const samples = $("#unc-samples");
       samples.removeAttribute("aria-invalid");
+      banner($("#unc-samples-err"), "");
       const body = { design, scenario: readScenario(form), samples: Number(samples.value) };
       startUncertainty(uncertainty, body, job.id, [JSON.stringify(design)], (err) =>
         err.field === "samples" ? markInvalid(samples, err.message) : report(err, "job", $("#form-error")),

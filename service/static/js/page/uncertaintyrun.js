@@ -22,7 +22,7 @@ export async function loadLimits() {
   }
   for (const input of document.querySelectorAll("input.unc-samples")) {
     input.max = String(state.uncertaintyLimits.max_samples);
-    input.title = `at most ${state.uncertaintyLimits.max_samples} on this service; ${state.uncertaintyLimits.default_samples} for a figure to report`;
+    input.title = `at most ${state.uncertaintyLimits.max_samples} on this service (a request without a count takes ${state.uncertaintyLimits.default_samples})`;
   }
 }
 
