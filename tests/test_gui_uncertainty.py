@@ -1,12 +1,13 @@
 """The GUI's uncertainty in headless Chromium against a real ``auvsim serve``: RUN "with
-uncertainty" on a short turn starts an uncertainty study beside the job (its sample input bounded by
-the service's limit), and when it ends the Results tab shows each metric's interval as the API
-gives it, the fan's bands with the result's values, the share stable per plane (also beside each
-verdict of "Design & run") and the families ranked per metric as the indices rank them; a comparison
-"with uncertainty" of the form's design and a saved one ranks them on a metric with their
-difference's interval and verdict as the API gives them, beside the comparison's runs and opened
-again from the list of studies. The studies are tiny: 24 samples (RBD-FAST needs 21 defined) and 8
-samples of a 20 s turn at dt 0.05 s (400 steps a run)."""
+uncertainty" on a short turn starts an uncertainty study beside the job (its sample input bounded
+by the service's limit; more is refused at the input before anything runs), and when it ends the
+Results tab shows each metric's interval as the API gives it, the fan's bands with the result's
+values, the share stable per plane (also beside each verdict of "Design & run") and the families
+ranked per metric as the indices rank them; a comparison "with uncertainty" of the form's design
+and a saved one ranks them on a metric with their difference's interval and verdict as the API
+gives them, beside the comparison's runs and opened again from the list of studies. The studies
+are tiny: 24 samples (RBD-FAST needs 21 defined) and 8 samples of a 20 s turn at dt 0.05 s (400
+steps a run)."""
 
 from __future__ import annotations
 
@@ -72,8 +73,17 @@ def run_with_uncertainty(gui: Page, server: Server) -> None:
     gui.fill("scenario:duration_s", 20)
     gui.fill("scenario:dt_s", 0.05)
     gui.page.check("#with-uncertainty")
+    # more samples than the service's bound: its 422 at the input, and nothing runs
+    gui.page.fill("#unc-samples", "5000")
+    gui.page.click("#run")
+    gui.page.wait_for_selector('#unc-samples[aria-invalid="true"]')
+    refused = gui.page.inner_text("#unc-samples-err")
+    assert "5000 samples" in refused and "more than the limit of 4096" in refused, refused
+    assert gui.page.evaluate("window.auvsim.job") is None  # no job either
+    gui.console_errors[:] = [e for e in gui.console_errors if "status of 422" not in e]
     gui.page.fill("#unc-samples", str(SAMPLES))
     gui.page.click("#run")
+    gui.page.wait_for_selector("#unc-samples-err", state="hidden")
     gui.page.wait_for_function(
         "/succeeded|failed|cancelled/.test(document.querySelector('#unc-status').textContent)",
         timeout=STUDY_TIMEOUT_MS,

@@ -14,7 +14,7 @@ import { refreshPreview, schedulePreview, syncVisibility } from "./page/preview.
 import { showRuns } from "./page/results.js";
 import { follow } from "./page/run.js";
 import { form, state } from "./page/state.js";
-import { loadLimits, openUncertainty, startUncertainty, uncertaintyBar } from "./page/uncertaintyrun.js";
+import { followUncertainty, loadLimits, openUncertainty, submitUncertainty, uncertaintyBar } from "./page/uncertaintyrun.js";
 import { onShown } from "./page/tabs.js";
 import { initStudies, studiesShown } from "./studies/tab.js";
 
@@ -67,7 +67,7 @@ async function start() {
         const path = problemPath(field, "job");
         if (path) showError(form, path, message);
       },
-      uncertainty: { bar: uncertaintyBar, start: startUncertainty, open: openUncertainty },
+      uncertainty: { bar: uncertaintyBar, submit: submitUncertainty, follow: followUncertainty, open: openUncertainty },
     });
     loadLimits();
     form.addEventListener("input", (e) => {

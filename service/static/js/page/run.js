@@ -9,7 +9,7 @@ import { clearErrors, markInvalid } from "../form/errors.js";
 import { readScenario } from "../form/documents.js";
 import { openJobs } from "./results.js";
 import { designOrError, form, report, state } from "./state.js";
-import { startUncertainty, uncertaintyBar } from "./uncertaintyrun.js";
+import { followUncertainty, submitUncertainty, uncertaintyBar } from "./uncertaintyrun.js";
 
 const uncertainty = uncertaintyBar($("#unc-run"), "unc");
 
@@ -22,23 +22,23 @@ form.addEventListener("submit", async (e) => {
   const scenario = { ...readScenario(form), design };
   $("#run").disabled = true;
   $("#run-status").textContent = "submitting…";
+  const samples = $("#unc-samples");
+  samples.removeAttribute("aria-invalid");
+  banner($("#unc-samples-err"), "");
+  let study = null;
   try {
+    // with uncertainty, its study first: one refused (its field marked) runs nothing
+    if ($("#with-uncertainty").checked) study = await submitUncertainty(uncertainty, { design, scenario: readScenario(form), samples: Number(samples.value) });
     const job = await api.create("/jobs", { scenario });
     state.job = job.id;
     follow(job.id);
-    if ($("#with-uncertainty").checked) {
-      const samples = $("#unc-samples");
-      samples.removeAttribute("aria-invalid");
-      banner($("#unc-samples-err"), "");
-      const body = { design, scenario: readScenario(form), samples: Number(samples.value) };
-      startUncertainty(uncertainty, body, job.id, [JSON.stringify(design)], (err) =>
-        err.field === "samples" ? markInvalid(samples, err.message) : report(err, "job", $("#form-error")),
-      );
-    }
+    if (study) followUncertainty(uncertainty, study, job.id, [JSON.stringify(design)], (err) => report(err, "job", $("#form-error")));
   } catch (err) {
     $("#run").disabled = false;
     $("#run-status").textContent = "";
-    report(err, "job", $("#form-error"));
+    if (study) followUncertainty(uncertainty, study, null, [JSON.stringify(design)], (e2) => report(e2, "job", $("#form-error")));
+    if (!study && err.field === "samples") markInvalid(samples, err.message);
+    else report(err, "job", $("#form-error"));
   }
 });
 

@@ -57,20 +57,22 @@ function describe(s) {
   return `${what} failed: ${s.error?.detail || "no reason given"}`;
 }
 
-// Start the study ``body`` for the runs of ``owner`` (a job's id, a comparison's), its designs'
-// documents as JSON in ``keys`` (the stability table shows the share of the one typed in the form);
-// ``onError(err)`` shows a refused submission.
-export async function startUncertainty(bar, body, owner, keys, onError) {
+// Submit the study ``body`` (its problem thrown when it is refused: a 422 names its field).
+export async function submitUncertainty(bar, body) {
   bar.follow?.abort();
   bar.status.textContent = "submitting the uncertainty…";
-  let study;
   try {
-    study = await api.create("/uncertainties", body);
+    return await api.create("/uncertainties", body);
   } catch (err) {
     bar.status.textContent = "";
-    onError(err);
-    return;
+    throw err;
   }
+}
+
+// Follow ``study`` for the runs of ``owner`` (a job's id, a comparison's; null: shown alone), its
+// designs' documents as JSON in ``keys`` (the stability table shows the share of the one typed in
+// the form); ``onError(err)`` shows a lost study.
+export async function followUncertainty(bar, study, owner, keys, onError) {
   const controller = new AbortController();
   Object.assign(bar, { id: study.id, follow: controller });
   bar.cancel.hidden = false;

@@ -34,14 +34,20 @@ export function runBar(kind) {
   bars[kind] = bar;
 }
 
-async function submit(kind, formNode, body, after) {
+async function submit(kind, formNode, body, before) {
   const bar = bars[kind];
   bar.submit.disabled = true;
   bar.status.textContent = "submitting…";
   try {
+    const then = before ? await before(body) : null;
+    if (then === false) {
+      bar.submit.disabled = false;
+      bar.status.textContent = "";
+      return;
+    }
     const study = await api.create(FAMILIES[kind].path, body);
     follow(kind, study);
-    after?.(study, body);
+    then?.(study);
   } catch (err) {
     bar.submit.disabled = false;
     bar.status.textContent = "";
@@ -101,9 +107,10 @@ export function named(body, input) {
   return name ? { name, ...body } : body;
 }
 
-// ``build(scenario)``: the study's body (or null); ``after(study, body)``: what follows its
-// creation (a comparison's uncertainty study).
-export function onSubmit(kind, build, after) {
+// ``build(scenario)``: the study's body (or null); ``before(body)``, what comes first (a
+// comparison's uncertainty study): false when it was refused (nothing runs), or what follows the
+// study's creation, ``then(study)``, or null.
+export function onSubmit(kind, build, before) {
   const formNode = $(`#${kind}-form`);
   formNode.addEventListener("submit", (e) => {
     e.preventDefault();
@@ -111,6 +118,6 @@ export function onSubmit(kind, build, after) {
     const scenario = base(formNode);
     if (!scenario) return;
     const body = build(scenario);
-    if (body) submit(kind, formNode, body, after);
+    if (body) submit(kind, formNode, body, before);
   });
 }

@@ -84,20 +84,23 @@ export function initStudies(given) {
       const designs = [...document.querySelectorAll("#cmp-designs input:checked")].map((b) => (b.value ? { design_id: b.value } : design));
       return named({ scenario: rest, designs }, $("#cmp-name"));
     },
-    // with uncertainty: the same designs (the saved ones' documents) on the same samples
-    async (study, body) => {
-      if (!$("#cmp-uncertainty").checked) return;
+    // with uncertainty, its study first (one refused runs nothing): the same designs (the saved
+    // ones' documents) on the same samples, followed once the comparison is made
+    async (body) => {
+      if (!$("#cmp-uncertainty").checked) return null;
       const samples = $("#cmp-unc-samples");
-      samples.removeAttribute("aria-invalid");
+      let designs;
+      let study;
       try {
-        const designs = await Promise.all(body.designs.map(async (d) => (d.design_id ? (await api.get(`/designs/${d.design_id}`)).document : d)));
-        const request = { designs, scenario: body.scenario, samples: Number(samples.value) };
-        page.uncertainty.start(cmpUncertainty, request, study.id, designs.map((d) => JSON.stringify(d)), (err) =>
-          err.field === "samples" ? markInvalid(samples, err.message) : banner($("#study-error"), explain(err)),
-        );
+        designs = await Promise.all(body.designs.map(async (d) => (d.design_id ? (await api.get(`/designs/${d.design_id}`)).document : d)));
+        study = await page.uncertainty.submit(cmpUncertainty, { designs, scenario: body.scenario, samples: Number(samples.value) });
       } catch (err) {
+        if (err.field === "samples") markInvalid(samples, err.message);
         banner($("#study-error"), explain(err));
+        return false;
       }
+      const keys = designs.map((d) => JSON.stringify(d));
+      return (comparison) => page.uncertainty.follow(cmpUncertainty, study, comparison.id, keys, (err) => banner($("#study-error"), explain(err)));
     },
   );
   onSubmit("optimization", (scenario) => {
