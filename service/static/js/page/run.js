@@ -26,17 +26,18 @@ form.addEventListener("submit", async (e) => {
   samples.removeAttribute("aria-invalid");
   banner($("#unc-samples-err"), "");
   let study = null;
+  const followStudy = (s, owner) => followUncertainty(uncertainty, s, owner, [JSON.stringify(design)], (err) => report(err, "job", $("#form-error")));
   try {
     // with uncertainty, its study first: one refused (its field marked) runs nothing
     if ($("#with-uncertainty").checked) study = await submitUncertainty(uncertainty, { design, scenario: readScenario(form), samples: Number(samples.value) });
     const job = await api.create("/jobs", { scenario });
     state.job = job.id;
     follow(job.id);
-    if (study) followUncertainty(uncertainty, study, job.id, [JSON.stringify(design)], (err) => report(err, "job", $("#form-error")));
+    if (study) followStudy(study, job.id);
   } catch (err) {
     $("#run").disabled = false;
     $("#run-status").textContent = "";
-    if (study) followUncertainty(uncertainty, study, null, [JSON.stringify(design)], (e2) => report(e2, "job", $("#form-error")));
+    if (study) followStudy(study, null); // its job refused: the study shown alone when it ends
     if (!study && err.field === "samples") markInvalid(samples, err.message);
     else report(err, "job", $("#form-error"));
   }
