@@ -1,12 +1,17 @@
 // RUN: the form's scenario submitted as a job (POST /jobs), followed by its events with a progress
-// bar and a Cancel button, its results opened when it succeeds.
+// bar and a Cancel button, its results opened when it succeeds; "with uncertainty", an uncertainty
+// study of the same design and scenario beside it (its samples as asked), attached to the job's
+// results when it ends.
 
 import { ApiError, api, explain, followEvents } from "../api.js";
 import { $, banner, fmt } from "../dom.js";
-import { clearErrors } from "../form/errors.js";
+import { clearErrors, markInvalid } from "../form/errors.js";
 import { readScenario } from "../form/documents.js";
 import { openJobs } from "./results.js";
 import { designOrError, form, report, state } from "./state.js";
+import { followUncertainty, submitUncertainty, uncertaintyBar } from "./uncertaintyrun.js";
+
+const uncertainty = uncertaintyBar($("#unc-run"), "unc");
 
 form.addEventListener("submit", async (e) => {
   e.preventDefault();
@@ -17,14 +22,24 @@ form.addEventListener("submit", async (e) => {
   const scenario = { ...readScenario(form), design };
   $("#run").disabled = true;
   $("#run-status").textContent = "submitting…";
+  const samples = $("#unc-samples");
+  samples.removeAttribute("aria-invalid");
+  banner($("#unc-samples-err"), "");
+  let study = null;
+  const followStudy = (s, owner) => followUncertainty(uncertainty, s, owner, [JSON.stringify(design)], (err) => report(err, "job", $("#form-error")));
   try {
+    // with uncertainty, its study first: one refused (its field marked) runs nothing
+    if ($("#with-uncertainty").checked) study = await submitUncertainty(uncertainty, { design, scenario: readScenario(form), samples: Number(samples.value) });
     const job = await api.create("/jobs", { scenario });
     state.job = job.id;
     follow(job.id);
+    if (study) followStudy(study, job.id);
   } catch (err) {
     $("#run").disabled = false;
     $("#run-status").textContent = "";
-    report(err, "job", $("#form-error"));
+    if (study) followStudy(study, null); // its job refused: the study shown alone when it ends
+    if (!study && err.field === "samples") markInvalid(samples, err.message);
+    else report(err, "job", $("#form-error"));
   }
 });
 

@@ -6,6 +6,7 @@
 
 import { api, explain } from "../api.js";
 import { $, banner } from "../dom.js";
+import { markInvalid } from "../form/errors.js";
 import { refreshFields } from "./fields.js";
 import { refreshDesigns, refreshList } from "./list.js";
 import { showOptimization } from "./optimization.js";
@@ -40,7 +41,8 @@ export function initStudies(given) {
   $("#sweep-x").addEventListener("change", drawSweep);
   $("#tornado-metric").addEventListener("change", drawTornadoNow);
   $("#cmp-refresh").addEventListener("click", refreshDesigns);
-  $("#cmp-show").addEventListener("click", () => state.comparison && page.showRuns(state.comparison.runs, state.comparison.heading));
+  $("#cmp-show").addEventListener("click", () => state.comparison && page.showRuns(state.comparison.runs, state.comparison.heading, state.comparison.id));
+  const cmpUncertainty = page.uncertainty.bar($("#cmp-unc-run"), "cmp-unc");
   $("#refresh-studies").addEventListener("click", refreshList);
   $("#opt-open").addEventListener("click", () => state.optimization?.out?.best && page.openDesign(state.optimization.out.best.design));
   $("#opt-save").addEventListener("click", async () => {
@@ -75,11 +77,32 @@ export function initStudies(given) {
     if (metrics.length) body.metrics = metrics;
     return named(body, $("#sens-name"));
   });
-  onSubmit("comparison", (scenario) => {
-    const { design, ...rest } = scenario;
-    const designs = [...document.querySelectorAll("#cmp-designs input:checked")].map((b) => (b.value ? { design_id: b.value } : design));
-    return named({ scenario: rest, designs }, $("#cmp-name"));
-  });
+  onSubmit(
+    "comparison",
+    (scenario) => {
+      const { design, ...rest } = scenario;
+      const designs = [...document.querySelectorAll("#cmp-designs input:checked")].map((b) => (b.value ? { design_id: b.value } : design));
+      return named({ scenario: rest, designs }, $("#cmp-name"));
+    },
+    // with uncertainty, its study first (one refused runs nothing): the same designs (the saved
+    // ones' documents) on the same samples, followed once the comparison is made
+    async (body) => {
+      if (!$("#cmp-uncertainty").checked) return null;
+      const samples = $("#cmp-unc-samples");
+      let designs;
+      let study;
+      try {
+        designs = await Promise.all(body.designs.map(async (d) => (d.design_id ? (await api.get(`/designs/${d.design_id}`)).document : d)));
+        study = await page.uncertainty.submit(cmpUncertainty, { designs, scenario: body.scenario, samples: Number(samples.value) });
+      } catch (err) {
+        if (err.field === "samples") markInvalid(samples, err.message);
+        banner($("#study-error"), explain(err));
+        return false;
+      }
+      const keys = designs.map((d) => JSON.stringify(d));
+      return (comparison) => page.uncertainty.follow(cmpUncertainty, study, comparison.id, keys, (err) => banner($("#study-error"), explain(err)));
+    },
+  );
   onSubmit("optimization", (scenario) => {
     const chosen = [...variables.querySelectorAll(".path-row")].map((r) => ({
       path: r.querySelector(".row-path").value,
