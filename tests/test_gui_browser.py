@@ -81,6 +81,9 @@ def test_the_paper_turning_maneuver_runs_and_its_panels_draw(gui: Page) -> None:
     assert re.fullmatch(r"\d+(\.\d+)?", value), value
     assert 3.0 < float(value) < 30.0  # a few hull lengths (paper Table 7: 4.91 L = 7.9 m)
     per_length = gui.page.locator('#metrics-table tr[data-metric="tactical_diameter_L"]')
+    turning = next(m for m in api.maneuvers() if m["type"] == "turning")  # the core's label and unit
+    assert per_length.locator("th").inner_text() == turning["metric_labels"]["tactical_diameter_L"]
+    assert per_length.locator("td.unit").inner_text() == turning["metric_units"]["tactical_diameter_L"]
     assert "hull lengths" in per_length.inner_text()
     gui.page.wait_for_function("document.querySelectorAll('#charts .chart[data-points]').length === 4")
     for panel in gui.page.locator("#charts .chart").all():

@@ -24,6 +24,23 @@ def test_every_maneuver_has_a_shipped_scenario_and_its_catalog_entry_is_its_clas
         assert set(entry["sensitivity_metrics"]) <= set(entry["metrics"]) == set(metric_names(cls.kind))
 
 
+def test_each_metric_is_served_with_the_unit_a_run_reports_and_its_name_in_words() -> None:
+    run = api.simulate(
+        parse_scenario({"design": "fig5-myring", "maneuver": {"type": "turning"}, "duration_s": 30.0})
+    )
+    entry = next(m for m in api.maneuvers() if m["type"] == "turning")
+    assert set(entry["metric_units"]) == set(entry["metric_labels"]) == set(entry["metrics"])
+    assert {name: entry["metric_units"][name] for name in run.metrics.figures} == run.metrics.units
+    assert entry["metric_units"]["tactical_diameter_L"] == "L (hull lengths)"
+    assert entry["metric_labels"]["tactical_diameter_L"] == "tactical diameter"
+    assert entry["metric_units"]["steady_yaw_rate_deg_s"] == "deg/s"
+    assert entry["metric_labels"]["steady_yaw_rate_deg_s"] == "steady yaw rate"
+    assert (entry["metric_units"]["turn_direction"], entry["metric_labels"]["turn_direction"]) == (
+        "-",
+        "turn direction",
+    )
+
+
 @pytest.mark.parametrize("kind", list(MANEUVERS))
 def test_the_catalog_defaults_are_those_the_reader_fills_in(kind: str) -> None:
     # a document of the catalog's defaults (the examples of required settings) reads to the

@@ -25,6 +25,7 @@ from auvsim_core.maneuvers.straight import Straight
 from auvsim_core.maneuvers.turning import Turning
 from auvsim_core.maneuvers.zigzag import Zigzag
 from auvsim_core.metrics import RUN_METRICS, STOP_METRICS
+from auvsim_core.metrics.common import label_of, unit_of
 
 MANEUVERS: dict[str, type[Maneuver]] = {
     m.kind: m for m in (Straight, Turning, DepthChange, Helical, Zigzag, Schedule)
@@ -135,7 +136,9 @@ class ManeuverEntry:
         Returns
         -------
         dict of str to object
-            The fields above, the settings as objects.
+            The fields above, the settings as objects, and each metric's unit and label
+            (``metric_units``, ``metric_labels``: :func:`~auvsim_core.metrics.common.unit_of`, its name
+            without that suffix).
         """
         return {
             "type": self.kind,
@@ -144,6 +147,8 @@ class ManeuverEntry:
             "duration_s": self.duration_s,
             "settings": [s.to_dict() for s in self.settings],
             "metrics": list(self.metrics),
+            "metric_units": {name: unit_of(name) for name in self.metrics},
+            "metric_labels": {name: label_of(name) for name in self.metrics},
             "sensitivity_metrics": list(self.sensitivity_metrics),
         }
 

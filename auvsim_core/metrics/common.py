@@ -38,6 +38,23 @@ def unit_of(name: str) -> str:
     return next((unit for suffix, unit in UNIT_SUFFIXES if name.endswith(suffix)), "-")
 
 
+def label_of(name: str) -> str:
+    """A metric's name without its unit's suffix, in words: what a table heads its row with.
+
+    Parameters
+    ----------
+    name : str
+        A metric's snake-case name (``tactical_diameter_m``).
+
+    Returns
+    -------
+    str
+        ``tactical diameter``; the name in words when it carries no unit (``turn direction``).
+    """
+    suffix = next((suffix for suffix, _ in UNIT_SUFFIXES if name.endswith(suffix)), "")
+    return name[: len(name) - len(suffix)].replace("_", " ")
+
+
 class Metrics(dict[str, Any]):
     """A run's maneuver metrics: a dict of ``name: value`` (null when undefined), as JSON has it,
     with the reasons and units beside (like python-control's response objects).

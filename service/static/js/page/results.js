@@ -3,6 +3,7 @@
 // side by side, and a single job's trajectory to download.
 
 import { api, download, explain } from "../api.js";
+import { catalog } from "../form/catalog.js";
 import { $, banner, el, fmt, headRow } from "../dom.js";
 import { PathView3D, drawPlan, drawTimeSeries } from "../plots.js";
 import { state } from "./state.js";
@@ -80,13 +81,11 @@ function describe(sc) {
   return `${type} (${settings}); ${d.hull?.family} hull ${d.hull?.length_m} m × ${d.hull?.diameter_m} m, ${d.mass?.mass_kg ?? "neutral"} kg, method ${d.method || "seed"}; ${sc.speed_m_s ?? d.speed_m_s ?? 1} m/s, ${sc.duration_s} s at dt ${sc.dt_s} s; ${current}`;
 }
 
-const UNITS = [
-  ["_deg_s", "deg/s"], ["_m_s", "m/s"], ["_m_per_10s", "m per 10 s"], ["_L_per_10s", "L per 10 s"], ["_deg", "deg"], ["_rpm", "rpm"],
-  ["_m2", "m²"], ["_kg", "kg"], ["_m", "m"], ["_s", "s"], ["_L", "hull lengths"], ["_n", "N"], ["_fraction", "–"], ["_percent", "%"],
-];
+// A metric's label and unit as the core gives them (GET /catalog/maneuvers: each maneuver's
+// metric_labels and metric_units); its name and "–" for a metric no maneuver lists.
 function metricUnit(name) {
-  for (const [suffix, unit] of UNITS) if (name.endsWith(suffix)) return [name.slice(0, -suffix.length), unit];
-  return [name, "–"];
+  const entry = catalog.maneuvers.find((m) => m.metric_units?.[name] !== undefined);
+  return entry ? [entry.metric_labels[name], entry.metric_units[name]] : [name, "–"];
 }
 
 // The runs' metrics side by side; with an uncertainty study's result (``unc``), each design's
@@ -115,7 +114,7 @@ function metricsTable(runs, unc) {
       }
       return el("td", {}, Array.isArray(v) ? v.map((x) => fmt(x)).join(", ") : fmt(v, 5), interval);
     });
-    body.append(el("tr", { "data-metric": name }, el("th", { scope: "row", text: label.replaceAll("_", " ") }), el("td", { class: "unit", text: unit }), ...cells));
+    body.append(el("tr", { "data-metric": name }, el("th", { scope: "row", text: label }), el("td", { class: "unit", text: unit }), ...cells));
   }
   $("#metrics-table").replaceChildren(headRow(["Metric", "Unit", ...columns]), body);
 }
