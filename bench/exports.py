@@ -6,8 +6,9 @@ For each target and design: the file is written at 1 m/s and flown through the t
 as tests/test_export_gz_sim.py, tests/test_export_uuv.py and tests/test_export_mss.py write it from
 the target's source (fed only from the file; MSS's as Octave reads it; PVS's module flown by PVS's
 loop as tests/test_export_pvs.py transcribes it), with the
-fin angles of AUVSIM's run of the kept model; the 15 deg turn's tactical diameter and the 15/20
-zigzag's first two overshoots (fins at most 15 deg, switch at 20 deg) of the round trip, of
+fin angles of AUVSIM's run of the kept model; the 15 deg turn's tactical diameter and the 20/20
+zigzag's first two overshoots (fins at 20 deg, switch at 20 deg: the design's servo limit raised
+from 15 to 20 deg, tests/test_export_gz_sim.py's round_trip_design) of the round trip, of
 AUVSIM's kept model and of AUVSIM's full model; then each dropped item's share over the paper's
 15 deg turn (the header's lines).
 """
@@ -34,11 +35,10 @@ from test_export_gz_sim import (  # the force laws live in the tests, independen
     auvsim_run,
     fly,
     overshoots,
+    round_trip_design,
     tactical_diameter,
 )
 
-from auvsim_core import library
-from auvsim_core.design import parse_design
 from auvsim_core.export.simulators.catalog import TARGETS
 from auvsim_core.export.simulators.vehicle import dropped_shares, export_vehicle
 
@@ -92,7 +92,7 @@ FLYERS = {
 
 
 def round_trip(target: str, name: str) -> None:
-    design = parse_design(library.load("designs", name))
+    design = round_trip_design(name)
     entry = TARGETS[target]
     vehicle = export_vehicle(design, 1.0, entry.reductions)
     flown = FLYERS[target](entry.write(vehicle))

@@ -27,6 +27,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from auvsim_core.api import library, load_design
+from auvsim_core.design import Design
 from auvsim_core.dynamics.rhs import reference_rhs
 from auvsim_core.export.simulators import gz_sim
 from auvsim_core.export.simulators.vehicle import ExportVehicle, export_vehicle
@@ -345,15 +346,26 @@ TURN: dict[str, Any] = {"type": "turning", "rudder_deg": 15.0, "start_s": 2.0, "
 ZIGZAG: dict[str, Any] = {
     "type": "zigzag",
     "plane": "horizontal",
-    "deflection_deg": 15.0,
+    "deflection_deg": 20.0,
     "switch_deg": 20.0,
     "start_s": 2.0,
 }
+"""The issue's 20/20 zigzag (fins at 20°, reversed at 20° of heading): on :func:`round_trip_design`."""
+
+FIN_LIMIT_DEG = 20.0
+"""The round trips' fin limit: the shipped designs' fins stop at 15° (the paper's Fig. 5 inputs),
+where a 20/20 zigzag would be a 15/20 one."""
+
+
+def round_trip_design(name: str) -> Design:
+    """A shipped design with its servo's limit raised to 20°, so that the zigzag's fins reach 20°."""
+    doc = library.load("designs", name)
+    return load_design({**doc, "fins": {**doc["fins"], "max_deflection_deg": FIN_LIMIT_DEG}})
 
 
 @cache
 def exported(name: str, legacy: bool) -> tuple[ExportVehicle, str]:
-    design = load_design(library.load("designs", name))
+    design = round_trip_design(name)
     vehicle = export_vehicle(design, 1.0, gz_sim.REDUCTIONS)
     return vehicle, gz_sim.write_sdf(vehicle, legacy=legacy)
 

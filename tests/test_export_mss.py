@@ -21,9 +21,18 @@ from pathlib import Path
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
-from test_export_gz_sim import TURN, ZIGZAG, auvsim_run, euler_kinematics, overshoots, skew, tactical_diameter
+from test_export_gz_sim import (
+    FIN_LIMIT_DEG,
+    TURN,
+    ZIGZAG,
+    auvsim_run,
+    euler_kinematics,
+    overshoots,
+    round_trip_design,
+    skew,
+    tactical_diameter,
+)
 
-from auvsim_core.api import library, load_design
 from auvsim_core.dynamics.model import DAMPING_TERMS, FIN_TERMS, TERMS
 from auvsim_core.dynamics.rhs import reference_rhs
 from auvsim_core.export.simulators import mss
@@ -161,7 +170,7 @@ def sample_states(vehicle: ExportVehicle) -> tuple[np.ndarray, np.ndarray]:
 
 @pytest.fixture(scope="module")
 def fig5(tmp_path_factory: pytest.TempPathFactory) -> tuple[ExportVehicle, dict, np.ndarray, np.ndarray]:
-    design = load_design(library.load("designs", "fig5-myring"))
+    design = round_trip_design("fig5-myring")
     vehicle = export_vehicle(design, 1.0, mss.REDUCTIONS)
     folder = tmp_path_factory.mktemp("mss")
     name = mss.function_name(design.name)
@@ -183,7 +192,7 @@ def test_octave_evaluates_the_file_and_the_transcription_is_its_law(fig5: tuple)
     vehicle, read, x, ui = fig5
     p = read["P"]
     assert p["mass"] == pytest.approx(vehicle.kept.mass_kg, rel=1e-12)
-    assert p["delta_max"] == pytest.approx(math.radians(15.0), rel=1e-9)  # the design's max deflection
+    assert p["delta_max"] == pytest.approx(math.radians(FIN_LIMIT_DEG), rel=1e-9)  # the servo's limit
     assert np.array(p["M"]) == pytest.approx(
         vehicle.kept.rigid_body_mass() + vehicle.kept.added_mass, rel=1e-9
     )

@@ -18,9 +18,16 @@ from typing import Any
 
 import numpy as np
 import pytest
-from test_export_gz_sim import TURN, ZIGZAG, auvsim_run, euler_kinematics, overshoots, tactical_diameter
+from test_export_gz_sim import (
+    TURN,
+    ZIGZAG,
+    auvsim_run,
+    euler_kinematics,
+    overshoots,
+    round_trip_design,
+    tactical_diameter,
+)
 
-from auvsim_core.api import library, load_design
 from auvsim_core.dynamics.rhs import reference_rhs
 from auvsim_core.export.simulators import pvs
 from auvsim_core.export.simulators.mss import function_name
@@ -40,7 +47,7 @@ def load(path: Path, text: str) -> ModuleType:
 
 @pytest.fixture(scope="module")
 def fig5(tmp_path_factory: pytest.TempPathFactory) -> tuple[ExportVehicle, str, Path]:
-    design = load_design(library.load("designs", "fig5-myring"))
+    design = round_trip_design("fig5-myring")
     vehicle = export_vehicle(design, 1.0, pvs.REDUCTIONS)
     return vehicle, pvs.write_py(vehicle), tmp_path_factory.mktemp("pvs")
 

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import io
 import math
+import re
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -24,17 +25,19 @@ import xacro
 import yourdfpy
 from scipy.integrate import solve_ivp
 from test_export_gz_sim import (
+    FIN_LIMIT_DEG,
     TURN,
     ZIGZAG,
     auvsim_run,
     euler_kinematics,
     header_number,
     overshoots,
+    round_trip_design,
     skew,
     tactical_diameter,
 )
 
-from auvsim_core.api import library, load_design
+from auvsim_core.dynamics.rhs import coriolis_matrix, cross_flow_forces, hydrodynamic_forces, reference_rhs
 from auvsim_core.export.simulators import uuv
 from auvsim_core.export.simulators.vehicle import ExportVehicle, export_vehicle
 
@@ -109,9 +112,13 @@ class UuvVehicle:
                     },
                 }
             )
-        th = root.find(".//plugin[@filename='libuuv_thruster_ros_plugin.so']/conversion")
+        thruster = root.find(".//plugin[@filename='libuuv_thruster_ros_plugin.so']")
+        assert thruster is not None
+        th = thruster.find("conversion")
         assert th is not None and th.findtext("type") == "Basic"
         self.rotor = float(th.findtext("rotorConstant") or "")
+        # ThrusterPlugin: the thrust along the joint's axis, at the propeller link (on the hull's axis)
+        self.thrust_axis = np.asarray(robot.joint_map[thruster.findtext("jointName") or ""].axis, dtype=float)
         self.omega = header_number(self.header, r"= ([\d.]+) rad/s")
 
     def hydro_wrench(self, nu: np.ndarray) -> np.ndarray:
@@ -163,7 +170,7 @@ class UuvVehicle:
         grav = self.mass * self.g * down
         buoy = -self.rho * self.g * self.volume * down
         tau = self.hydro_wrench(nu) + self.fin_wrench(nu, dr, ds) - c @ nu
-        tau[0] += self.rotor * abs(self.omega) * self.omega  # ConversionFunctionBasic, on the axis
+        tau[:3] += self.rotor * abs(self.omega) * self.omega * self.thrust_axis  # ConversionFunctionBasic
         tau[:3] += grav + buoy
         tau[3:] += np.cross(self.rg, grav) + np.cross(self.cob, buoy)
         return np.linalg.solve(self.m_total, tau)
@@ -185,7 +192,7 @@ def fly(
 
 @pytest.fixture(scope="module")
 def fig5(tmp_path_factory: pytest.TempPathFactory) -> tuple[ExportVehicle, Path]:
-    design = load_design(library.load("designs", "fig5-myring"))
+    design = round_trip_design("fig5-myring")
     vehicle = export_vehicle(design, 1.0, uuv.REDUCTIONS)
     path = tmp_path_factory.mktemp("uuv") / "fig5-myring.xacro"
     path.write_text(uuv.write_xacro(vehicle))
@@ -203,7 +210,7 @@ def test_the_xacro_expands_and_loads_as_a_urdf(fig5: tuple[ExportVehicle, Path])
     joints = [f"fig5-myring/{f[0]}_joint" for f in uuv.FINS] + ["fig5-myring/propeller_joint"]
     assert sorted(robot.joint_map) == sorted(joints)
     upper = robot.joint_map["fig5-myring/upper_rudder_joint"]
-    assert upper.limit.upper == pytest.approx(math.radians(15.0), rel=1e-9)  # the design's max deflection
+    assert upper.limit.upper == pytest.approx(math.radians(FIN_LIMIT_DEG), rel=1e-9)  # the servo's limit
 
 
 def test_round_trip_turn_and_zigzag(fig5: tuple[ExportVehicle, Path]) -> None:
@@ -224,3 +231,97 @@ def test_round_trip_turn_and_zigzag(fig5: tuple[ExportVehicle, Path]) -> None:
     ]
     ours = zig.metrics["overshoot_angles_deg"][:2]
     assert len(ours) == 2 and np.abs(np.array(theirs) - ours).max() < 1.0
+
+
+def sample_states(vehicle: ExportVehicle) -> np.ndarray:
+    """States (FRD, with fin angles) where uuv_simulator's law and AUVSIM's kept model agree.
+
+    Set 1: fins at 0, no roll, v = −x_r r and w = x_s q, so that each fin's flow is along the axis
+    (TwoLines gives no lift, as AUVSIM); every hull term but Kup is nonzero there. Set 2: a straight
+    run with the fins deflected (each fin's flow is the surge: TwoLines gives the deflection's lift
+    alone, normal to the axis, as AUVSIM; with rates, the fins off the axis would see u ± q z, u ∓ r y,
+    a roll moment AUVSIM's pairs lack). Set 3: small velocities (1e-3) but p, where the incidence's and
+    roll's lift are first order and TwoLines' departures (lift normal to the local flow, the fins'
+    own flow speeds) are second order; there the roll rate is real (a fin's incidence p y/u, its
+    departure (p y/u)² of its lift).
+    """
+    rng = np.random.default_rng(22)
+    n = 6
+    rows = rng.uniform(-1, 1, (3 * n, 8)) * np.array([0.0, 0.0, 0.0, 0.0, 0.15, 0.15, 0.1, 0.1])
+    rows[:, 0] = rng.uniform(0.8, 1.2, 3 * n)
+    rows[:n, 1] = -vehicle.kept.x_rudder_m * rows[:n, 5]
+    rows[:n, 2] = vehicle.kept.x_stern_m * rows[:n, 4]
+    rows[:n, 6:] = 0.0
+    rows[n : 2 * n, 1:6] = 0.0
+    rows[2 * n :, 1:6] = rng.uniform(-1e-3, 1e-3, (n, 5))
+    rows[2 * n :, 3] = rng.uniform(-0.3, 0.3, n)  # Kpp p|p| is seen only at a real roll rate
+    return rows
+
+
+def gaps(sim: UuvVehicle, vehicle: ExportVehicle, rows: np.ndarray) -> np.ndarray:
+    """|ν̇ of the file (uuv_simulator's law) − ν̇ of AUVSIM's kept model| at each state, FRD [SI/s].
+
+    AUVSIM's side carries the one moment uuv_simulator's law adds by design: the plugin's hull force
+    (damping and the added-mass couple) applied at the centre of mass, r_g × F (the header states it).
+    """
+    flu = np.array([1.0, -1.0, -1.0, 1.0, -1.0, -1.0])
+    k = vehicle.kept
+    m_inv = np.linalg.inv(k.rigid_body_mass() + k.added_mass)
+    r_g = np.array([k.xg_m, 0.0, k.zg_m])
+    out = []
+    for row in rows:
+        nu = row[:6]
+        y = np.concatenate([nu, [0, 0, 5.0, 0.05, -0.04, 0.0]])
+        ours, _ = reference_rhs(k, y, row[6], row[7], vehicle.trim_rps, np.zeros((1, 3)))
+        hull = (
+            hydrodynamic_forces(k, nu)
+            + cross_flow_forces(k, nu)
+            - coriolis_matrix(k.coupling_mass(), nu) @ nu
+        )
+        ours_at_cg = ours[:6] + m_inv @ np.concatenate([np.zeros(3), np.cross(r_g, hull[:3])])
+        theirs = flu * sim.nu_dot(flu * nu, 0.05, 0.04, row[6], row[7])
+        out.append(np.abs(ours_at_cg - theirs))
+    return np.array(out)
+
+
+NOT_SIGNED = {"mass", "ixx", "iyy", "izz", "radius", "length", "width", "height", "volume", "area",
+              "fluid_density", "lower", "upper", "velocity", "effort", "alpha_stall", "cla_stall", "fin_id",
+              "thrusterID", "debug", "neutrally_buoyant"}  # fmt: skip
+"""Magnitudes (a negative one is refused, not a sign convention) and indices; cla_stall acts past
+alpha_stall = 90°: never."""
+
+
+def test_each_exported_term_flipped_breaks_the_round_trip(
+    fig5: tuple[ExportVehicle, Path], tmp_path: Path
+) -> None:
+    vehicle, path = fig5
+    rows = sample_states(vehicle)
+    base = gaps(UuvVehicle(path), vehicle, rows)
+    n = len(rows) // 3
+    assert base[: 2 * n].max() < 1e-6  # sets 1 and 2: the same law to round-off
+    assert base[2 * n :].max() < 1e-3  # set 3: TwoLines' departures, second order
+    text = path.read_text()
+    head, body = text.split("-->", 1)
+    broken_path = tmp_path / "fig5-myring.xacro"
+    flipped = []
+    for hit in re.finditer(r"(?<=[\"> ])(-?\d[\d.]*(?:e-?\d+)?)(?=[\"< ])", body):
+        value = float(hit[1])
+        before = body[: hit.start()]
+        element = before.rsplit("<", 1)[1]
+        tag = str(re.match(r"[\w:]+", element)[0])  # type: ignore[index]
+        attr = tag if ">" in element else element.rsplit('="', 1)[0].split()[-1]
+        # the base link's visual and collision poses (buoyancy is the plugin's volume), the propeller
+        # joint's origin (its thrust is along the axis: no moment) and the half turns of the fins'
+        # frames (a turn of -pi is one of pi) carry nothing a sign could change
+        visual = tag == "origin" and before.rfind("<visual>") > before.rfind("</visual>")
+        collision = tag == "origin" and before.rfind("<collision>") > before.rfind("</collision>")
+        on_axis = tag == "origin" and "propeller_joint" in before[before.rfind("<joint") :]
+        half_turn = attr == "rpy" and abs(abs(value) - math.pi) < 1e-9
+        if value == 0.0 or {attr, tag} & NOT_SIGNED or visual or collision or on_axis or half_turn:
+            continue
+        broken_path.write_text(head + "-->" + body[: hit.start(1)] + repr(-value) + body[hit.end(1) :])
+        gap = gaps(UuvVehicle(broken_path), vehicle, rows)
+        assert np.any(gap > 10.0 * base + 1e-6), f"<{element[:40]}> {value} flipped went unseen"
+        flipped.append(attr)
+    assert {"added_mass", "linear_damping_forward_speed", "quadratic_damping", "cla", "rotorConstant", "xyz",
+            "rpy"} <= set(flipped)  # fmt: skip
