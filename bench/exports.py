@@ -10,7 +10,10 @@ fin angles of AUVSIM's run of the kept model; the 15 deg turn's tactical diamete
 zigzag's first two overshoots (fins at 20 deg, switch at 20 deg: the design's servo limit raised
 from 15 to 20 deg, tests/test_export_gz_sim.py's round_trip_design) of the round trip, of
 AUVSIM's kept model and of AUVSIM's full model; then each dropped item's share over the paper's
-15 deg turn (the header's lines).
+15 deg turn (the header's lines). For gz-sim and uuv, a diagnostic round trip more: the target's law
+with its fin lift's difference from AUVSIM's (normal to the local flow, with its speed squared:
+vehicle.flow_normal_fin_lift) taken out, which is what the round trip's reference, AUVSIM's kept
+model, lacks. Stonefish and HoloOcean have no round trip (the issue asks none): their shares only.
 """
 
 from __future__ import annotations
@@ -39,19 +42,37 @@ from test_export_gz_sim import (  # the force laws live in the tests, independen
     tactical_diameter,
 )
 
+from auvsim_core.dynamics.model import VehicleModel
 from auvsim_core.export.simulators.catalog import TARGETS
-from auvsim_core.export.simulators.vehicle import dropped_shares, export_vehicle
+from auvsim_core.export.simulators.vehicle import (
+    FLU_FLIP,
+    dropped_shares,
+    export_vehicle,
+    flow_normal_fin_lift,
+)
 
 
-def uuv_flyer(text: str) -> Callable[..., dict[str, Any]]:
+def less_fin_law(cls: type, kept: VehicleModel) -> type:
+    """The target's law (a test's class) with the fin lift's difference from AUVSIM's taken out."""
+
+    class Less(cls):
+        def fin_wrench(self, nu: np.ndarray, dr: float, ds: float) -> np.ndarray:
+            row = np.concatenate([FLU_FLIP * nu, [dr, ds]])[None, :]
+            return super().fin_wrench(nu, dr, ds) - FLU_FLIP * flow_normal_fin_lift(kept, row)[0]
+
+    return Less
+
+
+def uuv_flyer(text: str, kept: VehicleModel | None = None) -> Callable[..., dict[str, Any]]:
     path = Path(tempfile.mkdtemp()) / "vehicle.xacro"
     path.write_text(text)
-    sim = test_export_uuv.UuvVehicle(path)
+    cls = test_export_uuv.UuvVehicle if kept is None else less_fin_law(test_export_uuv.UuvVehicle, kept)
+    sim = cls(path)
     return lambda t, rudder, stern, speed: test_export_uuv.fly(sim, t, rudder, stern, speed)
 
 
-def gz_flyer(text: str) -> Callable[..., dict[str, Any]]:
-    sim = GzVehicle(text)
+def gz_flyer(text: str, kept: VehicleModel | None = None) -> Callable[..., dict[str, Any]]:
+    sim = (GzVehicle if kept is None else less_fin_law(GzVehicle, kept))(text)
     return lambda t, rudder, stern, speed: fly(sim, t, rudder, stern, speed)
 
 
@@ -91,34 +112,46 @@ FLYERS = {
 """Each target's force law (the tests'), built from the file."""
 
 
+FIN_LAW = {"gz-sim", "gz-sim-legacy", "uuv"}
+"""The targets whose fin lift is normal to the local flow (LiftDrag, TwoLines)."""
+
+
 def round_trip(target: str, name: str) -> None:
     design = round_trip_design(name)
     entry = TARGETS[target]
     vehicle = export_vehicle(design, 1.0, entry.reductions)
-    flown = FLYERS[target](entry.write(vehicle))
-    full = export_vehicle(design, 1.0, ())
-    out = {}
-    for label, v in (("full", full), ("kept", vehicle)):
-        turn = auvsim_run(v, TURN, 40.0)
-        zig = auvsim_run(v, ZIGZAG, 40.0)
-        out[label] = (turn.metrics["tactical_diameter_m"], zig.metrics["overshoot_angles_deg"][:2])
-        if label == "kept":
-            c = turn.run.columns
-            path = flown(c.kernel("t")[::10], c.kernel("rudder")[::10], c.kernel("stern")[::10], 1.0)
-            td = tactical_diameter(path, TURN["start_s"])
-            c = zig.run.columns
-            t = c.kernel("t")[::10]
-            path = flown(t, c.kernel("rudder")[::10], c.kernel("stern")[::10], 1.0)
-            cmd = c.kernel("rudder_cmd")[::10]
-            os_ = overshoots(path, t, cmd, ZIGZAG["switch_deg"], ZIGZAG["start_s"])[:2]
-            out["round trip"] = (td, os_)
+    text = entry.write(vehicle)
     length = design.hull.length_m
     print(f"\n{target} / {name} (L = {length} m)")
-    for label, (td, os_) in out.items():
-        shots = ", ".join(f"{x:.2f}" for x in os_)
-        print(f"  {label:<11} tactical diameter {td:7.3f} m ({td / length:5.2f} L)  overshoots [{shots}] deg")
+    if target in FLYERS:
+        flown = {"round trip": FLYERS[target](text)}
+        if target in FIN_LAW:
+            flown["less fin law"] = FLYERS[target](text, vehicle.kept)  # type: ignore[call-arg]
+        full = export_vehicle(design, 1.0, ())
+        out = {}
+        for label, v in (("full", full), ("kept", vehicle)):
+            turn = auvsim_run(v, TURN, 40.0)
+            zig = auvsim_run(v, ZIGZAG, 40.0)
+            out[label] = (turn.metrics["tactical_diameter_m"], zig.metrics["overshoot_angles_deg"][:2])
+        tc, zc = turn.run.columns, zig.run.columns
+        t = zc.kernel("t")[::10]
+        for label, fn in flown.items():
+            path = fn(tc.kernel("t")[::10], tc.kernel("rudder")[::10], tc.kernel("stern")[::10], 1.0)
+            td = tactical_diameter(path, TURN["start_s"])
+            path = fn(t, zc.kernel("rudder")[::10], zc.kernel("stern")[::10], 1.0)
+            os_ = overshoots(path, t, zc.kernel("rudder_cmd")[::10], ZIGZAG["switch_deg"], ZIGZAG["start_s"])[
+                :2
+            ]
+            out[label] = (td, os_)
+        for label, (td, os_) in out.items():
+            shots = ", ".join(f"{x:.2f}" for x in os_)
+            diameter = f"tactical diameter {td:7.3f} m ({td / length:5.2f} L)"
+            print(f"  {label:<12} {diameter}  overshoots [{shots}] deg")
     for share in dropped_shares(vehicle):
         print(f"  dropped: {share.text()}")
+    if target in FIN_LAW:
+        added = [line for line in text.splitlines() if line.startswith("added by the target's fin law")]
+        print(f"  {added[0].split(': ', 1)[1]}")
 
 
 def main() -> None:

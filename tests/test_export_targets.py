@@ -29,7 +29,7 @@ def test_catalog_lists_the_registry(client: TestClient) -> None:
     assert got.status_code == 200
     assert got.json() == api.export_targets()
     names = [t["name"] for t in got.json()]
-    assert names == ["gz-sim", "gz-sim-legacy", "uuv", "mss", "pvs"]
+    assert names == ["gz-sim", "gz-sim-legacy", "uuv", "mss", "pvs", "stonefish", "holoocean"]
     assert all(t["dropped"] for t in got.json())
     assert {t["name"]: t["media_type"] for t in got.json()}["mss"] == "text/x-matlab"
 
@@ -55,6 +55,18 @@ def test_the_mss_file_is_named_as_its_function(client: TestClient) -> None:
     assert got.status_code == 200, got.text
     assert 'filename="fig5_myring.m"' in got.headers["content-disposition"]
     assert got.text.startswith("function [xdot, U, M, P] = fig5_myring(x, ui)")
+
+
+def test_the_stonefish_and_holoocean_files_come_from_the_registry(client: TestClient) -> None:
+    created = client.post("/designs", json=design_doc("remus100"))
+    assert created.status_code == 201, created.text
+    got = client.get(f"/designs/{created.json()['id']}/exports/stonefish")
+    assert got.status_code == 200, got.text
+    assert 'filename="remus100.scn"' in got.headers["content-disposition"]
+    assert ET.fromstring(got.text.split("-->", 1)[1]).find("robot").get("name") == "remus100"
+    doc = design_doc("fig5-myring")
+    level = client.post("/exports/holoocean", json={**doc, "mass": {**doc["mass"], "zg_m": 0.0}})
+    assert level.status_code == 422 and level.json()["field"] == "mass.zg_m", level.text
 
 
 def test_stored_design_export_warns_of_explicit_added_mass(client: TestClient) -> None:

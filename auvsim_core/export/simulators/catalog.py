@@ -12,7 +12,7 @@ from functools import partial
 
 from auvsim_core.design import MAX_SPEED_M_S, Design
 from auvsim_core.errors import DesignError, SimulationError
-from auvsim_core.export.simulators import gz_sim, mss, pvs, uuv
+from auvsim_core.export.simulators import gz_sim, holoocean, mss, pvs, stonefish, uuv
 from auvsim_core.export.simulators.file import Export
 from auvsim_core.export.simulators.vehicle import ExportVehicle, Reduction, export_vehicle
 
@@ -123,6 +123,26 @@ TARGETS: dict[str, Target] = {
             pvs.REDUCTIONS,
             pvs.write_py,
             mss.function_name,
+        ),
+        Target(
+            "stonefish",
+            "Stonefish: a robot scenario file for <include> (a submerged cylinder's mass, inertia, CG and "
+            "drag weights, rudder actuators, a thruster); its body hydrodynamics are its own",
+            "application/xml",
+            "scn",
+            "exports.md#stonefish",
+            stonefish.REDUCTIONS,
+            stonefish.write_scn,
+        ),
+        Target(
+            "holoocean",
+            "HoloOcean (its Fossen-based torpedo): the agent's dynamics and actuator parameters as a "
+            "scenario fragment; its hull model is a spheroid's of the design's size",
+            "application/json",
+            "json",
+            "exports.md#holoocean",
+            holoocean.REDUCTIONS,
+            holoocean.write_json,
         ),
     )
 }

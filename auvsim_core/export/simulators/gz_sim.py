@@ -41,8 +41,8 @@ from auvsim_core.export.simulators.vehicle import (
     ExportVehicle,
     coupling_correction,
     damping_tensors,
-    dropped_shares,
     fin_roll_damping,
+    flow_normal_fin_lift_note,
     header_lines,
     to_flu,
 )
@@ -276,8 +276,8 @@ def write_sdf(vehicle: ExportVehicle, legacy: bool = False) -> str:
     _add(th, "alpha_2", float(net * k1 / (2.0 * math.pi)))
     _add(th, "wake_fraction", float(prop.wake_fraction))
 
-    notes = _notes(vehicle, legacy)
-    shares = dropped_shares(vehicle)
+    shares, fin_law = flow_normal_fin_lift_note(vehicle)
+    notes = (*_notes(vehicle, legacy), fin_law)
     head = header_lines(
         vehicle,
         "gz-sim-legacy" if legacy else "gz-sim",
@@ -332,7 +332,7 @@ def _notes(vehicle: ExportVehicle, legacy: bool) -> tuple[str, ...]:
         "fins: LiftDrag on base_link at each pair's lift point on the axis (their roll damping, AUVSIM's "
         "strip Kup of the fins, is in the hydrodynamics system's <kUP>); LiftDrag's lift is normal to the "
         "local flow and goes with its speed squared, AUVSIM's is normal to the axis and goes with u^2 "
-        "(a difference of the target's law, not a dropped term); command each <fin>_joint with AUVSIM's "
+        "(a difference of the target's law: its share below); command each <fin>_joint with AUVSIM's "
         "deflection (cla carries the hull-fin interference over the deflection's, "
         "control_joint_rad_to_cl the deflection)",
         "buoyancy: add the buoyancy system to the world with <uniform_fluid_density> "

@@ -26,14 +26,14 @@ from dataclasses import replace
 
 import numpy as np
 
-from auvsim_core.dynamics.model import VehicleModel
 from auvsim_core.export.simulators.vehicle import (
     CROSS_FLOW,
     FIN_LIFT,
     ExportVehicle,
     Reduction,
-    dropped_shares,
+    flow_normal_fin_lift_note,
     header_lines,
+    thrust_at_trim,
     without_terms,
 )
 
@@ -43,13 +43,6 @@ TWO_VELOCITY_PRODUCTS = (
     "Xvr", "Xwq", "Xrr", "Xqq", "Ywp", "Ypq", "Zvp", "Zrp", "Mvp", "Mrp", "Nwp", "Npq",
 )  # fmt: skip
 """Products of two velocities other than u: ``linear_damping_forward_speed`` multiplies by u alone."""
-
-
-def _thrust_at_trim(model: VehicleModel, speed_m_s: float) -> VehicleModel:
-    prop = model.propulsion
-    j0 = prop.advance_ratio(model.trim_rps(speed_m_s), speed_m_s)
-    kt0 = float(np.polyval(prop.kt[::-1], j0))
-    return replace(model, propulsion=replace(prop, kt=(kt0, 0.0, 0.0), kq=(0.0, 0.0, 0.0)))
 
 
 REDUCTIONS = (
@@ -78,7 +71,7 @@ REDUCTIONS = (
     Reduction(
         "K_T(J) held at its trim value (the Basic conversion's thrust goes with omega|omega| alone) and the "
         "propeller's torque K_Q",
-        _thrust_at_trim,
+        thrust_at_trim,
     ),
 )
 """What uuv_simulator cannot hold of AUVSIM's model, in the order applied."""
@@ -266,8 +259,8 @@ def write_xacro(vehicle: ExportVehicle) -> str:
         f"buoyancy: the plugin's fluid_density x volume x the world's gravity; set the world's gravity "
         f"{design.fluid.gravity_m_s2:.6g} m/s^2 (the design's; Gazebo's default is 9.8)",
     )
-    shares = dropped_shares(vehicle)
-    head = header_lines(vehicle, "uuv", WRITTEN_FOR, shares, notes)
+    shares, fin_law = flow_normal_fin_lift_note(vehicle)
+    head = header_lines(vehicle, "uuv", WRITTEN_FOR, shares, (*notes, fin_law))
     ET.indent(robot)
     comment = "\n".join(line.replace("--", "- -") for line in head)
     return f'<?xml version="1.0"?>\n<!--\n{comment}\n-->\n{ET.tostring(robot, encoding="unicode")}\n'

@@ -15,6 +15,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, replace
+from functools import partial
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -236,6 +237,27 @@ def linear_thrust(model: VehicleModel, speed_m_s: float) -> VehicleModel:
     return replace(
         model, propulsion=replace(prop, kt=(k0 - k2 * j0**2, k1 + 2.0 * k2 * j0, 0.0), kq=(0.0, 0.0, 0.0))
     )
+
+
+def thrust_at_trim(model: VehicleModel, speed_m_s: float) -> VehicleModel:
+    """K_T(J) held at its value at the self-propulsion J, and no propeller torque.
+
+    Parameters
+    ----------
+    model : VehicleModel
+        A model.
+    speed_m_s : float
+        The straight-run speed whose trim gives J₀ [m/s].
+
+    Returns
+    -------
+    VehicleModel
+        The same propeller with K_T = K_T(J₀) and K_Q = 0 (thrust with n² alone).
+    """
+    prop = model.propulsion
+    j0 = prop.advance_ratio(model.trim_rps(speed_m_s), speed_m_s)
+    kt0 = float(np.polyval(prop.kt[::-1], j0))
+    return replace(model, propulsion=replace(prop, kt=(kt0, 0.0, 0.0), kq=(0.0, 0.0, 0.0)))
 
 
 def without_terms(*names: str) -> Callable[[VehicleModel, float], VehicleModel]:
@@ -508,6 +530,80 @@ def dropped_shares(
 
     out = [share(r.label, wrenches[i] - wrenches[i + 1]) for i, r in enumerate(vehicle.reductions)]
     return out + [share(label, fn(rows)) for label, fn in extra]
+
+
+FLOW_NORMAL_FIN_LIFT = (
+    "the fins' lift normal to the local flow and going with its speed squared (AUVSIM's is normal to the "
+    "axis and goes with u^2): a forward or backward component L sin(beta) at the flow's angle beta, and "
+    "(1 + tan^2 beta) on the side force"
+)
+"""A difference of the target's fin law (gz-sim's LiftDrag, uuv_simulator's TwoLines), not a term it drops."""
+
+
+def flow_normal_fin_lift(model: VehicleModel, rows: FloatArray) -> FloatArray:
+    """What a fin lift normal to the local flow, with that flow's speed squared, adds to the model's.
+
+    gz-sim's LiftDrag (``LiftDrag.cc``) and uuv_simulator's TwoLines (``LiftDragModel.cc``) give a
+    fin's lift ½ρV²A C_L normal to the flow V in the fin's plane; AUVSIM's is C u² α_eff normal to the
+    axis (``dynamics/rhs.fin_forces``). At a pair's lift point the flow is (u, v + x_r r) for the
+    rudder and (u, w − x_s q) for the stern plane, at β = atan2(·, u); the same lift coefficient
+    normal to it is the axis-normal lift Y times (1 + tan²β), turned by β: (−Y' sin β, Y' cos β)
+    (a lift does no work on the flow). Both pairs, with the model's own effective angle α_eff.
+
+    Parameters
+    ----------
+    model : VehicleModel
+        A model with linear fin lift (:func:`linear_fin_lift`).
+    rows : (n, 8) float array
+        States u, v, w, p, q, r, δr, δs [SI, rad] through the water.
+
+    Returns
+    -------
+    (n, 6) float array
+        The target's fin force less AUVSIM's, X, Y, Z [N], K, M, N [N m], FRD.
+    """
+    from auvsim_core.dynamics.rhs import effective_angles  # the simulator's module: loaded when written
+
+    c = model.coefficient
+    out = np.zeros((len(rows), 6))
+    for i, row in enumerate(rows):
+        u, v, w, _, q, r = row[:6]
+        er, es = effective_angles(model, row[:6], float(row[6]), float(row[7]))
+        for side, moment, lift, arm, flow in (
+            (1, 5, c("Yuudr") * u**2 * er, c("Nuudr") / c("Yuudr"), v + model.x_rudder_m * r),
+            (2, 4, c("Zuuds") * u**2 * es, c("Muuds") / c("Zuuds"), w - model.x_stern_m * q),
+        ):
+            beta = math.atan2(flow, u)
+            target = lift * (1.0 + math.tan(beta) ** 2)
+            out[i, 0] -= target * math.sin(beta)
+            out[i, side] += target * math.cos(beta) - lift
+            out[i, moment] += arm * (target * math.cos(beta) - lift)
+    return out
+
+
+def flow_normal_fin_lift_note(vehicle: ExportVehicle) -> tuple[list[Share], str]:
+    """The dropped items' shares and the header line of the fin law's difference (its share alike).
+
+    Parameters
+    ----------
+    vehicle : ExportVehicle
+        The exported vehicle of a target with LiftDrag's or TwoLines' fin law.
+
+    Returns
+    -------
+    shares : list of Share
+        :func:`dropped_shares`.
+    note : str
+        What :func:`flow_normal_fin_lift` adds to the kept model, with its share over the turn.
+    """
+    *shares, added = dropped_shares(
+        vehicle, ((FLOW_NORMAL_FIN_LIFT, partial(flow_normal_fin_lift, vehicle.kept)),)
+    )
+    note = (
+        "added by the target's fin law (not a dropped term; the round trip's reference, AUVSIM's run of the "
+        f"kept model, lacks it), its share as the dropped items': {added.text()}"
+    )
+    return shares, note
 
 
 def header_lines(
