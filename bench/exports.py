@@ -37,6 +37,7 @@ from test_export_gz_sim import (  # the force laws live in the tests, independen
     GzVehicle,
     auvsim_run,
     fly,
+    less_fin_law,
     overshoots,
     round_trip_design,
     tactical_diameter,
@@ -45,34 +46,25 @@ from test_export_gz_sim import (  # the force laws live in the tests, independen
 from auvsim_core.dynamics.model import VehicleModel
 from auvsim_core.export.simulators.catalog import TARGETS
 from auvsim_core.export.simulators.vehicle import (
-    FLU_FLIP,
     dropped_shares,
     export_vehicle,
-    flow_normal_fin_lift,
 )
-
-
-def less_fin_law(cls: type, kept: VehicleModel) -> type:
-    """The target's law (a test's class) with the fin lift's difference from AUVSIM's taken out."""
-
-    class Less(cls):
-        def fin_wrench(self, nu: np.ndarray, dr: float, ds: float) -> np.ndarray:
-            row = np.concatenate([FLU_FLIP * nu, [dr, ds]])[None, :]
-            return super().fin_wrench(nu, dr, ds) - FLU_FLIP * flow_normal_fin_lift(kept, row)[0]
-
-    return Less
 
 
 def uuv_flyer(text: str, kept: VehicleModel | None = None) -> Callable[..., dict[str, Any]]:
     path = Path(tempfile.mkdtemp()) / "vehicle.xacro"
     path.write_text(text)
-    cls = test_export_uuv.UuvVehicle if kept is None else less_fin_law(test_export_uuv.UuvVehicle, kept)
+    cls = (
+        test_export_uuv.UuvVehicle
+        if kept is None
+        else less_fin_law(test_export_uuv.UuvVehicle, kept, sweep=False)
+    )
     sim = cls(path)
     return lambda t, rudder, stern, speed: test_export_uuv.fly(sim, t, rudder, stern, speed)
 
 
 def gz_flyer(text: str, kept: VehicleModel | None = None) -> Callable[..., dict[str, Any]]:
-    sim = (GzVehicle if kept is None else less_fin_law(GzVehicle, kept))(text)
+    sim = (GzVehicle if kept is None else less_fin_law(GzVehicle, kept, sweep=True))(text)
     return lambda t, rudder, stern, speed: fly(sim, t, rudder, stern, speed)
 
 

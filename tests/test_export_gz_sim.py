@@ -28,9 +28,15 @@ from scipy.integrate import solve_ivp
 
 from auvsim_core.api import library, load_design
 from auvsim_core.design import Design
+from auvsim_core.dynamics.model import VehicleModel
 from auvsim_core.dynamics.rhs import reference_rhs
 from auvsim_core.export.simulators import gz_sim
-from auvsim_core.export.simulators.vehicle import ExportVehicle, export_vehicle
+from auvsim_core.export.simulators.vehicle import (
+    FLU_FLIP,
+    ExportVehicle,
+    export_vehicle,
+    flow_normal_fin_lift,
+)
 from auvsim_core.maneuvers.scenario import parse_scenario
 from auvsim_core.simulation.measure import measure
 
@@ -230,6 +236,19 @@ class GzVehicle:
         return np.linalg.solve(self.m_total, tau)
 
 
+def less_fin_law(cls: type, kept: VehicleModel, sweep: bool) -> type:
+    """A target's law (``GzVehicle``, tests/test_export_uuv.py's ``UuvVehicle``) with the fin lift's
+    difference from AUVSIM's taken out: what the header says the target adds, the pair-level
+    ``vehicle.flow_normal_fin_lift`` (``sweep``: LiftDrag's cos²Λ too)."""
+
+    class Less(cls):
+        def fin_wrench(self, nu: np.ndarray, dr: float, ds: float) -> np.ndarray:
+            row = np.concatenate([FLU_FLIP * nu, [dr, ds]])[None, :]
+            return super().fin_wrench(nu, dr, ds) - FLU_FLIP * flow_normal_fin_lift(kept, row, sweep)[0]
+
+    return Less
+
+
 def euler_kinematics(nu: np.ndarray, phi: float, theta: float, psi: float) -> np.ndarray:
     """Fossen 2011, Eq. 2.18 and 2.29 (any right-handed world and body axes)."""
     cf, sf, ct, st, cp, sp = (
@@ -405,6 +424,28 @@ def test_round_trip_turn_and_zigzag() -> None:
     ]
     assert len(ours_os) == 2
     assert np.abs(np.array(theirs_os) - ours_os).max() < 1.0  # the issue's bound: 1°
+
+
+def test_remus100s_round_trip_is_the_kept_model_plus_the_fin_law_the_header_states() -> None:
+    # remus100's 20/20 zigzag: the file's second overshoot is 2.5 deg off AUVSIM's kept model's (the
+    # bench's figure), which lacks the term the header adds for LiftDrag (its lift normal to the local
+    # flow in the fin's plane, with that flow's speed squared and cos^2 of the spanwise flow); with that
+    # term taken out of gz-sim's law the round trip meets the issue's bounds
+    vehicle, text = exported("remus100", False)
+    gz = less_fin_law(GzVehicle, vehicle.kept, sweep=True)(text)
+    turn = auvsim_run(vehicle, TURN, 30.0)
+    cols = turn.run.columns
+    path = fly(gz, cols.kernel("t")[::20], cols.kernel("rudder")[::20], cols.kernel("stern")[::20], 1.0)
+    assert tactical_diameter(path, TURN["start_s"]) == pytest.approx(
+        turn.metrics["tactical_diameter_m"], rel=0.05
+    )
+    zig = auvsim_run(vehicle, ZIGZAG, 20.0)
+    cols = zig.run.columns
+    t = cols.kernel("t")[::20]
+    path = fly(gz, t, cols.kernel("rudder")[::20], cols.kernel("stern")[::20], 1.0)
+    theirs = overshoots(path, t, cols.kernel("rudder_cmd")[::20], ZIGZAG["switch_deg"], ZIGZAG["start_s"])[:2]
+    ours = zig.metrics["overshoot_angles_deg"][:2]
+    assert len(ours) == 2 and np.abs(np.array(theirs) - ours).max() < 1.0
 
 
 def sample_states(vehicle: ExportVehicle) -> np.ndarray:

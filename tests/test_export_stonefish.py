@@ -31,23 +31,12 @@ ORIGIN = ({"xyz", "rpy"}, set(), set())
 PARSER: dict[str, tuple[set[str], set[str], set[str]]] = {
     "scenario": (set(), set(), {"looks", "robot"}),
     "looks": (set(), set(), {"look"}),
-    "look": (
-        {"name"},
-        {
-            "rgb",
-            "hsv",
-            "temperature",
-            "gray",
-            "roughness",
-            "metalness",
-            "reflectivity",
-            "texture",
-            "normal_map",
-            "uv_mode",
-            "uv_scale",
-        },
+    "looks/look": (
+        {"name", "roughness"},
+        {"rgb", "hsv", "temperature", "gray", "metalness", "reflectivity", "texture", "normal_map"},
         set(),
     ),
+    "look": ({"name"}, {"uv_mode", "uv_scale"}, set()),  # a body's or a mesh's
     "robot": (
         {"name", "fixed", "self_collisions"},
         {"algorithm"},
@@ -106,9 +95,11 @@ OBLIGATORY = {
 }
 
 
-def check(el: ET.Element, actuator: str = "") -> None:
+def check(el: ET.Element, actuator: str = "", parent: str = "") -> None:
     """``el`` and its children are what the parser reads at their place."""
-    key = f"{actuator}/{el.tag}" if el.tag == "specs" else el.tag
+    key = (
+        f"{actuator}/{el.tag}" if el.tag == "specs" else f"{parent}/{el.tag}" if parent == "looks" else el.tag
+    )
     assert key in PARSER, f"<{el.tag}> is not read by Stonefish's parser here"
     required, optional, children = PARSER[key]
     assert required <= set(el.attrib), f"<{el.tag}> lacks {required - set(el.attrib)}"
@@ -117,7 +108,7 @@ def check(el: ET.Element, actuator: str = "") -> None:
     assert OBLIGATORY.get(kind, set()) <= {c.tag for c in el}, f"<{el.tag}> lacks {OBLIGATORY[kind]}"
     for c in el:
         assert c.tag in children, f"<{c.tag}> is not read inside <{el.tag}>"
-        check(c, el.get("type", "") if el.tag == "actuator" else actuator)
+        check(c, el.get("type", "") if el.tag == "actuator" else actuator, el.tag)
 
 
 def numbers(text: str | None) -> np.ndarray:

@@ -31,6 +31,7 @@ from test_export_gz_sim import (
     auvsim_run,
     euler_kinematics,
     header_number,
+    less_fin_law,
     overshoots,
     round_trip_design,
     skew,
@@ -229,6 +230,30 @@ def test_round_trip_turn_and_zigzag(fig5: tuple[ExportVehicle, Path]) -> None:
     theirs = overshoots(path_, t, cols.kernel("rudder_cmd")[::20], ZIGZAG["switch_deg"], ZIGZAG["start_s"])[
         :2
     ]
+    ours = zig.metrics["overshoot_angles_deg"][:2]
+    assert len(ours) == 2 and np.abs(np.array(theirs) - ours).max() < 1.0
+
+
+def test_remus100s_round_trip_is_the_kept_model_plus_the_fin_law_the_header_states(tmp_path: Path) -> None:
+    # remus100's 20/20 zigzag: the file's second overshoot is 5.8 deg off AUVSIM's kept model's (the
+    # bench's figure); the cause is TwoLines' lift, normal to the local flow with its speed squared,
+    # the term the header adds (the plugin's force at the centre of mass moves it by 0.2 deg): with
+    # that term taken out of uuv_simulator's law the round trip meets the issue's bounds
+    vehicle = export_vehicle(round_trip_design("remus100"), 1.0, uuv.REDUCTIONS)
+    path = tmp_path / "remus100.xacro"
+    path.write_text(uuv.write_xacro(vehicle))
+    sim = less_fin_law(UuvVehicle, vehicle.kept, sweep=False)(path)
+    turn = auvsim_run(vehicle, TURN, 30.0)
+    cols = turn.run.columns
+    flown = fly(sim, cols.kernel("t")[::20], cols.kernel("rudder")[::20], cols.kernel("stern")[::20], 1.0)
+    ours_td = turn.metrics["tactical_diameter_m"]
+    assert tactical_diameter(flown, TURN["start_s"]) == pytest.approx(ours_td, rel=0.05)
+    zig = auvsim_run(vehicle, ZIGZAG, 20.0)
+    cols = zig.run.columns
+    t = cols.kernel("t")[::20]
+    flown = fly(sim, t, cols.kernel("rudder")[::20], cols.kernel("stern")[::20], 1.0)
+    command = cols.kernel("rudder_cmd")[::20]
+    theirs = overshoots(flown, t, command, ZIGZAG["switch_deg"], ZIGZAG["start_s"])[:2]
     ours = zig.metrics["overshoot_angles_deg"][:2]
     assert len(ours) == 2 and np.abs(np.array(theirs) - ours).max() < 1.0
 

@@ -276,7 +276,7 @@ def write_sdf(vehicle: ExportVehicle, legacy: bool = False) -> str:
     _add(th, "alpha_2", float(net * k1 / (2.0 * math.pi)))
     _add(th, "wake_fraction", float(prop.wake_fraction))
 
-    shares, fin_law = flow_normal_fin_lift_note(vehicle)
+    shares, fin_law = flow_normal_fin_lift_note(vehicle, sweep=True)
     notes = (*_notes(vehicle, legacy), fin_law)
     head = header_lines(
         vehicle,

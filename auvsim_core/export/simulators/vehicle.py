@@ -533,22 +533,26 @@ def dropped_shares(
 
 
 FLOW_NORMAL_FIN_LIFT = (
-    "the fins' lift normal to the local flow and going with its speed squared (AUVSIM's is normal to the "
-    "axis and goes with u^2): a forward or backward component L sin(beta) at the flow's angle beta, and "
-    "(1 + tan^2 beta) on the side force"
+    "the fins' lift normal to the local flow in the fin's plane and going with that flow's speed squared "
+    "(AUVSIM's is normal to the axis and goes with u^2): a forward or backward component L sin(beta) at "
+    "the flow's angle beta, and (1 + tan^2 beta) on the side force"
 )
 """A difference of the target's fin law (gz-sim's LiftDrag, uuv_simulator's TwoLines), not a term it drops."""
+SWEPT_FIN_LIFT = "; LiftDrag's cos^2 of the flow's angle to the fin's plane on the incidence's lift"
+"""gz-sim's LiftDrag also scales the incidence's lift by cos²Λ of the flow along the span."""
 
 
-def flow_normal_fin_lift(model: VehicleModel, rows: FloatArray) -> FloatArray:
+def flow_normal_fin_lift(model: VehicleModel, rows: FloatArray, sweep: bool = False) -> FloatArray:
     """What a fin lift normal to the local flow, with that flow's speed squared, adds to the model's.
 
     gz-sim's LiftDrag (``LiftDrag.cc``) and uuv_simulator's TwoLines (``LiftDragModel.cc``) give a
     fin's lift ½ρV²A C_L normal to the flow V in the fin's plane; AUVSIM's is C u² α_eff normal to the
-    axis (``dynamics/rhs.fin_forces``). At a pair's lift point the flow is (u, v + x_r r) for the
-    rudder and (u, w − x_s q) for the stern plane, at β = atan2(·, u); the same lift coefficient
-    normal to it is the axis-normal lift Y times (1 + tan²β), turned by β: (−Y' sin β, Y' cos β)
-    (a lift does no work on the flow). Both pairs, with the model's own effective angle α_eff.
+    axis (``dynamics/rhs.fin_forces``). At a pair's lift point the flow in the pair's plane is
+    (u, v + x_r r) for the rudder and (u, w − x_s q) for the stern plane, at β = atan2(·, u); the
+    same lift coefficient normal to it is the axis-normal lift Y times (1 + tan²β), turned by β:
+    (−Y' sin β, Y' cos β) (a lift does no work on the flow). With ``sweep``, LiftDrag's
+    ``cla α cos²Λ``: the incidence's part of α_eff scaled by cos²Λ, sin Λ the flow along the span
+    (w − x_r q at the rudder, v + x_s r at the stern plane) over the flow's speed.
 
     Parameters
     ----------
@@ -556,6 +560,8 @@ def flow_normal_fin_lift(model: VehicleModel, rows: FloatArray) -> FloatArray:
         A model with linear fin lift (:func:`linear_fin_lift`).
     rows : (n, 8) float array
         States u, v, w, p, q, r, δr, δs [SI, rad] through the water.
+    sweep : bool
+        LiftDrag's cos²Λ on the incidence's lift (gz-sim), or not (uuv_simulator's TwoLines).
 
     Returns
     -------
@@ -568,26 +574,32 @@ def flow_normal_fin_lift(model: VehicleModel, rows: FloatArray) -> FloatArray:
     out = np.zeros((len(rows), 6))
     for i, row in enumerate(rows):
         u, v, w, _, q, r = row[:6]
-        er, es = effective_angles(model, row[:6], float(row[6]), float(row[7]))
-        for side, moment, lift, arm, flow in (
-            (1, 5, c("Yuudr") * u**2 * er, c("Nuudr") / c("Yuudr"), v + model.x_rudder_m * r),
-            (2, 4, c("Zuuds") * u**2 * es, c("Muuds") / c("Zuuds"), w - model.x_stern_m * q),
-        ):
+        dr, ds = float(row[6]), float(row[7])
+        er, es = effective_angles(model, row[:6], dr, ds)
+        xr, xs = model.x_rudder_m, model.x_stern_m
+        for side, moment, coefficient, arm, delta, eff, flow, span in (
+            (1, 5, c("Yuudr"), c("Nuudr") / c("Yuudr"), dr, er, v + xr * r, w - xr * q),
+            (2, 4, c("Zuuds"), c("Muuds") / c("Zuuds"), ds, es, w - xs * q, v + xs * r),
+        ):  # fmt: skip
             beta = math.atan2(flow, u)
-            target = lift * (1.0 + math.tan(beta) ** 2)
+            cos2 = 1.0 - span**2 / (u**2 + flow**2 + span**2) if sweep else 1.0
+            lift = coefficient * u**2 * eff
+            target = coefficient * (u**2 + flow**2) * (delta + (eff - delta) * cos2)
             out[i, 0] -= target * math.sin(beta)
             out[i, side] += target * math.cos(beta) - lift
             out[i, moment] += arm * (target * math.cos(beta) - lift)
     return out
 
 
-def flow_normal_fin_lift_note(vehicle: ExportVehicle) -> tuple[list[Share], str]:
+def flow_normal_fin_lift_note(vehicle: ExportVehicle, sweep: bool = False) -> tuple[list[Share], str]:
     """The dropped items' shares and the header line of the fin law's difference (its share alike).
 
     Parameters
     ----------
     vehicle : ExportVehicle
         The exported vehicle of a target with LiftDrag's or TwoLines' fin law.
+    sweep : bool
+        LiftDrag's cos²Λ too (:func:`flow_normal_fin_lift`).
 
     Returns
     -------
@@ -596,8 +608,9 @@ def flow_normal_fin_lift_note(vehicle: ExportVehicle) -> tuple[list[Share], str]
     note : str
         What :func:`flow_normal_fin_lift` adds to the kept model, with its share over the turn.
     """
+    label = FLOW_NORMAL_FIN_LIFT + (SWEPT_FIN_LIFT if sweep else "")
     *shares, added = dropped_shares(
-        vehicle, ((FLOW_NORMAL_FIN_LIFT, partial(flow_normal_fin_lift, vehicle.kept)),)
+        vehicle, ((label, partial(flow_normal_fin_lift, vehicle.kept, sweep=sweep)),)
     )
     note = (
         "added by the target's fin law (not a dropped term; the round trip's reference, AUVSIM's run of the "
