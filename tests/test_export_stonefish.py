@@ -16,6 +16,7 @@ from __future__ import annotations
 import math
 import re
 import xml.etree.ElementTree as ET
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -240,6 +241,19 @@ def test_the_file_is_what_stonefishs_parser_reads(fig5: tuple) -> None:
     assert len(sim.rudders) == 4 and all(
         f["max_angle"] == pytest.approx(k.max_deflection_rad) for f in sim.rudders
     )
+
+
+def test_the_principal_axes_turn_the_inertia_about_the_cg(fig5: tuple) -> None:
+    vehicle, _, _ = fig5
+    aft = replace(vehicle, kept=replace(vehicle.kept, xg_m=-0.04))  # a product I_xz = m x_g z_g about the CG
+    moments, pitch = stonefish.principal_inertia(aft)
+    k = aft.kept
+    rg = np.array([k.xg_m, 0.0, k.zg_m])
+    i_g = np.diag(k.inertia_kg_m2) - k.mass_kg * (
+        rg @ rg * np.eye(3) - np.outer(rg, rg)
+    )  # Fossen 2011, Eq. 3.37
+    turn = rotation(np.array([0.0, pitch, 0.0]))  # <cg rpy>, as ParseTransform reads it
+    assert i_g[0, 2] != 0.0 and turn @ np.diag(moments) @ turn.T == pytest.approx(i_g, abs=1e-12)
 
 
 def test_the_drag_and_the_rudders_are_the_kept_models(fig5: tuple) -> None:

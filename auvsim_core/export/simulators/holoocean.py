@@ -138,8 +138,9 @@ HOLOOCEAN_GRAVITY_M_S2 = 9.81
 """The gravity ``set_torpedo_parameters`` uses (fixed in its source; the design's is not read)."""
 
 WRITTEN_FOR = (
-    "HoloOcean 2.x with its Fossen dynamics (holoocean.fossen_dynamics.torpedo: "
-    "configure_torpedo_from_scenario, set_torpedo_parameters, set_torpedo_actuator_parameters)"
+    "HoloOcean's Fossen dynamics (byu-holoocean, holoocean/fossen_dynamics/torpedo.py with "
+    "configure_torpedo_from_scenario, set_torpedo_parameters, set_torpedo_actuator_parameters; the "
+    "release is not named in that file)"
 )
 
 

@@ -81,8 +81,8 @@ REDUCTIONS = (
 """What Stonefish cannot hold of AUVSIM's model, in the order applied."""
 
 WRITTEN_FOR = (
-    "Stonefish 1.5 (patrykcieslak/stonefish, 2026): a scenario file for <include> in a main scenario, "
-    "the robot's base link a submerged cylinder with <mass>, <inertia>, <cg> and <hydrodynamics>, "
+    "Stonefish 1.6 (patrykcieslak/stonefish b21eb8e, 2026): a scenario file for <include> in a main "
+    "scenario, the robot's base link a submerged cylinder with <mass>, <inertia>, <cg> and <hydrodynamics>, "
     "rudder actuators and a thruster (zero_order rotor, quadratic thrust)"
 )
 
@@ -142,8 +142,8 @@ def principal_inertia(vehicle: ExportVehicle) -> tuple[np.ndarray, float]:
     k = vehicle.kept
     rg = np.array([k.xg_m, 0.0, k.zg_m])
     i_g = np.diag(k.inertia_kg_m2) - k.mass_kg * (rg @ rg * np.eye(3) - np.outer(rg, rg))
-    # R_y(θ)ᵀ I R_y(θ) diagonal: tan 2θ = −2 I_xz / (I_zz − I_xx) with R_y(θ) x = (cos θ, 0, −sin θ)
-    pitch = 0.5 * math.atan2(-2.0 * i_g[0, 2], i_g[2, 2] - i_g[0, 0])
+    # R_y(θ)ᵀ I R_y(θ) diagonal: its xz term ½ sin 2θ (I_xx − I_zz) + cos 2θ I_xz = 0
+    pitch = 0.5 * math.atan2(2.0 * i_g[0, 2], i_g[2, 2] - i_g[0, 0])
     c, s = math.cos(pitch), math.sin(pitch)
     rot = np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
     return np.diag(rot.T @ i_g @ rot).copy(), pitch
