@@ -12,10 +12,11 @@ Gazebo's links are x forward, y left, z up (FLU). :func:`to_flu` is the one conv
 
 from __future__ import annotations
 
+import json
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, replace
-from functools import partial
+from functools import lru_cache, partial
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -442,6 +443,9 @@ def hydrodynamic_wrench(model: VehicleModel, row: FloatArray, n_rps: float) -> F
 def turning_states(design: Design, every: int = 25) -> tuple[FloatArray, float]:
     """The states of AUVSIM's run of the paper's 15° turning circle (``scenarios/turning.json``).
 
+    The run is kept for the last designs asked (an export's shares and a target's own figures ask
+    it of the same design): a design's document determines it.
+
     Parameters
     ----------
     design : Design
@@ -452,16 +456,22 @@ def turning_states(design: Design, every: int = 25) -> tuple[FloatArray, float]:
     Returns
     -------
     rows : (n, 8) float array
-        u, v, w, p, q, r, δr, δs [SI, rad] through the water.
+        u, v, w, p, q, r, δr, δs [SI, rad] through the water (a copy).
     n_rps : float
         The run's propeller rate [1/s].
     """
+    rows, n_rps = _turning_run(json.dumps(design.document, sort_keys=True), every)
+    return rows.copy(), n_rps
+
+
+@lru_cache(maxsize=16)
+def _turning_run(document: str, every: int) -> tuple[FloatArray, float]:
     from auvsim_core import library
     from auvsim_core.maneuvers.scenario import parse_scenario
     from auvsim_core.simulation.runner import run
 
     doc = library.load("scenarios", "turning")
-    scenario = parse_scenario({**doc, "design": design.document, "output_every": every})
+    scenario = parse_scenario({**doc, "design": json.loads(document), "output_every": every})
     done = run(scenario)
     c = done.columns
     rows = np.column_stack([c.kernel(n) for n in ("ur", "vr", "wr", "p", "q", "r", "rudder", "stern")])
