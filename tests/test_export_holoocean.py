@@ -100,3 +100,6 @@ def test_a_design_holoocean_cannot_express_is_named() -> None:
     level = load_design({**doc, "mass": {**doc["mass"], "zg_m": 0.0}})
     with pytest.raises(DesignError, match="zg_m"):
         export(level, "holoocean")
+    undamped = load_design({**doc, "derivatives_override": {"Nur": 0.0}})  # the hull's Nur then > 0
+    with pytest.raises(DesignError, match="Nur < 0"):
+        export(undamped, "holoocean")

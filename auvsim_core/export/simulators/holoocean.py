@@ -195,8 +195,9 @@ def parameters(vehicle: ExportVehicle) -> tuple[dict[str, object], dict[str, obj
     ------
     DesignError
         A fin layout HoloOcean has no place for (its fins are equal and equally spaced: a cruciform of
-        two rudders and two stern planes, or none), or a CG not below the CB (HoloOcean's roll and
-        pitch damping ratios are of the pendulum's frequency √(W z_g / M)).
+        two rudders and two stern planes), a CG not below the CB (HoloOcean's roll and pitch damping
+        ratios are of the pendulum's frequency √(W z_g / M)), or no yaw or pitch damping (Nur, Muq not
+        negative: its time constant and damping ratio would be infinite or negative).
     """
     k = vehicle.kept
     design = vehicle.design
@@ -205,6 +206,12 @@ def parameters(vehicle: ExportVehicle) -> tuple[dict[str, object], dict[str, obj
         raise DesignError("fins", sorted(fins), "two rudders and two stern planes (HoloOcean's equal fins)")
     if k.zg_m <= 0.0:
         raise DesignError("mass.zg_m", k.zg_m, "> 0 (HoloOcean's damping ratios need a CG below the CB)")
+    if not (k.coefficient("Nur") < 0.0 and k.coefficient("Muq") < 0.0):
+        raise DesignError(
+            "derivatives",
+            (k.coefficient("Nur"), k.coefficient("Muq")),
+            "Nur < 0 and Muq < 0 (HoloOcean's yaw and pitch damping are a time constant and a damping ratio)",
+        )
     rho = design.fluid.density_kg_m3
     length, diam, u0 = design.hull.length_m, design.hull.diameter_m, vehicle.speed_m_s
     c = k.coefficient
