@@ -12,9 +12,11 @@ Gazebo's links are x forward, y left, z up (FLU). :func:`to_flu` is the one conv
 
 from __future__ import annotations
 
+import json
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, replace
+from functools import lru_cache, partial
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -238,6 +240,27 @@ def linear_thrust(model: VehicleModel, speed_m_s: float) -> VehicleModel:
     )
 
 
+def thrust_at_trim(model: VehicleModel, speed_m_s: float) -> VehicleModel:
+    """K_T(J) held at its value at the self-propulsion J, and no propeller torque.
+
+    Parameters
+    ----------
+    model : VehicleModel
+        A model.
+    speed_m_s : float
+        The straight-run speed whose trim gives J₀ [m/s].
+
+    Returns
+    -------
+    VehicleModel
+        The same propeller with K_T = K_T(J₀) and K_Q = 0 (thrust with n² alone).
+    """
+    prop = model.propulsion
+    j0 = prop.advance_ratio(model.trim_rps(speed_m_s), speed_m_s)
+    kt0 = float(np.polyval(prop.kt[::-1], j0))
+    return replace(model, propulsion=replace(prop, kt=(kt0, 0.0, 0.0), kq=(0.0, 0.0, 0.0)))
+
+
 def without_terms(*names: str) -> Callable[[VehicleModel, float], VehicleModel]:
     """A reduction that zeroes force-model coefficients.
 
@@ -420,6 +443,9 @@ def hydrodynamic_wrench(model: VehicleModel, row: FloatArray, n_rps: float) -> F
 def turning_states(design: Design, every: int = 25) -> tuple[FloatArray, float]:
     """The states of AUVSIM's run of the paper's 15° turning circle (``scenarios/turning.json``).
 
+    The run is kept for the last designs asked (an export's shares and a target's own figures ask
+    it of the same design): a design's document determines it.
+
     Parameters
     ----------
     design : Design
@@ -430,16 +456,22 @@ def turning_states(design: Design, every: int = 25) -> tuple[FloatArray, float]:
     Returns
     -------
     rows : (n, 8) float array
-        u, v, w, p, q, r, δr, δs [SI, rad] through the water.
+        u, v, w, p, q, r, δr, δs [SI, rad] through the water (a copy).
     n_rps : float
         The run's propeller rate [1/s].
     """
+    rows, n_rps = _turning_run(json.dumps(design.document, sort_keys=True), every)
+    return rows.copy(), n_rps
+
+
+@lru_cache(maxsize=16)
+def _turning_run(document: str, every: int) -> tuple[FloatArray, float]:
     from auvsim_core import library
     from auvsim_core.maneuvers.scenario import parse_scenario
     from auvsim_core.simulation.runner import run
 
     doc = library.load("scenarios", "turning")
-    scenario = parse_scenario({**doc, "design": design.document, "output_every": every})
+    scenario = parse_scenario({**doc, "design": json.loads(document), "output_every": every})
     done = run(scenario)
     c = done.columns
     rows = np.column_stack([c.kernel(n) for n in ("ur", "vr", "wr", "p", "q", "r", "rudder", "stern")])
@@ -508,6 +540,93 @@ def dropped_shares(
 
     out = [share(r.label, wrenches[i] - wrenches[i + 1]) for i, r in enumerate(vehicle.reductions)]
     return out + [share(label, fn(rows)) for label, fn in extra]
+
+
+FLOW_NORMAL_FIN_LIFT = (
+    "the fins' lift normal to the local flow in the fin's plane and going with that flow's speed squared "
+    "(AUVSIM's is normal to the axis and goes with u^2): a forward or backward component L sin(beta) at "
+    "the flow's angle beta, and (1 + tan^2 beta) on the side force"
+)
+"""A difference of the target's fin law (gz-sim's LiftDrag, uuv_simulator's TwoLines), not a term it drops."""
+SWEPT_FIN_LIFT = "; LiftDrag's cos^2 of the flow's angle to the fin's plane on the incidence's lift"
+"""gz-sim's LiftDrag also scales the incidence's lift by cos²Λ of the flow along the span."""
+
+
+def flow_normal_fin_lift(model: VehicleModel, rows: FloatArray, sweep: bool = False) -> FloatArray:
+    """What a fin lift normal to the local flow, with that flow's speed squared, adds to the model's.
+
+    gz-sim's LiftDrag (``LiftDrag.cc``) and uuv_simulator's TwoLines (``LiftDragModel.cc``) give a
+    fin's lift ½ρV²A C_L normal to the flow V in the fin's plane; AUVSIM's is C u² α_eff normal to the
+    axis (``dynamics/rhs.fin_forces``). At a pair's lift point the flow in the pair's plane is
+    (u, v + x_r r) for the rudder and (u, w − x_s q) for the stern plane, at β = atan2(·, u); the
+    same lift coefficient normal to it is the axis-normal lift Y times (1 + tan²β), turned by β:
+    (−Y' sin β, Y' cos β) (a lift does no work on the flow). With ``sweep``, LiftDrag's
+    ``cla α cos²Λ``: the incidence's part of α_eff scaled by cos²Λ, sin Λ the flow along the span
+    (w − x_r q at the rudder, v + x_s r at the stern plane) over the flow's speed.
+
+    Parameters
+    ----------
+    model : VehicleModel
+        A model with linear fin lift (:func:`linear_fin_lift`).
+    rows : (n, 8) float array
+        States u, v, w, p, q, r, δr, δs [SI, rad] through the water.
+    sweep : bool
+        LiftDrag's cos²Λ on the incidence's lift (gz-sim), or not (uuv_simulator's TwoLines).
+
+    Returns
+    -------
+    (n, 6) float array
+        The target's fin force less AUVSIM's, X, Y, Z [N], K, M, N [N m], FRD.
+    """
+    from auvsim_core.dynamics.rhs import effective_angles  # the simulator's module: loaded when written
+
+    c = model.coefficient
+    out = np.zeros((len(rows), 6))
+    for i, row in enumerate(rows):
+        u, v, w, _, q, r = row[:6]
+        dr, ds = float(row[6]), float(row[7])
+        er, es = effective_angles(model, row[:6], dr, ds)
+        xr, xs = model.x_rudder_m, model.x_stern_m
+        for side, moment, coefficient, arm, delta, eff, flow, span in (
+            (1, 5, c("Yuudr"), c("Nuudr") / c("Yuudr"), dr, er, v + xr * r, w - xr * q),
+            (2, 4, c("Zuuds"), c("Muuds") / c("Zuuds"), ds, es, w - xs * q, v + xs * r),
+        ):  # fmt: skip
+            beta = math.atan2(flow, u)
+            cos2 = 1.0 - span**2 / (u**2 + flow**2 + span**2) if sweep else 1.0
+            lift = coefficient * u**2 * eff
+            target = coefficient * (u**2 + flow**2) * (delta + (eff - delta) * cos2)
+            out[i, 0] -= target * math.sin(beta)
+            out[i, side] += target * math.cos(beta) - lift
+            out[i, moment] += arm * (target * math.cos(beta) - lift)
+    return out
+
+
+def flow_normal_fin_lift_note(vehicle: ExportVehicle, sweep: bool = False) -> tuple[list[Share], str]:
+    """The dropped items' shares and the header line of the fin law's difference (its share alike).
+
+    Parameters
+    ----------
+    vehicle : ExportVehicle
+        The exported vehicle of a target with LiftDrag's or TwoLines' fin law.
+    sweep : bool
+        LiftDrag's cos²Λ too (:func:`flow_normal_fin_lift`).
+
+    Returns
+    -------
+    shares : list of Share
+        :func:`dropped_shares`.
+    note : str
+        What :func:`flow_normal_fin_lift` adds to the kept model, with its share over the turn.
+    """
+    label = FLOW_NORMAL_FIN_LIFT + (SWEPT_FIN_LIFT if sweep else "")
+    *shares, added = dropped_shares(
+        vehicle, ((label, partial(flow_normal_fin_lift, vehicle.kept, sweep=sweep)),)
+    )
+    note = (
+        "added by the target's fin law (not a dropped term; the round trip's reference, AUVSIM's run of the "
+        f"kept model, lacks it), its share as the dropped items': {added.text()}"
+    )
+    return shares, note
 
 
 def header_lines(
