@@ -5,6 +5,7 @@ Short scenarios and few samples: each property here holds for any run length (do
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -13,7 +14,7 @@ import pytest
 from auvsim_core import library
 from auvsim_core.design import parse_design
 from auvsim_core.errors import DesignError
-from auvsim_core.hydro.derivatives import estimate_derivatives
+from auvsim_core.hydro.derivatives import EstimationBasis, estimate_derivatives
 from auvsim_core.hydro.factors import InputFactors
 from auvsim_core.uncertainty import (
     interval,
@@ -60,6 +61,37 @@ def test_nominal_factors_give_the_estimate_bit_for_bit() -> None:
     # the hull's lift doubles: Yuv's total moves by the hull's lift part (its whole body part here)
     assert doubled.values["Yuv"] - plain.values["Yuv"] == pytest.approx(body["Yuv"], rel=1e-9)
     assert doubled.values["Yuudr"] == plain.values["Yuudr"]  # the fins' control term does not move
+
+
+@pytest.mark.parametrize(
+    ("name", "hydro"),
+    [
+        ("fig5-myring", {}),
+        ("remus100", {}),
+        ("suboff-auv", {"added_mass": "strip", "body_lift": "hoerner", "cross_flow_drag": "constant"}),
+        ("pirajuba", {"linear_damping": "eq25", "fin_interference": "fin", "fin_coupling": "added_mass"}),
+    ],
+)
+def test_one_basis_gives_the_direct_estimate_for_random_factors(name: str, hydro: dict) -> None:
+    # An uncertainty study makes a design's basis once and estimates every sample from it: each
+    # estimate must be the direct one, exactly, and the basis must come out of them unchanged
+    doc = library.load("designs", name)
+    design = parse_design({**doc, "hydro": {**doc.get("hydro", {}), **hydro}})
+    basis = EstimationBasis.of(design)
+    before = repr(basis)
+    rng = np.random.default_rng(19)
+    for _ in range(5):
+        factors = InputFactors(*np.exp(rng.normal(0.0, 0.5, len(InputFactors.names()))))
+        direct = estimate_derivatives(design, factors=factors)
+        fast = estimate_derivatives(design, factors=factors, basis=basis)
+        assert fast.to_dict() == direct.to_dict()
+        assert np.array_equal(fast.cross_flow_stations, direct.cross_flow_stations)
+    assert repr(basis) == before
+    # the basis holds no override: the design with one, estimated from it, is the direct estimate
+    given = dataclasses.replace(design, derivatives_override={"Yuv": -50.0, "Xuu": -3.0})
+    direct = estimate_derivatives(given, factors=factors)
+    assert estimate_derivatives(given, factors=factors, basis=basis).to_dict() == direct.to_dict()
+    assert direct.values["Yuv"] == -50.0
 
 
 def test_linear_toy_model_intervals_within_their_monte_carlo_error() -> None:

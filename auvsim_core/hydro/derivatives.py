@@ -19,7 +19,7 @@ import numpy as np
 
 from auvsim_core.design import Design
 from auvsim_core.errors import DesignError
-from auvsim_core.fins.sections import fin_section
+from auvsim_core.fins.sections import Section, fin_section
 from auvsim_core.hull.geometry import Geometry, hull_geometry
 from auvsim_core.hydro import added_mass as am
 from auvsim_core.hydro import damping, lift
@@ -168,8 +168,104 @@ class Derivatives:
         }
 
 
+@dataclass(frozen=True)
+class EstimationBasis:
+    """The parts of a design's estimate that no :class:`InputFactors` moves, computed once.
+
+    The geometry and stations, the fin pairs, the hull's lift, cross-flow c_d and added mass before
+    their factors, the fins' added mass, cross flow and axial drag, the mass properties: an
+    uncertainty study makes them once per design (a BEM added mass is then solved once, not once a
+    sample) and each sample's :func:`estimate_derivatives` applies its factors to them. The default
+    estimate makes its basis first too, so both are the same arithmetic. The overrides are not in it:
+    one basis serves the design with any ``derivatives_override``.
+
+    Parameters
+    ----------
+    geometry : Geometry
+        The bare hull's geometry.
+    section : Section
+        The fins' section.
+    strips : HullStrips
+        The hull's stations about the CB.
+    pairs : dict of str to FinPair
+        The fin pairs (:func:`fin_pairs`).
+    hull_lift : dict of str to float
+        The hull's linear lift (:func:`body_lift`), before ``InputFactors.hull_lift`` [SI].
+    hull_lift_used : dict of str to float
+        The constants the body lift used (:func:`body_lift`).
+    cross : dict of str to float
+        The hull's cross-flow drag (``damping.hull_cross_flow_cd``), before the c_d and η factors.
+    body_added_mass : dict of str to float
+        The hull's added mass (:func:`body_added_mass`), before the added-mass factors [kg, kg m, kg m²].
+    body_axial_drag : float
+        The hull's Xuu [kg/m].
+    fin_parts : dict of str to dict of str to float
+        Per pair, its added mass, cross flow and axial drag [SI].
+    mass_properties : MassProperties
+        Mass, weight, buoyancy, CG and inertia.
+    """
+
+    geometry: Geometry
+    section: Section
+    strips: HullStrips
+    pairs: dict[str, FinPair]
+    hull_lift: dict[str, float]
+    hull_lift_used: dict[str, float]
+    cross: dict[str, float]
+    body_added_mass: dict[str, float]
+    body_axial_drag: float
+    fin_parts: dict[str, dict[str, float]]
+    mass_properties: MassProperties
+
+    @classmethod
+    def of(cls, design: Design, geometry: Geometry | None = None) -> EstimationBasis:
+        """The basis of ``design`` (its ``derivatives_override`` aside).
+
+        Parameters
+        ----------
+        design : Design
+            The design (``parse_design``).
+        geometry : Geometry or None
+            ``hull_geometry(design.hull)`` when already computed, else None.
+
+        Returns
+        -------
+        EstimationBasis
+            Its factor-free parts.
+        """
+        geo = hull_geometry(design.hull) if geometry is None else geometry
+        rho, nu, u = design.fluid.density_kg_m3, design.fluid.kinematic_viscosity_m2_s, design.speed_m_s
+        method, hull, cb = design.method, design.hull, geo.cb_from_nose_m
+        section = fin_section(design.fins.section)
+        strips = HullStrips.of(hull, cb)
+        pairs = fin_pairs(design, cb)
+        hull_lift, hull_lift_used = body_lift(design, strips, geo)
+        return cls(
+            geometry=geo,
+            section=section,
+            strips=strips,
+            pairs=pairs,
+            hull_lift=hull_lift,
+            hull_lift_used=hull_lift_used,
+            cross=damping.hull_cross_flow_cd(geo, u, nu, design.hydro.cross_flow_drag),
+            body_added_mass=body_added_mass(design, strips, geo),
+            body_axial_drag=damping.body_axial_drag(geo, rho, nu, u, method),
+            fin_parts={
+                key: am.fin_added_mass(pair, hull, cb, rho, method)
+                | damping.fin_cross_flow(pair, rho)
+                | {"Xuu": damping.fin_axial_drag(pair, section, rho, nu, u)}
+                for key, pair in pairs.items()
+            },
+            mass_properties=mass_properties(design, geo),
+        )
+
+
 def estimate_derivatives(
-    design: Design, *, geometry: Geometry | None = None, factors: InputFactors = NOMINAL
+    design: Design,
+    *,
+    geometry: Geometry | None = None,
+    factors: InputFactors = NOMINAL,
+    basis: EstimationBasis | None = None,
 ) -> Derivatives:
     """Estimate every derivative of ``design`` by its ``method`` (seed | prestero), overrides applied.
 
@@ -181,6 +277,9 @@ def estimate_derivatives(
         ``hull_geometry(design.hull)`` when already computed, else None.
     factors : InputFactors
         Factors on the physical inputs (an uncertainty study's sample); :data:`NOMINAL`: none.
+    basis : EstimationBasis or None
+        ``EstimationBasis.of(design)`` when already made (the same design, any overrides); None:
+        made here (from ``geometry``).
 
     Returns
     -------
@@ -211,12 +310,10 @@ def estimate_derivatives(
     >>> d.units["Yvdot"], round(d.values["Yvdot"], 1)
     ('kg', -35.7)
     """
-    geo = hull_geometry(design.hull) if geometry is None else geometry
-    rho, nu, u = design.fluid.density_kg_m3, design.fluid.kinematic_viscosity_m2_s, design.speed_m_s
+    b = EstimationBasis.of(design, geometry) if basis is None else basis
+    geo, section, strips, pairs = b.geometry, b.section, b.strips, b.pairs
+    rho, u = design.fluid.density_kg_m3, design.speed_m_s
     method, hull, cb, opts = design.method, design.hull, geo.cb_from_nose_m, design.hydro
-    section = fin_section(design.fins.section)
-    strips = HullStrips.of(hull, cb)
-    pairs = fin_pairs(design, cb)
     fins = {
         pair.name: lift.fin_model(
             pair,
@@ -231,27 +328,21 @@ def estimate_derivatives(
         for pair in pairs.values()
     }
     levers = FinLevers.of(fins)
-    hull_lift, hull_lift_used = body_lift(design, strips, geo)
-    hull_lift = {name: value * factors.hull_lift for name, value in hull_lift.items()}
-    cross = damping.hull_cross_flow_cd(geo, u, nu, opts.cross_flow_drag)
+    hull_lift = {name: value * factors.hull_lift for name, value in b.hull_lift.items()}
+    cross = dict(b.cross)
     cross["cd"] *= factors.cross_flow_cd * factors.cross_flow_eta  # η c_d (Allen & Perkins 1951)
 
     # Primary parts per source (body lift is a primary part of the composite names Yuv, Zuw, Nuv, Muw).
     primary: dict[str, dict[str, float]] = {
-        "body": factors.hull_added_mass(body_added_mass(design, strips, geo))
+        "body": factors.hull_added_mass(b.body_added_mass)
         | damping.body_cross_flow(strips, rho, cross["cd"])
-        | {"Xuu": damping.body_axial_drag(geo, rho, nu, u, method)}
+        | {"Xuu": b.body_axial_drag}
         | hull_lift,
         "rudders": {},
         "stern_planes": {},
     }
     for key, pair in pairs.items():
-        primary[key] = (
-            am.fin_added_mass(pair, hull, cb, rho, method)
-            | damping.fin_cross_flow(pair, rho)
-            | {"Xuu": damping.fin_axial_drag(pair, section, rho, nu, u)}
-            | lift.fin_lift_derivatives(fins[pair.name], rho)
-        )
+        primary[key] = b.fin_parts[key] | lift.fin_lift_derivatives(fins[pair.name], rho)
     eq25 = method == "seed" and opts.linear_damping == "eq25"
     # hydro.fin_coupling = lift: the fins' added mass enters M_A but not the C_A couple (their lift
     # already carries it, docs/physics.md "The fins' added mass and the Munk couple"); an added mass
@@ -289,12 +380,12 @@ def estimate_derivatives(
         fin_incidence=levers.incidence(values),
         fins=fins,
         cross_flow_stations=damping.cross_flow_stations(hull, cb, rho, pairs.values(), cross["cd"]),
-        mass_properties=mass_properties(design, geo),
+        mass_properties=b.mass_properties,
         propeller=propeller,
         trim=trim,
         geometry=geo,
         assumptions=_assumptions(design, geo, pairs, fins, section.name, eq25)
-        | hull_lift_used
+        | b.hull_lift_used
         | {f"cross_flow_{key}": value for key, value in cross.items()},
         coupling_added_mass_matrix=am.added_mass_matrix(_less(values, fin_added)),
     )

@@ -33,6 +33,7 @@ from auvsim_core.validate import known_keys
 
 if TYPE_CHECKING:
     from auvsim_core.design import Design
+    from auvsim_core.hydro.derivatives import EstimationBasis
     from auvsim_core.maneuvers.scenario import Scenario
 
 DEFAULT_SAMPLES = 256
@@ -224,6 +225,10 @@ class UncertaintyStudy:
     indices: str
     document: dict[str, Any]
     scenario_document: dict[str, Any]
+    _bases: dict[int, EstimationBasis] = field(default_factory=dict, init=False, repr=False)
+    """Each design's estimation basis (``hydro.derivatives.EstimationBasis``, by the design's index),
+    made at its first sample in this process and kept: a sample's estimate then only applies its
+    factors. Not for a design whose own numbers are drawn: each sample's design is another."""
 
     def normalised(self) -> dict[str, Any]:
         """The request with its designs and scenario inline: what a resumed run reads to draw the
@@ -345,54 +350,56 @@ class UncertaintyStudy:
             Its outcomes.
         """
         z = np.asarray(sample.z, dtype=float)
-        outcomes = tuple(
-            _run(design, scenario, model, z, self.scenario_document)
-            for design, scenario, model in zip(self.designs, self.scenarios, self.models, strict=True)
-        )
+        outcomes = tuple(self._run(k, z) for k in range(len(self.designs)))
         return SampleResult(sample.index, sample.block, sample.z, outcomes)
 
+    def _run(self, k: int, z: np.ndarray) -> Outcome:
+        """Design ``k``'s outcome on the sample ``z``."""
+        from auvsim_core.design import parse_design
+        from auvsim_core.dynamics.model import VehicleModel
+        from auvsim_core.hydro.derivatives import EstimationBasis, estimate_derivatives
+        from auvsim_core.maneuvers.scenario import parse_scenario
+        from auvsim_core.simulation.measure import measure
+        from auvsim_core.stability import stability
 
-def _run(
-    design: Design, scenario: Scenario, model: UncertaintyModel, z: np.ndarray, scenario_doc: dict[str, Any]
-) -> Outcome:
-    from auvsim_core.design import parse_design
-    from auvsim_core.dynamics.model import VehicleModel
-    from auvsim_core.hydro.derivatives import estimate_derivatives
-    from auvsim_core.maneuvers.scenario import parse_scenario
-    from auvsim_core.simulation.measure import measure
-    from auvsim_core.stability import stability
-
-    stable: dict[str, bool | None] = {"horizontal": None, "vertical": None}
-    roots: dict[str, float | None] = dict.fromkeys(STABILITY_METRICS)
-    try:
-        if model.design_inputs:  # the design's own numbers drawn: parsed (validated) again
-            drawn = model.design_document(design.document, z)
-            design = parse_design(drawn)
-            scenario = parse_scenario({**scenario_doc, "design": drawn})
-        overrides = model.overrides(design.derivatives_override, z)
-        sampled = dataclasses.replace(design, derivatives_override=overrides) if model.derivatives else design
-        derivatives = estimate_derivatives(sampled, factors=model.factors(z))
-        verdicts = stability(derivatives, sampled, scenario.speed_m_s)
-        for plane, key in zip((verdicts.horizontal, verdicts.vertical), STABILITY_METRICS, strict=True):
-            stable[plane.plane] = bool(plane.stable)
-            roots[key] = float(np.max(plane.eigenvalues.real))
-        vehicle = VehicleModel.from_derivatives(derivatives, sampled, scenario.cross_flow)
-        result = measure(scenario, model=vehicle)
-    except AuvsimError as exc:
-        return Outcome(False, roots, stable, str(exc))
-    except Exception as exc:  # a sample never takes its chunk down; the type says it is a bug
-        return Outcome(False, roots, stable, f"internal error ({type(exc).__name__}): {exc}")
-    if result.stop_reason is not None:
-        return Outcome(False, roots, stable, f"{result.stop_reason}, at t = {result.stop_time_s:.6g} s")
-    metrics: dict[str, float | None] = {
-        k: (float(v) if v is not None and math.isfinite(v) else None)
-        for k, v in result.metrics.figures.items()
-        if v is None or (isinstance(v, int | float) and not isinstance(v, bool))
-    }
-    columns = result.run.columns
-    rows = np.linspace(0, len(columns) - 1, min(FAN_POINTS, len(columns))).round().astype(int)
-    series = {name: [round(float(v), 4) for v in columns[name][rows]] for name in FAN_COLUMNS}
-    return Outcome(True, metrics | roots, stable, None, series)
+        design, scenario, model = self.designs[k], self.scenarios[k], self.models[k]
+        stable: dict[str, bool | None] = {"horizontal": None, "vertical": None}
+        roots: dict[str, float | None] = dict.fromkeys(STABILITY_METRICS)
+        try:
+            if model.design_inputs:  # the design's own numbers drawn: parsed (validated) again
+                drawn = model.design_document(design.document, z)
+                design = parse_design(drawn)
+                scenario = parse_scenario({**self.scenario_document, "design": drawn})
+                basis = EstimationBasis.of(design)
+            else:  # made in the try: a design whose basis fails fails each sample, saying why
+                kept = self._bases.get(k)
+                basis = self._bases[k] = EstimationBasis.of(design) if kept is None else kept
+            overrides = model.overrides(design.derivatives_override, z)
+            sampled = design
+            if model.derivatives:
+                sampled = dataclasses.replace(design, derivatives_override=overrides)
+            derivatives = estimate_derivatives(sampled, factors=model.factors(z), basis=basis)
+            verdicts = stability(derivatives, sampled, scenario.speed_m_s)
+            for plane, key in zip((verdicts.horizontal, verdicts.vertical), STABILITY_METRICS, strict=True):
+                stable[plane.plane] = bool(plane.stable)
+                roots[key] = float(np.max(plane.eigenvalues.real))
+            vehicle = VehicleModel.from_derivatives(derivatives, sampled, scenario.cross_flow)
+            result = measure(scenario, model=vehicle)
+        except AuvsimError as exc:
+            return Outcome(False, roots, stable, str(exc))
+        except Exception as exc:  # a sample never takes its chunk down; the type says it is a bug
+            return Outcome(False, roots, stable, f"internal error ({type(exc).__name__}): {exc}")
+        if result.stop_reason is not None:
+            return Outcome(False, roots, stable, f"{result.stop_reason}, at t = {result.stop_time_s:.6g} s")
+        metrics: dict[str, float | None] = {
+            name: (float(v) if v is not None and math.isfinite(v) else None)
+            for name, v in result.metrics.figures.items()
+            if v is None or (isinstance(v, int | float) and not isinstance(v, bool))
+        }
+        columns = result.run.columns
+        rows = np.linspace(0, len(columns) - 1, min(FAN_POINTS, len(columns))).round().astype(int)
+        series = {name: [round(float(v), 4) for v in columns[name][rows]] for name in FAN_COLUMNS}
+        return Outcome(True, metrics | roots, stable, None, series)
 
 
 def parse_uncertainty_study(doc: Any) -> UncertaintyStudy:
