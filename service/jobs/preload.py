@@ -5,9 +5,18 @@ that every worker forked from it starts with them in memory (shared, copy-on-wri
 from __future__ import annotations
 
 import logging
+import os
 
-from auvsim_core import api
-from service.jobs import (  # noqa: F401  (imported to be inherited)
+# One unit per worker, one worker per core: BLAS's threads (OpenBLAS starts one per core) only take
+# the cores from the other workers. A large product's hand-off to them, the turn's circle fit over
+# 20,000 points, cost more than the whole fit on a busy machine (``python bench/uncertainty.py``).
+# Read when numpy loads its BLAS, below; the fork server's children inherit it. A value the
+# operator set is kept.
+for _threads in ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "OMP_NUM_THREADS"):
+    os.environ.setdefault(_threads, "1")
+
+from auvsim_core import api  # noqa: E402  (after the BLAS threads are set)
+from service.jobs import (  # noqa: E402, F401  (imported to be inherited, after the BLAS threads)
     derivative_worker,
     lifeline,
     study_worker,
