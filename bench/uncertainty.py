@@ -4,12 +4,16 @@ The Fig. 5 Myring AUV (``fig5-myring``) through the paper's three maneuvers (the
 ``turning`` (6.1, 250 s), ``depth-change`` (6.2, 150 s) and ``helical`` (6.3, 75 s), dt 0.01 s)
 with ``--samples`` Latin-hypercube samples of the default uncertainty model (docs/uncertainty.md):
 
+- first, 20 samples of the turn one by one in a fresh process (``--breakdown``), twice: with
+  numpy's BLAS threads as they come (OpenBLAS: one per core) and on one thread, as the service's
+  workers run (``service/jobs/preload.py``): the mean CPU time of one sample and of each of its
+  stages (the estimate from the design's basis, the stability verdict, the vehicle model, the
+  compiled run, its metrics, the fan's rows);
 - the turn posted to ``POST /uncertainties`` of a real ``auvsim serve`` (the API tests' harness,
   ``tests/api_support.py``, a fresh data folder, ``--workers`` study worker processes): ``wall_s``
   from the POST to ``succeeded`` (polled every 50 ms), after a 16-sample study that warms the workers;
 - the turn again, the depth change and the helix here on a local pool of ``--workers`` processes
-  (``api.run_uncertainty``), their wall time with the pool's start;
-- 20 samples of the turn one by one in this process: the mean CPU time of one sample.
+  (``api.run_uncertainty``), their wall time with the pool's start.
 
 Beside each wall time, the CPU time it took (the service's process tree during the study, from
 /proc; a local run's own and its reaped workers'): on a machine shared with other work the wall time
@@ -24,7 +28,9 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import resource
+import subprocess
 import sys
 import tempfile
 import time
@@ -101,14 +107,50 @@ def locally(scenario: str, samples: int, workers: int) -> tuple[dict[str, Any], 
     return result, time.perf_counter() - began, _cpu_s() - cpu
 
 
-def one_sample_ms(n: int = 20) -> float:
-    """The mean CPU time of one sample of the turn, evaluated in this process [ms]."""
+STAGES = ("estimate", "stability", "vehicle_model", "run", "metrics", "fan")
+
+
+def breakdown(n: int = 20) -> dict[str, float]:
+    """The mean CPU time of one sample of the turn in this process, whole and by stage [ms].
+
+    The stages are the calls of ``UncertaintyStudy._run`` one by one, timed apart, on the same
+    samples after the whole samples (``whole``).
+    """
+    import numpy as np
+
+    from auvsim_core.dynamics.model import VehicleModel
+    from auvsim_core.hydro.derivatives import EstimationBasis, estimate_derivatives
+    from auvsim_core.metrics import compute_metrics
+    from auvsim_core.simulation.runner import run
+    from auvsim_core.stability import stability
+    from auvsim_core.uncertainty.study import fan_series
+
     study = api.parse_uncertainty_study({**request("turning", n + 1), "indices": "none"})
     samples = study.all_samples()
     study.evaluate(samples[:1])  # the design's first run loads what it needs
     began = time.process_time()
     study.evaluate(samples[1:])
-    return 1000.0 * (time.process_time() - began) / n
+    spent = {"whole": time.process_time() - began} | dict.fromkeys(STAGES, 0.0)
+    design, scenario, model = study.designs[0], study.scenarios[0], study.models[0]
+    basis = EstimationBasis.of(design)
+    for sample in samples[1:]:
+        z = np.asarray(sample.z, dtype=float)
+        clock = [time.process_time()]
+        derivatives = estimate_derivatives(design, factors=model.factors(z), basis=basis)
+        clock.append(time.process_time())
+        stability(derivatives, design, scenario.speed_m_s)
+        clock.append(time.process_time())
+        vehicle = VehicleModel.from_derivatives(derivatives, design, scenario.cross_flow)
+        clock.append(time.process_time())
+        done = run(scenario, model=vehicle)
+        clock.append(time.process_time())
+        compute_metrics(done)
+        clock.append(time.process_time())
+        fan_series(done.columns)
+        clock.append(time.process_time())
+        for key, start, end in zip(STAGES, clock[:-1], clock[1:], strict=True):
+            spent[key] += end - start
+    return {key: round(1000.0 * value / n, 2) for key, value in spent.items()}
 
 
 def figures(scenario: str, result: dict[str, Any], wall_s: float, cpu_s: float, where: str) -> dict[str, Any]:
@@ -155,19 +197,45 @@ def main() -> None:
     parser.add_argument("--samples", type=int, default=500)
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--json", action="store_true")
+    parser.add_argument("--breakdown", action="store_true", help="only one sample's stages, as JSON")
     args = parser.parse_args()
+    if args.breakdown:
+        print(json.dumps(breakdown()))
+        return
+    one = {threads: in_process(threads) for threads in ("as numpy starts them", "1")}
+    if not args.json:
+        for threads, ms in one.items():
+            stages = ", ".join(f"{key} {ms[key]:.1f}" for key in STAGES)
+            print(
+                f"one sample of the turn in a process, BLAS threads {threads}: {ms['whole']:.1f} ms of "
+                f"CPU (mean of 20; {stages})",
+                flush=True,
+            )
     api.warm_up()
     turn, wall, cpu = through_service(args.samples, args.workers)
     rows = [figures("turning", turn, wall, cpu, "service")]
     for scenario in ("turning", "depth-change", "helical"):
+        if not args.json:
+            print(text(rows[-1:], args.workers), flush=True)
         result, wall, cpu = locally(scenario, args.samples, args.workers)
         rows.append(figures(scenario, result, wall, cpu, "local pool"))
-    one = one_sample_ms()
     if args.json:
         print(json.dumps({"maneuvers": rows, "one_turn_sample_cpu_ms": one}))
     else:
-        print(text(rows, args.workers))
-        print(f"one sample of the turn in this process: {one:.0f} ms of CPU (mean of 20)")
+        print(text(rows[-1:], args.workers))
+
+
+def in_process(threads: str) -> dict[str, float]:
+    """:func:`breakdown` in a fresh process, ``threads`` its OPENBLAS_NUM_THREADS (a number) or
+    numpy's own count."""
+    env = {k: v for k, v in os.environ.items() if not k.endswith("_NUM_THREADS")}
+    if threads.isdigit():
+        env |= {"OPENBLAS_NUM_THREADS": threads, "MKL_NUM_THREADS": threads, "OMP_NUM_THREADS": threads}
+    out = subprocess.run(
+        [sys.executable, __file__, "--breakdown"], env=env, capture_output=True, text=True, check=True
+    )
+    ms: dict[str, float] = json.loads(out.stdout)
+    return ms
 
 
 if __name__ == "__main__":  # the local pool's workers are spawned: they import this module

@@ -35,6 +35,7 @@ if TYPE_CHECKING:
     from auvsim_core.design import Design
     from auvsim_core.hydro.derivatives import EstimationBasis
     from auvsim_core.maneuvers.scenario import Scenario
+    from auvsim_core.simulation.trajectory import Columns
 
 DEFAULT_SAMPLES = 256
 MIN_SAMPLES = 8
@@ -396,10 +397,24 @@ class UncertaintyStudy:
             for name, v in result.metrics.figures.items()
             if v is None or (isinstance(v, int | float) and not isinstance(v, bool))
         }
-        columns = result.run.columns
-        rows = np.linspace(0, len(columns) - 1, min(FAN_POINTS, len(columns))).round().astype(int)
-        series = {name: [round(float(v), 4) for v in columns[name][rows]] for name in FAN_COLUMNS}
-        return Outcome(True, metrics | roots, stable, None, series)
+        return Outcome(True, metrics | roots, stable, None, fan_series(result.run.columns))
+
+
+def fan_series(columns: Columns) -> dict[str, list[float]]:
+    """A run's :data:`FAN_COLUMNS` at :data:`FAN_POINTS` rows spread evenly over it, first and last.
+
+    Parameters
+    ----------
+    columns : Columns
+        The run's columns (a ``RunColumns``).
+
+    Returns
+    -------
+    dict of str to list of float
+        Each series, rounded to 4 decimals [s, m, deg/s].
+    """
+    rows = np.linspace(0, len(columns) - 1, min(FAN_POINTS, len(columns))).round().astype(int)
+    return {name: [round(float(v), 4) for v in columns[name][rows]] for name in FAN_COLUMNS}
 
 
 def parse_uncertainty_study(doc: Any) -> UncertaintyStudy:
