@@ -228,14 +228,17 @@ def fit_circle(x: FloatArray, y: FloatArray) -> tuple[float, float, float]:
     """
     # Kåsa's linear least squares, x² + y² = 2 a u + 2 b v + c in coordinates about the points' mean
     # (u, v): its normal equations, 3 × 3, are then well conditioned, and a solve of them costs a
-    # few sums over the points where a QR/SVD least squares of the n × 3 system costs the most.
+    # few sums over the points where a QR/SVD least squares of the n × 3 system costs the most. The
+    # sums are numpy's own (np.sum of products), not BLAS dot products: OpenBLAS hands a dot of a
+    # turn's ~20,000 points to its threads, which cost 25× the CPU of the sum on a loaded machine
+    # (bench/uncertainty.py --breakdown) and make the last digit depend on the thread count.
     x0, y0 = float(np.mean(x)), float(np.mean(y))
     u, v = x - x0, y - y0
     w = u * u + v * v
     n = float(u.size)
-    suu, suv, svv = float(u @ u), float(u @ v), float(v @ v)
+    suu, suv, svv = float(np.sum(u * u)), float(np.sum(u * v)), float(np.sum(v * v))
     normal = np.array([[suu, suv, 0.0], [suv, svv, 0.0], [0.0, 0.0, n]])  # Σu = Σv = 0 about the mean
-    rhs = np.array([float(u @ w), float(v @ w), float(np.sum(w))])
+    rhs = np.array([float(np.sum(u * w)), float(np.sum(v * w)), float(np.sum(w))])
     sol = np.linalg.solve(normal, rhs)
     cu, cv = sol[0] / 2.0, sol[1] / 2.0
     return x0 + cu, y0 + cv, float(math.sqrt(sol[2] + cu * cu + cv * cv))
