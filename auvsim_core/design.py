@@ -17,7 +17,18 @@ from auvsim_core.fins.planform import FinPlanform
 from auvsim_core.fins.sections import SECTIONS
 from auvsim_core.hull import Hull, hull_from_document
 from auvsim_core.sname import NAMES
-from auvsim_core.validate import check_number, choice, join, known_keys, number, section, text
+from auvsim_core.validate import (
+    REQUIRED,
+    Field,
+    check_number,
+    choice,
+    join,
+    known_keys,
+    object_schema,
+    read_fields,
+    section,
+    text,
+)
 
 METHODS = ("seed", "prestero")
 ADDED_MASS_MODELS = ("spheroid", "strip", "bem")
@@ -238,11 +249,166 @@ class PropellerSpec:
 
 @dataclass(frozen=True)
 class Fluid:
-    """Fluid properties: ρ [kg/m³], g [m/s²], ν [m²/s]."""
+    """Fluid properties: ρ [kg/m³], g [m/s²], ν [m²/s] (their defaults: :data:`FLUID`)."""
 
-    density_kg_m3: float = 1026.0
-    gravity_m_s2: float = 9.81
-    kinematic_viscosity_m2_s: float = 1.19e-6
+    density_kg_m3: float
+    gravity_m_s2: float
+    kinematic_viscosity_m2_s: float
+
+
+# The sections' fields, declared once: the reader reads by them (``_fluid``, ``_mass``, …) and the
+# design's JSON Schema is made from them (:func:`section_schemas`). Bounds that another section moves
+# (a fin on the hull, the propeller's diameter against the hull's) are the readers', in ``rule``.
+METHOD = Field(
+    "method", "choice", "-", "the derivatives' method (docs/derivatives.md)", "seed", choices=METHODS
+)
+SPEED = Field("speed_m_s", "number", "m/s", "the design speed u_0", 1.0, gt=0.0, le=MAX_SPEED_M_S)
+FLUID = (
+    Field("density_kg_m3", "number", "kg/m^3", "water density ρ", 1026.0, gt=0.0, le=2e4),
+    Field("gravity_m_s2", "number", "m/s^2", "gravity g", 9.81, gt=0.0, le=100.0),
+    Field("kinematic_viscosity_m2_s", "number", "m^2/s", "kinematic viscosity ν", 1.19e-6, gt=0.0, le=1.0),
+)
+MASS = (
+    Field("mass_kg", "number", "kg", "vehicle mass m", None, gt=0.0, le=1e7, nullable=True,
+          rule="null: neutrally buoyant, m = ρ∇"),
+    Field("xg_m", "number", "m", "centre of gravity ahead of the CB", 0.0, ge=-1e3, le=1e3),
+    Field("zg_m", "number", "m", "centre of gravity below the CB", 0.0, ge=-1e3, le=1e3),
+)  # fmt: skip
+INERTIA = tuple(
+    Field(key, "number", "kg*m^2", f"{key.capitalize()} about the CB axes", REQUIRED, gt=0.0)
+    for key in ("ixx", "iyy", "izz")
+)
+INERTIA_DOC = "(Ixx, Iyy, Izz) about the CB axes [kg*m^2]; null: the paper's ITTC estimate (Eq. 30–31)"
+"""``mass.inertia_kg_m2``'s description."""
+PLANFORM = (
+    Field("area_m2", "number", "m^2", "planform area S of one fin", REQUIRED, gt=0.0, le=1e3),
+    Field("span_m", "number", "m", "exposed span b of one fin", REQUIRED, gt=0.0, le=1e2),
+    Field("taper_ratio", "number", "-", "tip chord / root chord λ", 1.0, gt=0.0, le=1.0),
+    Field("sweep_deg", "number", "deg", "quarter-chord sweep Ω", 0.0, ge=0.0, lt=70.0),
+    Field("position_from_nose_m", "number", "m", "middle of the root chord from the nose tip", REQUIRED,
+          gt=0.0, rule="the root chord on the hull: within [c_r/2, L − c_r/2] where the radius > 0"),
+)  # fmt: skip
+PAIRS = ("rudder", "stern_plane")
+"""The fin pairs of ``fins``: each one fin's :data:`PLANFORM`, or null for a design without it."""
+FINS = (
+    Field("section", "choice", "-", "the fins' section", "NACA0012", choices=tuple(SECTIONS)),
+    Field("max_deflection_deg", "number", "deg", "saturation of the commanded angle", 15.0, gt=0.0,
+          le=MAX_DEFLECTION_DEG),
+    Field("max_rate_deg_s", "number", "deg/s", "actuator rate limit", 30.0, gt=0.0, le=1e4),
+)  # fmt: skip
+PROPELLER = (
+    Field("diameter_m", "number", "m", "propeller diameter D_p", REQUIRED, gt=0.0,
+          rule="at most 3 × hull.diameter_m"),
+    Field("kt", "numbers", "-", "[k0, k1, k2] of K_T(J) = k0 + k1 J + k2 J² (paper Eq. 14)",
+          (0.28, -0.22, -0.015), length=3, rule="k0 > 0"),
+    Field("wake_fraction", "number", "-", "Taylor wake fraction w", 0.0, ge=0.0, lt=1.0),
+    Field("thrust_deduction", "number", "-", "thrust deduction t", 0.0, ge=0.0, lt=1.0),
+    Field("kq", "numbers", "-", "[q0, q1, q2] of K_Q(J) = q0 + q1 J + q2 J²", (0.0, 0.0, 0.0), length=3,
+          rule="q0 >= 0; zeros: no torque"),
+    Field("hand", "choice", "-", "which way it turns driving ahead, seen from astern", "right",
+          choices=PROPELLER_HANDS),
+)  # fmt: skip
+ASPECT_RATIO_FACTOR = Field(
+    "fin_aspect_ratio_factor", "number", "-", "effective / geometric aspect ratio of a hull-mounted fin",
+    2.0, ge=0.5, le=2.0, rule="under the paper preset, 1 for seed and 2 for prestero",
+)  # fmt: skip
+"""``hydro.fin_aspect_ratio_factor`` (:class:`HydroOptions`); its default is the preset's."""
+
+
+DECLARED = {
+    "": (METHOD, SPEED), "mass": MASS, "mass.inertia_kg_m2": INERTIA, "fins": FINS,
+    **{f"fins.{pair}": PLANFORM for pair in PAIRS}, "propeller": PROPELLER, "fluid": FLUID,
+}  # fmt: skip
+"""The declared fields of the design document by their section's dotted path (``hull`` is its
+families' and ``hydro`` its switches', :data:`SWITCHES`)."""
+
+
+def design_fields() -> list[dict[str, Any]]:
+    """Every declared field of the design document (:data:`DECLARED`) with its dotted path, unit,
+    default and bounds: what a form fills a section it is not given with.
+
+    Returns
+    -------
+    list of dict
+        :meth:`Field.to_dict` of each, section by section.
+
+    Examples
+    --------
+    >>> fields = {f["path"]: f for f in design_fields()}
+    >>> fields["fluid.density_kg_m3"]["default"], fields["fins.rudder.span_m"]["required"]
+    (1026.0, True)
+    """
+    return [f.to_dict(path) for path, declared in DECLARED.items() for f in declared]
+
+
+def shared_schemas() -> dict[str, dict[str, Any]]:
+    """The schemas that :func:`section_schemas` refers to by name: a fin's planform (the rudder's and
+    the stern plane's) and the inertia.
+
+    Returns
+    -------
+    dict of str to dict
+        ``FinPlanform`` and ``Inertia``, closed objects of :data:`PLANFORM` and :data:`INERTIA`.
+    """
+    return {
+        "FinPlanform": object_schema(PLANFORM, "one fin of a pair, outside the hull"),
+        "Inertia": object_schema(INERTIA, "(Ixx, Iyy, Izz) about the CB axes"),
+    }
+
+
+def section_schemas(ref: str = "#/components/schemas/") -> dict[str, dict[str, Any]]:
+    """The JSON Schemas of the design document's keys but its ``name`` and ``hull`` (which the
+    service and the hull families' registry describe), from the declarations the reader reads by.
+
+    Parameters
+    ----------
+    ref : str
+        The prefix of the references to :func:`shared_schemas`.
+
+    Returns
+    -------
+    dict of str to dict
+        Each key's schema, in the document's order: a section is a closed object (the reader
+        refuses any other key); ``hydro``'s switches are :data:`SWITCHES`, their defaults the
+        physical choices (:class:`HydroOptions`).
+    """
+    pair = {
+        "anyOf": [{"$ref": f"{ref}FinPlanform"}, {"type": "null"}],
+        "description": "one fin of the pair; null: none",
+    }
+    physical = HydroOptions()
+    switches = {
+        s.key: {"type": "string", "enum": list(s.choices), "description": s.label}
+        | ({"default": getattr(physical, s.key)} if getattr(physical, s.key) is not None else {})
+        for s in SWITCHES
+    }
+    switches["preset"] = {
+        "anyOf": [switches["preset"], {"type": "null"}],
+        "description": "keys given beside it override it",
+    }
+    return {
+        "description": {"type": "string", "description": "free text (not read)"},
+        "mass": object_schema(
+            MASS, "mass properties (left out: estimated)",
+            inertia_kg_m2={"anyOf": [{"$ref": f"{ref}Inertia"}, {"type": "null"}], "default": None,
+                           "description": INERTIA_DOC},
+        ),
+        "fins": object_schema(
+            FINS, "the rudders, the stern planes, their section and limits", **dict.fromkeys(PAIRS, pair)
+        ),
+        "propeller": object_schema(PROPELLER, "the propeller: thrust T = K_T(J) ρ n² D⁴ (paper Eq. 13–14)"),
+        "fluid": object_schema(FLUID, "the water"),
+        "method": METHOD.schema(),
+        "speed_m_s": SPEED.schema(),
+        "derivatives_override": {
+            "type": "object", "properties": {name: {"type": "number"} for name in NAMES},
+            "additionalProperties": False,
+            "description": "derivatives by their SNAME name (docs/derivatives.md), in place of the method's",
+        },
+        "hydro": object_schema(
+            (ASPECT_RATIO_FACTOR,), "the method's switches (GET /catalog/hydro-switches)", **switches
+        ),
+    }  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -292,8 +458,8 @@ def _parse_design(doc: Any) -> Design:
     mass = _mass(section(doc, "mass", required=False))
     fins = _fins(section(doc, "fins"), hull)
     propeller = _propeller(section(doc, "propeller"), hull)
-    method = choice(doc, "method", METHODS, default="seed")
-    speed = number(doc, "speed_m_s", default=1.0, gt=0.0, le=MAX_SPEED_M_S)
+    method = METHOD.read(doc)
+    speed = SPEED.read(doc)
     override = _override(doc.get("derivatives_override") or {})
     hydro = _hydro(section(doc, "hydro", required=False), method)
     return Design(
@@ -312,48 +478,25 @@ def _parse_design(doc: Any) -> Design:
 
 
 def _fluid(doc: Mapping[str, Any]) -> Fluid:
-    p = "fluid"
-    known_keys(doc, keys_of(Fluid), p)
-    return Fluid(
-        density_kg_m3=number(doc, "density_kg_m3", p, default=1026.0, gt=0.0, le=2e4),
-        gravity_m_s2=number(doc, "gravity_m_s2", p, default=9.81, gt=0.0, le=100.0),
-        kinematic_viscosity_m2_s=number(doc, "kinematic_viscosity_m2_s", p, default=1.19e-6, gt=0.0, le=1.0),
-    )
+    return Fluid(**read_fields(doc, FLUID, "fluid"))
 
 
 def _mass(doc: Mapping[str, Any]) -> MassSpec:
     p = "mass"
-    known_keys(doc, keys_of(MassSpec), p)
-    mass = number(doc, "mass_kg", p, default=None, gt=0.0, le=1e7, nullable=True)
+    known_keys(doc, (*(f.key for f in MASS), "inertia_kg_m2"), p)
+    values = {f.key: f.read(doc, p) for f in MASS}
     inertia_doc = doc.get("inertia_kg_m2")
     inertia: tuple[float, float, float] | None = None
     if inertia_doc is not None:
         if not isinstance(inertia_doc, Mapping):
             raise DesignError(join(p, "inertia_kg_m2"), inertia_doc, 'null or {"ixx": …, "iyy": …, "izz": …}')
-        ip = join(p, "inertia_kg_m2")
-        known_keys(inertia_doc, ("ixx", "iyy", "izz"), ip)
-        inertia = (
-            number(inertia_doc, "ixx", ip, gt=0.0),
-            number(inertia_doc, "iyy", ip, gt=0.0),
-            number(inertia_doc, "izz", ip, gt=0.0),
-        )
-    return MassSpec(
-        mass_kg=mass,
-        xg_m=number(doc, "xg_m", p, default=0.0, ge=-1e3, le=1e3),
-        zg_m=number(doc, "zg_m", p, default=0.0, ge=-1e3, le=1e3),
-        inertia_kg_m2=inertia,
-    )
+        ixx, iyy, izz = read_fields(inertia_doc, INERTIA, join(p, "inertia_kg_m2")).values()
+        inertia = (ixx, iyy, izz)
+    return MassSpec(**values, inertia_kg_m2=inertia)
 
 
 def _planform(doc: Mapping[str, Any], path: str, hull: Hull) -> FinPlanform:
-    known_keys(doc, keys_of(FinPlanform), path)
-    fin = FinPlanform(
-        area_m2=number(doc, "area_m2", path, gt=0.0, le=1e3),
-        span_m=number(doc, "span_m", path, gt=0.0, le=1e2),
-        taper_ratio=number(doc, "taper_ratio", path, default=1.0, gt=0.0, le=1.0),
-        sweep_deg=number(doc, "sweep_deg", path, default=0.0, ge=0.0, lt=70.0),
-        position_from_nose_m=number(doc, "position_from_nose_m", path, gt=0.0),
-    )
+    fin = FinPlanform(**read_fields(doc, PLANFORM, path))
     half = 0.5 * fin.root_chord_m
     lo, hi = half, hull.length_m - half
     if not lo <= fin.position_from_nose_m <= hi:
@@ -385,8 +528,8 @@ def _hydro(doc: Mapping[str, Any], method: str) -> HydroOptions:
     if preset == "paper":
         base = replace(PAPER_PRESET, fin_aspect_ratio_factor=1.0 if method == "seed" else 2.0)
     return HydroOptions(
-        fin_aspect_ratio_factor=number(
-            doc, "fin_aspect_ratio_factor", p, default=base.fin_aspect_ratio_factor, ge=0.5, le=2.0
+        fin_aspect_ratio_factor=replace(ASPECT_RATIO_FACTOR, default=base.fin_aspect_ratio_factor).read(
+            doc, p
         ),
         added_mass=choice(doc, "added_mass", ADDED_MASS_MODELS, p, default=base.added_mass),
         body_lift=choice(doc, "body_lift", BODY_LIFT_MODELS, p, default=base.body_lift),
@@ -412,45 +555,25 @@ def _hydro(doc: Mapping[str, Any], method: str) -> HydroOptions:
 
 def _fins(doc: Mapping[str, Any], hull: Hull) -> FinSpec:
     p = "fins"
-    known_keys(doc, keys_of(FinSpec), p)
-    sec = choice(doc, "section", list(SECTIONS), p, default="NACA0012")
-    max_deflection = number(doc, "max_deflection_deg", p, default=15.0, gt=0.0, le=MAX_DEFLECTION_DEG)
-    return FinSpec(
-        section=sec,
-        rudder=_optional_planform(doc, "rudder", hull),
-        stern_plane=_optional_planform(doc, "stern_plane", hull),
-        max_deflection_deg=max_deflection,
-        max_rate_deg_s=number(doc, "max_rate_deg_s", p, default=30.0, gt=0.0, le=1e4),
-    )
+    known_keys(doc, (*(f.key for f in FINS), *PAIRS), p)
+    values: dict[str, Any] = {f.key: f.read(doc, p) for f in FINS}
+    rudder, stern_plane = (_optional_planform(doc, key, hull) for key in PAIRS)
+    return FinSpec(**values, rudder=rudder, stern_plane=stern_plane)
 
 
 def _propeller(doc: Mapping[str, Any], hull: Hull) -> PropellerSpec:
     p = "propeller"
-    known_keys(doc, keys_of(PropellerSpec), p)
-    diameter = number(doc, "diameter_m", p, gt=0.0)
-    if diameter > 3.0 * hull.diameter_m:  # a bound the hull's diameter moves: not a fixed range
+    values = read_fields(doc, PROPELLER, p)
+    if values["diameter_m"] > 3.0 * hull.diameter_m:  # a bound the hull's diameter moves: not a fixed range
         largest = 3.0 * hull.diameter_m
-        raise DesignError(join(p, "diameter_m"), diameter, f"<= {largest:g} (3 x hull.diameter_m)")
-    kt_doc = doc.get("kt", [0.28, -0.22, -0.015])
-    if not isinstance(kt_doc, list | tuple) or len(kt_doc) != 3:
-        raise DesignError(join(p, "kt"), kt_doc, "a list [k0, k1, k2] of K_T(J) = k0 + k1 J + k2 J²")
-    kt = tuple(check_number(f"{p}.kt[{i}]", v) for i, v in enumerate(kt_doc))
-    if kt[0] <= 0.0:
-        raise DesignError(f"{p}.kt[0]", kt[0], "> 0 (the propeller must give thrust at J = 0)")
-    kq_doc = doc.get("kq", [0.0, 0.0, 0.0])
-    if not isinstance(kq_doc, list | tuple) or len(kq_doc) != 3:
-        raise DesignError(join(p, "kq"), kq_doc, "a list [q0, q1, q2] of K_Q(J) = q0 + q1 J + q2 J²")
-    kq = tuple(check_number(f"{p}.kq[{i}]", v) for i, v in enumerate(kq_doc))
-    if kq[0] < 0.0:
-        raise DesignError(f"{p}.kq[0]", kq[0], ">= 0 (the torque at J = 0 opposes the rotation)")
-    return PropellerSpec(
-        diameter_m=diameter,
-        kt=(kt[0], kt[1], kt[2]),
-        wake_fraction=number(doc, "wake_fraction", p, default=0.0, ge=0.0, lt=1.0),
-        thrust_deduction=number(doc, "thrust_deduction", p, default=0.0, ge=0.0, lt=1.0),
-        kq=(kq[0], kq[1], kq[2]),
-        hand=choice(doc, "hand", PROPELLER_HANDS, p, default="right"),
-    )
+        raise DesignError(
+            join(p, "diameter_m"), values["diameter_m"], f"<= {largest:g} (3 x hull.diameter_m)"
+        )
+    if values["kt"][0] <= 0.0:
+        raise DesignError(f"{p}.kt[0]", values["kt"][0], "> 0 (the propeller must give thrust at J = 0)")
+    if values["kq"][0] < 0.0:
+        raise DesignError(f"{p}.kq[0]", values["kq"][0], ">= 0 (the torque at J = 0 opposes the rotation)")
+    return PropellerSpec(**values)
 
 
 def _override(doc: Any) -> dict[str, float]:

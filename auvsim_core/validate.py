@@ -10,6 +10,7 @@ import copy
 import math
 import re
 from collections.abc import Callable, Collection, Mapping, MutableMapping, Sequence
+from dataclasses import dataclass
 from typing import Any, Generic, NamedTuple, TypeVar
 
 from auvsim_core.errors import DesignError, OutOfRangeError, UnknownFieldError
@@ -242,3 +243,192 @@ def number_list(
     if not min_length <= len(value) <= max_length:
         raise DesignError(field, f"<{len(value)} items>", f"a list of {min_length} to {max_length} numbers")
     return [check_number(f"{field}[{i}]", v) for i, v in enumerate(value)]
+
+
+@dataclass(frozen=True)
+class Field:
+    """One field of a document's section, declared once: the reader reads by it (:meth:`read`) and the
+    published JSON Schema is made from it (:meth:`schema`), so neither holds a second list of fields.
+
+    Parameters
+    ----------
+    key : str
+        The key in the section.
+    kind : str
+        ``number`` (a finite real within the bounds), ``choice`` (one of ``choices``) or ``numbers``
+        (a list of ``length`` finite reals).
+    unit : str
+        Its unit (``m``, ``kg/m^3``; ``-`` for none).
+    description : str
+        What it is, in a few words.
+    default : Any
+        The value when the section leaves it out [unit]; :data:`REQUIRED` when it must give it.
+    gt, ge, lt, le : float or None
+        The fixed bounds of a number [unit] (a bound that depends on another section, such as the hull's
+        length, is the reader's and is said in ``rule``).
+    nullable : bool
+        An explicit null is allowed (and read as None).
+    choices : tuple of str
+        A choice's allowed values.
+    length : int
+        The length of a ``numbers`` list.
+    rule : str
+        A further condition, in words (for the schema's description).
+    """
+
+    key: str
+    kind: str
+    unit: str
+    description: str
+    default: Any = _MISSING
+    gt: float | None = None
+    ge: float | None = None
+    lt: float | None = None
+    le: float | None = None
+    nullable: bool = False
+    choices: tuple[str, ...] = ()
+    length: int = 0
+    rule: str = ""
+
+    @property
+    def required(self) -> bool:
+        """The section must give it."""
+        return self.default is _MISSING
+
+    def read(self, doc: Mapping[str, Any], path: str = "") -> Any:
+        """The field's value in ``doc`` (its default when left out), checked.
+
+        Parameters
+        ----------
+        doc : mapping
+            The section.
+        path : str
+            The section's dotted path, for messages.
+
+        Returns
+        -------
+        Any
+            A float (or None where nullable), a choice's canonical spelling, or a tuple of floats.
+
+        Raises
+        ------
+        DesignError
+            Missing where required, of the wrong type or out of its bounds, naming the field.
+        """
+        if self.kind == "number":
+            bounds = {"gt": self.gt, "ge": self.ge, "lt": self.lt, "le": self.le}
+            return number(doc, self.key, path, default=self.default, nullable=self.nullable, **bounds)
+        if self.kind == "choice":
+            return choice(doc, self.key, self.choices, path, default=None if self.required else self.default)
+        field = join(path, self.key)
+        value = doc.get(self.key, self.default)
+        if not isinstance(value, list | tuple) or len(value) != self.length:
+            raise DesignError(field, value, f"a list of {self.length} numbers ({self.description})")
+        return tuple(check_number(f"{field}[{i}]", v) for i, v in enumerate(value))
+
+    def to_dict(self, path: str = "") -> dict[str, Any]:
+        """The field as ``GET /catalog/design-fields`` serves it.
+
+        Parameters
+        ----------
+        path : str
+            Its section's dotted path in the document (``""`` at the top).
+
+        Returns
+        -------
+        dict
+            ``path`` (the field's dotted path), ``kind``, ``unit``, ``description``, ``required``,
+            ``default`` (None when required; a list for ``numbers``) and the bounds, choices,
+            length and rule.
+        """
+        default = None if self.required else self.default
+        default = list(default) if isinstance(default, tuple) else default
+        return {
+            "path": join(path, self.key), "kind": self.kind, "unit": self.unit,
+            "description": self.description, "required": self.required, "default": default,
+            "gt": self.gt, "ge": self.ge, "lt": self.lt, "le": self.le, "nullable": self.nullable,
+            "choices": list(self.choices), "length": self.length, "rule": self.rule,
+        }  # fmt: skip
+
+    def schema(self) -> dict[str, Any]:
+        """The field's JSON Schema (2020-12, as OpenAPI 3.1 takes it).
+
+        Returns
+        -------
+        dict
+            Its type, bounds, default, unit (``x-unit``) and description.
+        """
+        unit = f" [{self.unit}]" if self.unit != "-" else ""
+        out: dict[str, Any] = {"type": _JSON_TYPES[self.kind]}
+        if self.kind == "numbers":
+            out |= {"items": {"type": "number"}, "minItems": self.length, "maxItems": self.length}
+        for name, bound in (("exclusiveMinimum", self.gt), ("minimum", self.ge),
+                            ("exclusiveMaximum", self.lt), ("maximum", self.le)):  # fmt: skip
+            if bound is not None:
+                out[name] = bound
+        if self.choices:
+            out["enum"] = list(self.choices)
+        if self.unit != "-":
+            out["x-unit"] = self.unit
+        if not self.required:
+            out["default"] = list(self.default) if isinstance(self.default, tuple) else self.default
+        out["description"] = "; ".join(s for s in (self.description + unit, self.rule) if s)
+        if self.nullable:
+            unit_of = {"x-unit": out["x-unit"]} if "x-unit" in out else {}
+            return {"anyOf": [out, {"type": "null"}], "default": out.pop("default", None),
+                    "description": out.pop("description"), **unit_of}  # fmt: skip
+        return out
+
+
+REQUIRED: Any = _MISSING
+"""A :class:`Field`'s ``default`` when the section must give it."""
+_JSON_TYPES = {"number": "number", "choice": "string", "numbers": "array"}
+
+
+def read_fields(doc: Mapping[str, Any], fields: Sequence[Field], path: str) -> dict[str, Any]:
+    """Every field of a section by its key, any other key refused (:func:`known_keys`).
+
+    Parameters
+    ----------
+    doc : mapping
+        The section.
+    fields : sequence of Field
+        Its declarations.
+    path : str
+        Its dotted path, for messages.
+
+    Returns
+    -------
+    dict of str to Any
+        Each field's value (:meth:`Field.read`), by key, in the declarations' order.
+    """
+    known_keys(doc, [f.key for f in fields], path)
+    return {f.key: f.read(doc, path) for f in fields}
+
+
+def object_schema(fields: Sequence[Field], description: str, **properties: Any) -> dict[str, Any]:
+    """A closed object's JSON Schema: the fields' schemas (and ``properties``), any other key refused.
+
+    Parameters
+    ----------
+    fields : sequence of Field
+        Its declared fields.
+    description : str
+        What the object is.
+    **properties : dict
+        The schemas of keys that are not a :class:`Field` (a sub-object).
+
+    Returns
+    -------
+    dict
+        ``type: object`` with ``properties``, ``required`` (where any is) and
+        ``additionalProperties: false``.
+    """
+    out: dict[str, Any] = {
+        "type": "object",
+        "properties": {f.key: f.schema() for f in fields} | properties,
+        "additionalProperties": False,
+        "description": description,
+    }
+    required = [f.key for f in fields if f.required]
+    return out | ({"required": required} if required else {})

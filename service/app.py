@@ -106,7 +106,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
 def contract(app: FastAPI) -> dict[str, Any]:
     """FastAPI's OpenAPI document, with what the signatures cannot say: the scenario document's
-    schemas (the core's, ``api.scenario_schemas``), ``If-Match`` is required
+    schemas and those the design's refers to (the core's, ``api.scenario_schemas`` and
+    ``api.design_shared_schemas``), ``If-Match`` is required
     (the routes read it as optional so that their 428 can name the current ETag), and every
     operation may be answered 414 or 431 by the server's bounded request head
     (:mod:`service.http_limits`), before any route reads it."""
@@ -114,6 +115,7 @@ def contract(app: FastAPI) -> dict[str, Any]:
         doc = FastAPI.openapi(app)
         # the scenario document and its maneuvers, from the core's registries (JobCreate.scenario)
         doc["components"]["schemas"].update(api.scenario_schemas("#/components/schemas/DesignCreate"))
+        doc["components"]["schemas"].update(api.design_shared_schemas())  # DesignCreate's fins and mass
         for operation in (op for path in doc["paths"].values() for op in path.values()):
             for parameter in operation.get("parameters", []):
                 if parameter["in"] == "header" and parameter["name"] == "if-match":

@@ -7,6 +7,9 @@ Numbers compare within a relative 1e-4; a line with a wall time (``… steps in 
 its words only. A line ``…`` alone stands for any lines the page leaves out (none or more): the lines
 between two such are found in the output in that order, each run of them consecutive, and the first
 and last lines of the output are the page's unless it starts or ends with ``…``.
+A ```json block right under a line ``<!-- the file NAME -->`` shows the file NAME that a console
+example of the page writes: its keys are compared in order and its numbers as the page rounds them,
+``…`` standing for the members an object leaves out (:func:`file_differences`).
 ``python tests/doc_examples.py --update`` rewrites the outputs from a real run (an elided example's
 shown lines by their first word, the name of the row).
 """
@@ -14,6 +17,7 @@ shown lines by their first word, the name of the row).
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import os
 import re
@@ -201,7 +205,12 @@ def update() -> None:
                 end = start + len(example.expected)
                 keep_blank = [""] if example.expected and example.expected[-1] == "" else []
                 lines[start:end] = shown(example, actual) + keep_blank
-            path.write_text("\n".join(lines))
+            text = "\n".join(lines)
+            for block in (b for b in file_blocks() if b.path == path):  # what the examples wrote
+                text = text.replace(
+                    block.text, refreshed(block.text, json.loads((Path(tmp) / block.name).read_text()))
+                )
+            path.write_text(text)
             print(f"updated {path.relative_to(ROOT)}")
 
 
@@ -292,3 +301,110 @@ def check_python(blocks: list[PythonBlock], workdir: Path) -> list[str]:
     finally:
         os.chdir(here)
     return problems
+
+
+FILE_MARK = re.compile(r"^<!-- the file (\S+) -->$")
+
+
+@dataclass
+class FileBlock:
+    path: Path
+    line: int  # 1-based line of the opening fence
+    name: str  # the file an example of the page writes
+    text: str  # the block as the page shows it (rounded, ``…`` for what it leaves out)
+
+
+def file_blocks() -> list[FileBlock]:
+    """The ```json blocks that show a file a console example writes: each marked by a line
+    ``<!-- the file NAME -->`` right above its fence."""
+    found = []
+    for path in FILES:
+        lines = path.read_text().split("\n")
+        for i, text in enumerate(lines[:-1]):
+            m = FILE_MARK.match(text.strip())
+            if m and lines[i + 1].strip() == "```json":
+                end = lines.index("```", i + 2)
+                found.append(FileBlock(path, i + 2, m[1], "\n".join(lines[i + 2 : end])))
+    return found
+
+
+class Elided(dict):  # type: ignore[type-arg]
+    """An object of a page's JSON that leaves keys out (``…`` among its members)."""
+
+
+def _object(pairs: list[tuple[str, object]]) -> dict[str, object]:
+    kept = {k: v for k, v in pairs if k != ELISION}
+    return Elided(kept) if len(kept) < len(pairs) else kept
+
+
+def shown_json(text: str) -> object:
+    """A block's JSON, each ``…`` member of an object read as a key that marks it :class:`Elided`, the
+    numbers kept as the page writes them (``("number", "9.625")``)."""
+    marked = re.sub(r"(?<=[{,\s])…(?=\s*[,}])", '"…": null', text)
+    number = lambda s: ("number", s)  # noqa: E731
+    return json.loads(marked, object_pairs_hook=_object, parse_float=number, parse_int=number)
+
+
+def _rounded_like(shown: str, actual: object) -> bool:
+    """``actual`` written as the page rounds it: within half a unit of the page's last digit."""
+    if isinstance(actual, bool) or not isinstance(actual, int | float):
+        return False
+    digits = len(shown.split(".")[1].split("e")[0]) if "." in shown else 0
+    return abs(float(shown) - actual) <= 0.5 * 10.0**-digits * (1 + 1e-9) + 1e-12 * abs(actual)
+
+
+def json_differences(shown: object, actual: object, where: str) -> list[str]:
+    """What differs between a page's JSON (:func:`shown_json`) and the file: each key shown is in the
+    file, in the page's order, with its value (a number as rounded); an object without ``…`` has
+    the file's keys."""
+    if isinstance(shown, tuple):
+        return (
+            []
+            if _rounded_like(shown[1], actual)
+            else [f"{where}: the page says {shown[1]}, the file {actual!r}"]
+        )
+    if isinstance(shown, dict):
+        if not isinstance(actual, dict):
+            return [f"{where}: the page shows an object, the file {actual!r}"]
+        missing = [k for k in shown if k not in actual]
+        if missing:
+            return [f"{where}: {', '.join(missing)} not in the file"]
+        out = []
+        order = [k for k in actual if k in shown]
+        if order != list(shown):
+            out.append(f"{where}: the keys are in the order {order}, the page's {list(shown)}")
+        if not isinstance(shown, Elided) and set(actual) != set(shown):
+            out.append(f"{where}: the file also has {sorted(set(actual) - set(shown))}")
+        for key, value in shown.items():
+            out += json_differences(value, actual[key], f"{where}.{key}")
+        return out
+    if isinstance(shown, list):
+        if not isinstance(actual, list) or len(actual) != len(shown):
+            return [f"{where}: the page shows {shown!r}, the file {actual!r}"]
+        return [p for k, (s, a) in enumerate(zip(shown, actual, strict=True))
+                for p in json_differences(s, a, f"{where}[{k}]")]  # fmt: skip
+    return [] if shown == actual else [f"{where}: the page says {shown!r}, the file {actual!r}"]
+
+
+def file_differences(example: Example, workdir: Path) -> list[str]:
+    """What differs between the files ``example`` wrote into ``workdir`` and the page's blocks of them."""
+    out = []
+    for block in file_blocks():
+        if block.path == example.path and block.name in example.command.split():
+            actual = json.loads((workdir / block.name).read_text())
+            where = f"{block.path.name}:{block.line} {block.name}"
+            out += json_differences(shown_json(block.text), actual, where)
+    return out
+
+
+def refreshed(text: str, actual: dict[str, object]) -> str:
+    """A file block with each number of a top-level key rewritten from the file, to the page's digits."""
+
+    def number(m: re.Match[str]) -> str:
+        value = actual.get(m[1])
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            return m[0]
+        digits = len(m[2].split(".")[1]) if "." in m[2] else 0
+        return f'"{m[1]}": {value:.{digits}f}'
+
+    return re.sub(r'"(\w+)": (-?\d+(?:\.\d+)?)(?![\d.eE])', number, text)

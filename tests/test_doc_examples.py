@@ -5,7 +5,19 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from doc_examples import Example, check_python, differences, examples, python_blocks, run, shown
+from doc_examples import (
+    Example,
+    check_python,
+    differences,
+    examples,
+    file_blocks,
+    file_differences,
+    json_differences,
+    python_blocks,
+    run,
+    shown,
+    shown_json,
+)  # fmt: skip
 
 EXAMPLES = examples()
 
@@ -19,7 +31,7 @@ def test_a_console_example_prints_what_the_page_says(example, tmp_path: Path) ->
     # each example runs in a folder of its own; one that reads a file another writes runs that first
     if "plot" in example.command:
         run(next(e for e in EXAMPLES if e.path == example.path and "simulate" in e.command), tmp_path)
-    problems = differences(example, run(example, tmp_path))
+    problems = differences(example, run(example, tmp_path)) + file_differences(example, tmp_path)
     assert not problems, f"{example.path.name}:{example.line}: `{example.command}`\n" + "\n".join(problems)
 
 
@@ -50,6 +62,36 @@ def test_an_elided_example_is_refreshed_row_by_row() -> None:
     page = ["# a table", "a 0.5", "…", "d 0.5", "…"]
     refreshed = shown(Example(Path("page.md"), 1, "auvsim x", page), OUTPUT)
     assert refreshed == ["# a table", "a 1.0", "…", "d 4.0", "…"]
+
+
+def test_every_file_block_names_a_file_an_example_writes() -> None:
+    blocks = file_blocks()
+    assert [(b.path.name, b.name) for b in blocks if not any(
+        e.path == b.path and b.name in e.command.split() for e in EXAMPLES
+    )] == []  # fmt: skip
+    assert ("simulation.md", "turning-metrics.json") in [(b.path.name, b.name) for b in blocks]
+
+
+FILE = {"a": 1.23456, "b": {"c": 2, "d": [1.0, 2.0]}, "e": "x"}
+
+
+@pytest.mark.parametrize(
+    ("page", "problem"),
+    [
+        ('{"a": 1.235, "b": {"c": 2, "d": [1, 2]}, "e": "x"}', None),  # rounded as the page rounds
+        ('{"a": 1.2346, …, "e": "x"}', None),
+        ('{"a": 1.234, …}', "the page says 1.234"),  # 1.23456 is 1.235 to three decimals
+        ('{"a": 1.235, "b": {"c": 2}, "e": "x"}', "the file also has ['d']"),  # only the top elides
+        ('{"e": "x", "a": 1.235, …}', "in the order"),
+        ('{"a": 1.235, "f": 0, …}', "f not in the file"),
+    ],
+)
+def test_a_file_block_compares_the_members_it_shows(page: str, problem: str | None) -> None:
+    found = json_differences(shown_json(page), FILE, "page")
+    if problem is None:
+        assert found == []
+    else:
+        assert len(found) == 1 and problem in found[0], found
 
 
 PAGES = sorted({b.path for b in python_blocks()})

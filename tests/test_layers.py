@@ -4,6 +4,7 @@ checks only the parts a contract names)."""
 
 from __future__ import annotations
 
+import importlib.util
 import tomllib
 from pathlib import Path
 
@@ -31,3 +32,15 @@ def test_every_part_of_the_core_is_in_exactly_one_layer() -> None:
         f"not in the layers contract: {sorted(core_parts() - set(named))}; "
         f"named but not in the tree: {sorted(set(named) - core_parts())}"
     )
+
+
+def test_the_architecture_page_draws_the_contracts() -> None:
+    # docs/architecture.md's layers section is what scripts/layers.py writes from the contracts
+    spec = importlib.util.spec_from_file_location("layers_page", ROOT / "scripts" / "layers.py")
+    assert spec is not None and spec.loader is not None
+    generator = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(generator)
+    assert generator.PAGE.read_text() == generator.page(), (
+        "docs/architecture.md's layers are not what the contracts say: run  python scripts/layers.py"
+    )
+    assert all(f"| `{part}` |" in generator.render() for part in core_parts())  # explore, uncertainty, …

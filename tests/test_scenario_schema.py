@@ -1,4 +1,5 @@
-"""The scenario's JSON Schema in the OpenAPI document (maneuvers/schema.py, service.app.contract):
+"""The scenario's and the design's JSON Schemas in the OpenAPI document (maneuvers/schema.py,
+design.section_schemas, service.app.contract):
 generated from the declarations the core reads by, it admits every shipped scenario and design and
 refuses what the core refuses by its declarations (an unknown key, a value out of range)."""
 
@@ -89,3 +90,73 @@ def test_a_hull_length_at_the_schemas_open_bound_is_refused_naming_it() -> None:
     with pytest.raises(api.DesignError) as e:
         api.load_design(doc)
     assert e.value.field == "hull.myring.tail_length_m" and "its cube is a normal float" in str(e.value)
+
+
+def _at(schemas: dict[str, Any], path: str) -> dict[str, Any]:
+    """The schema of a design field at its dotted path (through a nullable object's ``anyOf`` and
+    the references to the shared schemas)."""
+
+    def resolved(node: dict[str, Any]) -> dict[str, Any]:
+        return schemas[node["$ref"].rsplit("/", 1)[1]] if "$ref" in node else node
+
+    node = schemas["DesignCreate"]
+    for key in path.split("."):
+        node = next(resolved(s) for s in node.get("anyOf", [node]) if resolved(s).get("type") == "object")
+        node = node["properties"][key]
+    return node
+
+
+def test_every_declared_design_field_is_in_the_design_schema_with_its_unit_and_bounds() -> None:
+    schemas = json.loads(OPENAPI.read_text())["components"]["schemas"]
+    design = schemas["DesignCreate"]
+    declared = api.design_fields()
+    # method and speed, 3 mass, 3 inertia, 3 fins, 2 x 5 planform, 6 propeller, 3 fluid
+    assert len(declared) == 30
+    for field in declared:
+        schema = _at(schemas, field["path"])
+        typed = next((s for s in schema.get("anyOf", [schema]) if s.get("type") != "null"), schema)
+        if field["unit"] != "-":
+            assert schema["x-unit"] == field["unit"], field["path"]
+        for bound, name in (
+            ("gt", "exclusiveMinimum"),
+            ("ge", "minimum"),
+            ("lt", "exclusiveMaximum"),
+            ("le", "maximum"),
+        ):
+            assert typed.get(name) == field[bound], (field["path"], name)
+        assert schema.get("default") == field["default"], field["path"]
+    for section in ("mass", "fins", "propeller", "fluid", "hydro"):  # closed, as the core reads them
+        assert design["properties"][section]["additionalProperties"] is False, section
+    assert design["additionalProperties"] is False
+    assert _at(schemas, "fluid.density_kg_m3") | {"description": ""} == {
+        "type": "number", "exclusiveMinimum": 0.0, "maximum": 2e4, "x-unit": "kg/m^3", "default": 1026.0,
+        "description": "",
+    }  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    ("path", "value"),
+    [
+        ("colour", "yellow"),  # an unknown key at the top
+        ("mass.colour", 1.0),  # and in a section
+        ("fluid.density_kg_m3", 0.0),
+        ("fins.rudder.sweep_deg", 70.0),
+        ("fins.stern_plane.spam_m", 0.1),  # a typo of span_m
+        ("propeller.kt", [0.28, -0.22]),
+        ("propeller.wake_fraction", 1.0),
+        ("propeller.hand", "both"),
+        ("mass.inertia_kg_m2", {"ixx": 1.0, "iyy": 1.0}),
+        ("hydro.fin_aspect_ratio_factor", 3.0),
+        ("method", "cfd"),
+    ],
+)
+def test_what_the_core_refuses_in_a_design_the_schema_refuses(path: str, value: Any) -> None:
+    doc = api.library.load("designs", "fig5-myring")
+    *parents, key = path.split(".")
+    node = doc
+    for part in parents:
+        node = node.setdefault(part, {})
+    node[key] = value
+    assert not validator("DesignCreate").is_valid(doc), path
+    with pytest.raises(api.DesignError):
+        api.load_design(doc)

@@ -44,7 +44,9 @@ from auvsim_core.api.trajectories import (
     trajectory_npz,
     trajectory_text,
 )
-from auvsim_core.design import MAX_SPEED_M_S, hydro_switches
+from auvsim_core.design import MAX_SPEED_M_S, design_fields, hydro_switches
+from auvsim_core.design import section_schemas as design_schemas
+from auvsim_core.design import shared_schemas as design_shared_schemas
 from auvsim_core.errors import (
     AuvsimError,
     BemUnavailableError,
@@ -114,6 +116,9 @@ __all__ = [
     "csv_cell",
     "derivatives",
     "derivatives_table",
+    "design_fields",
+    "design_schemas",
+    "design_shared_schemas",
     "evaluate_points",
     "export_design",
     "export_targets",

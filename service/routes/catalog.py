@@ -34,6 +34,13 @@ def list_hydro_switches(team: TeamDep) -> list[dict[str, Any]]:
     return api.hydro_switches()
 
 
+@router.get("/design-fields")
+def list_design_fields(team: TeamDep) -> list[dict[str, Any]]:
+    """Each field of a design's sections (``mass``, ``fins`` and its pairs, ``propeller``, ``fluid``,
+    the method and speed): dotted path, kind, unit, default, bounds, the rule a bound follows."""
+    return api.design_fields()
+
+
 @router.get("/maneuvers")
 def list_maneuvers(team: TeamDep) -> list[dict[str, Any]]:
     """Each maneuver type with its settings (kind, label, unit, default, range), metrics and duration."""

@@ -51,27 +51,16 @@ def _hull() -> dict[str, Any]:
             "diameter_m": _length("diameter D [m]"),
             **own,
             "offsets": {"type": "object", "properties": {"x_m": offsets, "r_m": offsets},
+                        "additionalProperties": False,
                         "description": "the user's table: x [m] increasing, r [m] >= 0"},
         },
+        "additionalProperties": False,
         "description": "the hull family and its parameters (GET /catalog/hull-families)",
     }  # fmt: skip
 
 
-def _hydro() -> dict[str, Any]:
-    """``hydro``: each switch with its allowed values and default, from the core's switch registry."""
-    switches = {
-        s["key"]: {"type": "string", "enum": list(s["choices"]), "description": s["label"]}
-        | ({"default": s["default"]} if s["default"] is not None else {})
-        for s in api.hydro_switches()
-    }
-    return {
-        "type": "object",
-        "properties": switches,
-        "description": "the method's switches (GET /catalog/hydro-switches)",
-    }
-
-
 DESIGN_SCHEMA: dict[str, Any] = {
+    "type": "object",
     "required": ["hull"],
     "properties": {
         "name": {
@@ -82,22 +71,19 @@ DESIGN_SCHEMA: dict[str, Any] = {
             "description": "one line of printable text, not blank (default 'unnamed')",
         },
         "hull": _hull(),
-        "fins": {
-            "type": "object",
-            "properties": {"section": {"type": "string", "enum": [f["name"] for f in api.fin_sections()]}},
-            "description": "the rudders, the stern planes, their section and limits",
-        },
-        "hydro": _hydro(),
+        **api.design_schemas(),
     },
+    "additionalProperties": False,
     "examples": [DESIGN_EXAMPLE],
 }
-"""The design document's schema: the registries' parts typed (the hull families, the fin sections,
-the ``hydro`` switches); the other sections are objects the core reads and checks."""
+"""The design document's schema, from the core's registries and declarations: the hull families,
+the sections' fields (``api.design_schemas``) and the ``hydro`` switches; closed where the core
+refuses an unknown key."""
 
 
 class DesignCreate(BaseModel):
-    """The design document (docs/architecture.md), validated by the core: only its outline is in this schema
-    (see the example and ``/catalog``); a bad field is a 422 naming it."""
+    """The design document (docs/architecture.md), validated by the core: its schema is the core's
+    (``DESIGN_SCHEMA``); a bad field is a 422 naming it."""
 
     model_config = ConfigDict(extra="allow", json_schema_extra=DESIGN_SCHEMA)
 
