@@ -263,10 +263,13 @@ METHOD = Field(
     "method", "choice", "-", "the derivatives' method (docs/derivatives.md)", "seed", choices=METHODS
 )
 SPEED = Field("speed_m_s", "number", "m/s", "the design speed u_0", 1.0, gt=0.0, le=MAX_SPEED_M_S)
+# ν >= 1e-8 m²/s: a tenth of liquid mercury's at 25 °C, among the least of common liquids (μ 1.526 mPa s,
+# ρ 13 534 kg/m³: 1.13e-7 m²/s; CRC Handbook of Chemistry and Physics, the viscosity of liquids); at a
+# denormal ν the Reynolds number U L/ν overflows to infinity (schemathesis found it: a 500)
 FLUID = (
     Field("density_kg_m3", "number", "kg/m^3", "water density ρ", 1026.0, gt=0.0, le=2e4),
     Field("gravity_m_s2", "number", "m/s^2", "gravity g", 9.81, gt=0.0, le=100.0),
-    Field("kinematic_viscosity_m2_s", "number", "m^2/s", "kinematic viscosity ν", 1.19e-6, gt=0.0, le=1.0),
+    Field("kinematic_viscosity_m2_s", "number", "m^2/s", "kinematic viscosity ν", 1.19e-6, ge=1e-8, le=1.0),
 )
 MASS = (
     Field("mass_kg", "number", "kg", "vehicle mass m", None, gt=0.0, le=1e7, nullable=True,
@@ -341,36 +344,21 @@ def design_fields() -> list[dict[str, Any]]:
     return [f.to_dict(path) for path, declared in DECLARED.items() for f in declared]
 
 
-def shared_schemas() -> dict[str, dict[str, Any]]:
-    """The schemas that :func:`section_schemas` refers to by name: a fin's planform (the rudder's and
-    the stern plane's) and the inertia.
-
-    Returns
-    -------
-    dict of str to dict
-        ``FinPlanform`` and ``Inertia``, closed objects of :data:`PLANFORM` and :data:`INERTIA`.
-    """
-    return {
-        "FinPlanform": object_schema(PLANFORM, "one fin of a pair, outside the hull"),
-        "Inertia": object_schema(INERTIA, "(Ixx, Iyy, Izz) about the CB axes"),
-    }
-
-
-def section_schemas(ref: str = "#/components/schemas/") -> dict[str, dict[str, Any]]:
-    """The JSON Schemas of the design document's keys but its ``name`` and ``hull`` (which the
-    service and the hull families' registry describe), from the declarations the reader reads by.
+def shared_schemas(ref: str = "#/components/schemas/") -> dict[str, dict[str, Any]]:
+    """The design's sections as named schemas, which :func:`section_schemas` refers to.
 
     Parameters
     ----------
     ref : str
-        The prefix of the references to :func:`shared_schemas`.
+        The prefix of the references between them.
 
     Returns
     -------
     dict of str to dict
-        Each key's schema, in the document's order: a section is a closed object (the reader
-        refuses any other key); ``hydro``'s switches are :data:`SWITCHES`, their defaults the
-        physical choices (:class:`HydroOptions`).
+        ``DesignMass``, ``Inertia``, ``DesignFins``, ``FinPlanform`` (the rudder's and the stern
+        plane's), ``DesignPropeller``, ``DesignFluid`` and ``DesignHydro``: each a closed object of
+        its declared fields (the reader refuses any other key); ``hydro``'s switches are
+        :data:`SWITCHES`, their defaults the physical choices (:class:`HydroOptions`).
     """
     pair = {
         "anyOf": [{"$ref": f"{ref}FinPlanform"}, {"type": "null"}],
@@ -387,27 +375,62 @@ def section_schemas(ref: str = "#/components/schemas/") -> dict[str, dict[str, A
         "description": "keys given beside it override it",
     }
     return {
-        "description": {"type": "string", "description": "free text (not read)"},
-        "mass": object_schema(
+        "DesignMass": object_schema(
             MASS, "mass properties (left out: estimated)",
             inertia_kg_m2={"anyOf": [{"$ref": f"{ref}Inertia"}, {"type": "null"}], "default": None,
                            "description": INERTIA_DOC},
         ),
-        "fins": object_schema(
+        "Inertia": object_schema(INERTIA, "(Ixx, Iyy, Izz) about the CB axes"),
+        "DesignFins": object_schema(
             FINS, "the rudders, the stern planes, their section and limits", **dict.fromkeys(PAIRS, pair)
         ),
-        "propeller": object_schema(PROPELLER, "the propeller: thrust T = K_T(J) ρ n² D⁴ (paper Eq. 13–14)"),
-        "fluid": object_schema(FLUID, "the water"),
+        "FinPlanform": object_schema(PLANFORM, "one fin of a pair, outside the hull"),
+        "DesignPropeller": object_schema(
+            PROPELLER, "the propeller: thrust T = K_T(J) ρ n² D⁴ (paper Eq. 13–14)"
+        ),
+        "DesignFluid": object_schema(FLUID, "the water"),
+        "DesignHydro": object_schema(
+            (ASPECT_RATIO_FACTOR,), "the method's switches (GET /catalog/hydro-switches)", **switches
+        ),
+    }  # fmt: skip
+
+
+def section_schemas(ref: str = "#/components/schemas/") -> dict[str, dict[str, Any]]:
+    """The JSON Schemas of the design document's keys but its ``name`` and ``hull`` (which the
+    service and the hull families' registry describe), from the declarations the reader reads by.
+
+    Parameters
+    ----------
+    ref : str
+        The prefix of the references to :func:`shared_schemas`.
+
+    Returns
+    -------
+    dict of str to dict
+        Each key's schema, in the document's order; a section the reader may be given as null
+        (``mass``, ``fluid``, ``hydro``, ``derivatives_override``: left out) admits null.
+    """
+
+    def optional(name: str, description: str) -> dict[str, Any]:
+        return {"anyOf": [{"$ref": f"{ref}{name}"}, {"type": "null"}], "description": description}
+
+    return {
+        "description": {"description": "free text, any JSON value (not read)"},
+        "mass": optional("DesignMass", "mass properties; left out or null: estimated"),
+        "fins": {"$ref": f"{ref}DesignFins"},
+        "propeller": {"$ref": f"{ref}DesignPropeller"},
+        "fluid": optional("DesignFluid", "the water; left out or null: sea water"),
         "method": METHOD.schema(),
         "speed_m_s": SPEED.schema(),
         "derivatives_override": {
-            "type": "object", "properties": {name: {"type": "number"} for name in NAMES},
-            "additionalProperties": False,
+            "anyOf": [
+                {"type": "object", "properties": {name: {"type": "number"} for name in NAMES},
+                 "additionalProperties": False},
+                {"type": "null"},
+            ],
             "description": "derivatives by their SNAME name (docs/derivatives.md), in place of the method's",
         },
-        "hydro": object_schema(
-            (ASPECT_RATIO_FACTOR,), "the method's switches (GET /catalog/hydro-switches)", **switches
-        ),
+        "hydro": optional("DesignHydro", "the method's switches; left out or null: the physical choices"),
     }  # fmt: skip
 
 
@@ -460,7 +483,8 @@ def _parse_design(doc: Any) -> Design:
     propeller = _propeller(section(doc, "propeller"), hull)
     method = METHOD.read(doc)
     speed = SPEED.read(doc)
-    override = _override(doc.get("derivatives_override") or {})
+    raw = doc.get("derivatives_override")
+    override = _override({} if raw is None else raw)
     hydro = _hydro(section(doc, "hydro", required=False), method)
     return Design(
         name=name,

@@ -93,7 +93,8 @@ def core_rows(derivatives: Record, simulate: Record) -> list[str]:
         f"{sig(s['step_ns'] / 1000)} µs per step) | `{simulate['command']}` |",
         "| the same through `simulate()` (metrics, exports), fastest of "
         f"{s['repeats'] // 2} | {sig(s['simulate_250s_ms'])} ms | {same} |",
-        "| the same turn with the paper's split cross-flow terms, same process, alternating | "
+        "| the same turn with [the paper](index.md#the-paper)'s split cross-flow terms, same process, "
+        "alternating | "
         f"{sig(s['split_250s_ms'])} ms (integrated / split = {s['integrated_over_split']:.2f}) | {same} |",
         "| one right-hand-side evaluation inside a compiled loop (the fastest mean of 5 loops of 10⁶) | "
         f"{sig(s['rhs_eval_us'], 2)} µs | {same} |",

@@ -115,7 +115,7 @@ def contract(app: FastAPI) -> dict[str, Any]:
         doc = FastAPI.openapi(app)
         # the scenario document and its maneuvers, from the core's registries (JobCreate.scenario)
         doc["components"]["schemas"].update(api.scenario_schemas("#/components/schemas/DesignCreate"))
-        doc["components"]["schemas"].update(api.design_shared_schemas())  # DesignCreate's fins and mass
+        doc["components"]["schemas"].update(api.design_shared_schemas())  # DesignCreate's sections
         for operation in (op for path in doc["paths"].values() for op in path.values()):
             for parameter in operation.get("parameters", []):
                 if parameter["in"] == "header" and parameter["name"] == "if-match":

@@ -9,6 +9,7 @@ from typing import Any
 import pytest
 from conftest import design_doc, load_design
 
+from auvsim_core import library
 from auvsim_core.design import parse_design
 from auvsim_core.errors import DesignError, UnknownFieldError
 
@@ -149,3 +150,11 @@ def test_fin_planform_chords() -> None:
     assert fin.root_chord_m == pytest.approx(2 * 0.0084 / (0.09 * 1.5))
     assert fin.span_m * (fin.root_chord_m + fin.tip_chord_m) / 2 == pytest.approx(0.0084)
     assert fin.aspect_ratio == pytest.approx(0.09**2 / 0.0084)
+
+
+def test_a_denormal_viscosity_is_refused_before_the_reynolds_number_overflows() -> None:
+    # schemathesis posted ν = 5e-324 m²/s: U L/ν was inf and the derivatives' JSON a 500
+    doc = library.load("designs", "fig5-myring")
+    doc["fluid"]["kinematic_viscosity_m2_s"] = 5e-324
+    with pytest.raises(DesignError, match=r"fluid\.kinematic_viscosity_m2_s.*>= 1e-08"):
+        parse_design(doc)

@@ -81,23 +81,23 @@ def test_the_generated_client_posts_a_typed_design_the_service_stores(
     design = m.DesignCreate(
         name="typed",
         hull=m.DesignCreateHull.from_dict(fig5["hull"]),
-        mass=m.DesignCreateMass(mass_kg=37.0, zg_m=0.01, inertia_kg_m2=m.Inertia(ixx=0.1, iyy=4.0, izz=4.2)),
-        fins=m.DesignCreateFins(
-            section=m.DesignCreateFinsSection.NACA0015, max_deflection_deg=20.0,
+        mass=m.DesignMass(mass_kg=37.0, zg_m=0.01, inertia_kg_m2=m.Inertia(ixx=0.1, iyy=4.0, izz=4.2)),
+        fins=m.DesignFins(
+            section=m.DesignFinsSection.NACA0015, max_deflection_deg=20.0,
             rudder=m.FinPlanform(**rudder), stern_plane=m.FinPlanform(**stern),
         ),
-        propeller=m.DesignCreatePropeller(
-            diameter_m=0.1, kt=[0.3, -0.2, -0.01], hand=m.DesignCreatePropellerHand.LEFT
+        propeller=m.DesignPropeller(
+            diameter_m=0.1, kt=[0.3, -0.2, -0.01], hand=m.DesignPropellerHand.LEFT
         ),
-        fluid=m.DesignCreateFluid(density_kg_m3=1000.0),
-        hydro=m.DesignCreateHydro(added_mass=m.DesignCreateHydroAddedMass.STRIP),
+        fluid=m.DesignFluid(density_kg_m3=1000.0),
+        hydro=m.DesignHydro(added_mass=m.DesignHydroAddedMass.STRIP),
         method=m.DesignCreateMethod.PRESTERO,
     )  # fmt: skip
     # the model's defaults are the core's declarations (through the schema), not a copy
     fluid = {
         f["path"].split(".")[1]: f["default"] for f in api.design_fields() if f["path"].startswith("fluid.")
     }
-    assert m.DesignCreateFluid().to_dict() == fluid
+    assert m.DesignFluid().to_dict() == fluid
     package = importlib.import_module("auvsim_client")
     create = importlib.import_module("auvsim_client.api.designs.create_design")
     service = package.Client(base_url="http://testserver")

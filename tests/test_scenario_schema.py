@@ -125,8 +125,8 @@ def test_every_declared_design_field_is_in_the_design_schema_with_its_unit_and_b
         ):
             assert typed.get(name) == field[bound], (field["path"], name)
         assert schema.get("default") == field["default"], field["path"]
-    for section in ("mass", "fins", "propeller", "fluid", "hydro"):  # closed, as the core reads them
-        assert design["properties"][section]["additionalProperties"] is False, section
+    for section in ("Mass", "Fins", "Propeller", "Fluid", "Hydro"):  # closed, as the core reads them
+        assert schemas[f"Design{section}"]["additionalProperties"] is False, section
     assert design["additionalProperties"] is False
     assert _at(schemas, "fluid.density_kg_m3") | {"description": ""} == {
         "type": "number", "exclusiveMinimum": 0.0, "maximum": 2e4, "x-unit": "kg/m^3", "default": 1026.0,
@@ -159,4 +159,19 @@ def test_what_the_core_refuses_in_a_design_the_schema_refuses(path: str, value: 
     node[key] = value
     assert not validator("DesignCreate").is_valid(doc), path
     with pytest.raises(api.DesignError):
+        api.load_design(doc)
+
+
+@pytest.mark.parametrize("key", ["mass", "fluid", "hydro", "derivatives_override"])
+def test_a_section_the_core_reads_as_left_out_when_null_the_schema_admits_null(key: str) -> None:
+    doc = api.library.load("designs", "fig5-myring") | {key: None}
+    assert validator("DesignCreate").is_valid(doc)
+    assert api.load_design(doc) == api.load_design({k: v for k, v in doc.items() if k != key})
+
+
+@pytest.mark.parametrize("value", [0, "", False, []])
+def test_derivatives_override_is_an_object_or_null(value: Any) -> None:
+    doc = api.library.load("designs", "fig5-myring") | {"derivatives_override": value}
+    assert not validator("DesignCreate").is_valid(doc)
+    with pytest.raises(api.DesignError, match="derivatives_override"):
         api.load_design(doc)
