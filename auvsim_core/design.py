@@ -263,13 +263,10 @@ METHOD = Field(
     "method", "choice", "-", "the derivatives' method (docs/derivatives.md)", "seed", choices=METHODS
 )
 SPEED = Field("speed_m_s", "number", "m/s", "the design speed u_0", 1.0, gt=0.0, le=MAX_SPEED_M_S)
-# ν >= 1e-8 m²/s: a tenth of liquid mercury's at 25 °C, among the least of common liquids (μ 1.526 mPa s,
-# ρ 13 534 kg/m³: 1.13e-7 m²/s; CRC Handbook of Chemistry and Physics, the viscosity of liquids); at a
-# denormal ν the Reynolds number U L/ν overflows to infinity (schemathesis found it: a 500)
 FLUID = (
     Field("density_kg_m3", "number", "kg/m^3", "water density ρ", 1026.0, gt=0.0, le=2e4),
     Field("gravity_m_s2", "number", "m/s^2", "gravity g", 9.81, gt=0.0, le=100.0),
-    Field("kinematic_viscosity_m2_s", "number", "m^2/s", "kinematic viscosity ν", 1.19e-6, ge=1e-8, le=1.0),
+    Field("kinematic_viscosity_m2_s", "number", "m^2/s", "kinematic viscosity ν", 1.19e-6, gt=0.0, le=1.0),
 )
 MASS = (
     Field("mass_kg", "number", "kg", "vehicle mass m", None, gt=0.0, le=1e7, nullable=True,

@@ -9,6 +9,7 @@ from __future__ import annotations
 import copy
 import math
 import re
+import sys
 from collections.abc import Callable, Collection, Mapping, MutableMapping, Sequence
 from dataclasses import dataclass
 from typing import Any, Generic, NamedTuple, TypeVar
@@ -149,12 +150,15 @@ def check_number(
     lt: float | None = None,
     le: float | None = None,
 ) -> float:
-    """``value`` as a float, refusing non-numbers, NaN, infinities and values out of bounds."""
+    """``value`` as a float, refusing non-numbers, NaN, infinities, subnormal numbers and values out of
+    bounds."""
     if isinstance(value, bool) or not isinstance(value, int | float):
         raise DesignError(field, value, "a number")
     x = float(value)
     if not math.isfinite(x):
         raise DesignError(field, value, "a finite number")
+    if 0.0 < abs(x) < sys.float_info.min:  # subnormal (IEEE 754): no physical input; its reciprocal is inf
+        raise DesignError(field, value, f"0 or of magnitude >= {sys.float_info.min:g} (a normal float)")
     bounds: list[str] = []
     if gt is not None:
         bounds.append(f"> {gt:g}")

@@ -152,9 +152,14 @@ def test_fin_planform_chords() -> None:
     assert fin.aspect_ratio == pytest.approx(0.09**2 / 0.0084)
 
 
-def test_a_denormal_viscosity_is_refused_before_the_reynolds_number_overflows() -> None:
-    # schemathesis posted ν = 5e-324 m²/s: U L/ν was inf and the derivatives' JSON a 500
+def test_a_subnormal_number_is_refused_wherever_a_number_is_read() -> None:
+    # schemathesis posted a stern plane of 5e-324 m² (its aspect ratio b²/S was inf) and a kinematic
+    # viscosity of 5e-324 m²/s (the Reynolds number U L/ν was inf): each a 500
     doc = library.load("designs", "fig5-myring")
-    doc["fluid"]["kinematic_viscosity_m2_s"] = 5e-324
-    with pytest.raises(DesignError, match=r"fluid\.kinematic_viscosity_m2_s.*>= 1e-08"):
+    doc["fins"]["stern_plane"]["area_m2"] = 5e-324
+    with pytest.raises(DesignError, match=r"fins\.stern_plane\.area_m2.*normal float"):
+        parse_design(doc)
+    doc["fins"]["stern_plane"]["area_m2"] = 0.007
+    doc["mass"]["zg_m"] = -5e-324  # a bound of ±1e3 m admits it: the guard is the reader's own
+    with pytest.raises(DesignError, match=r"mass\.zg_m.*normal float"):
         parse_design(doc)

@@ -150,6 +150,59 @@ def test_the_form_starts_from_the_cores_shipped_design_and_its_switches(gui: Pag
     assert not gui.page_errors, gui.page_errors
 
 
+FORM_JS = Path(__file__).resolve().parents[1] / "service" / "static" / "js" / "form"
+FILLED = """async (doc) => {
+  const { fillDesign, readDesign } = await import("/static/js/form/documents.js");
+  const { catalog } = await import("/static/js/form/catalog.js");
+  const form = document.querySelector("#design-form");
+  fillDesign(form, doc, catalog.families);
+  const fields = {};
+  for (const n of form.querySelectorAll('[data-path^="design:"]')) {
+    if (n.type !== "radio") fields[n.dataset.path] = n.type === "checkbox" ? n.checked : n.value;
+  }
+  fields["design:fins.section"] = form.querySelector('[data-path="design:fins.section"]:checked')?.value;
+  return { fields, read: readDesign(form, catalog.families) };
+}"""
+
+
+def test_a_design_that_leaves_sections_out_shows_the_cores_defaults(gui: Page) -> None:
+    """fillDesign and readDesign hold no default of their own: a design that gives only its hull,
+    a rudder and a propeller's diameter shows every declared default of GET /catalog/design-fields,
+    and the form reads back to the same design."""
+    fig5 = library.load("designs", "fig5-myring")
+    fins = {"rudder": fig5["fins"]["rudder"], "stern_plane": None}
+    bare = {"name": "bare", "hull": fig5["hull"], "fins": fins, "propeller": {"diameter_m": 0.1}}
+    shown = gui.page.evaluate(FILLED, bare)
+    fields = shown["fields"]
+    for f in api.design_fields():
+        if f["path"].startswith(("fins.rudder.", "fins.stern_plane.")) or f["path"] == "propeller.diameter_m":
+            continue  # given, or the shipped design's pair
+        if f["kind"] == "numbers":
+            got = [fields.get(f"design:{f['path']}[{i}]") for i in range(f["length"])]
+            if got[0] is not None:  # kt has inputs, kq none
+                assert [float(v) for v in got] == f["default"], f["path"]
+        elif f"design:{f['path']}" in fields:
+            value = fields[f"design:{f['path']}"]
+            want = f["default"]
+            assert (float(value) if isinstance(want, float) else value or None) == want, f["path"]
+    assert (fields["design:fins.section"], fields["design:method"]) == ("NACA0012", "seed")  # the core's
+    assert fields["design:fins.stern_plane.present"] is False  # not fitted; the shipped pair shown for a tick
+    assert float(fields["design:fins.stern_plane.area_m2"]) == fig5["fins"]["stern_plane"]["area_m2"]
+    read, given = api.load_design(shown["read"]), api.load_design(bare)
+    assert (read.mass, read.fins, read.propeller, read.fluid, read.speed_m_s) == (
+        given.mass, given.fins, given.propeller, given.fluid, given.speed_m_s,
+    )  # fmt: skip
+    # and the two functions' source holds no literal fallback (`?? 15`, `|| "NACA0012"`)
+    source = (FORM_JS / "documents.js").read_text()
+    for name in ("fillDesign", "readDesign"):
+        body = source[source.index(f"export function {name}(") :].split("\n}\n", 1)[0]
+        assert not re.findall(r"(?:\?\?|\|\|)\s*(?:-?\d|\[-?\d|\"\w)", body), name
+    # the units of the labels are the core's too ("kg/m^3" written kg/m³)
+    density = gui.page.locator("label", has_text="Density ρ").first.inner_text()
+    assert density == "Density ρ [kg/m³]", density
+    assert not gui.page_errors, gui.page_errors
+
+
 def test_a_negative_length_is_shown_next_to_the_length_field(gui: Page) -> None:
     gui.fill("design:hull.length_m", -1)
     error = gui.field("design:hull.length_m").locator("xpath=..").locator(".field-error")

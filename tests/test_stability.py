@@ -27,6 +27,7 @@ from auvsim_core.dynamics.model import VehicleModel
 from auvsim_core.dynamics.rhs import reference_rhs
 from auvsim_core.errors import DesignError
 from auvsim_core.hydro.derivatives import estimate_derivatives
+from auvsim_core.sname import NAMES
 from auvsim_core.stability import Stability, stability
 
 STEP = 1e-7  # central-difference step [m/s, rad/s, rad]; the v|v| terms add an error Yvv·STEP ≈ 2e-5 kg/s
@@ -342,3 +343,12 @@ def test_horizontal_roots_scale_with_speed_without_speed_independent_damping() -
     np.testing.assert_allclose(fast.horizontal.eigenvalues, 4.0 * slow.horizontal.eigenvalues, rtol=1e-9)
     assert fast.horizontal.stable == slow.horizontal.stable
     assert fast.horizontal.index_nondimensional == pytest.approx(slow.horizontal.index_nondimensional)
+
+
+def test_overridden_derivatives_without_a_sway_force_are_refused_naming_the_override() -> None:
+    # schemathesis posted every derivative overridden to 0: Y_v = 0 divided the neutral point, a 500
+    doc = library.load("designs", "fig5-myring") | {"derivatives_override": dict.fromkeys(NAMES, 0.0)}
+    with pytest.raises(
+        DesignError, match=r"derivatives_override = 0.0: must be derivatives whose Y_v = Yv \+ Yuv U is not 0"
+    ):
+        api.stability(api.load_design(doc), speed_m_s=1.0)

@@ -41,6 +41,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from auvsim_core.errors import DesignError
 from auvsim_core.stability.plane import PlaneStability
 from auvsim_core.stability.roots import (
     ZERO_ROOT_TOLERANCE,
@@ -114,7 +115,7 @@ def linear_planes(
     a_h = np.array([[yv, yr - m * u], [nv, nr - m * xg * u]])
     c_h = float(np.linalg.det(a_h))  # = Y_v (N_r − m x_g U) − N_v (Y_r − m U)
     poly_h = characteristic_polynomial(m_h, a_h)
-    x_np_h = nv / yv  # N = x_np Y for a side slip v (moment-to-force ratio)
+    x_np_h = nv / _force_per_velocity(yv, "Y_v = Yv + Yuv U")  # N = x_np Y for a side slip v
     horizontal = PlaneStability(
         plane="horizontal",
         states=HORIZONTAL_STATES,
@@ -150,7 +151,7 @@ def linear_planes(
     c_v = zw * (mq - m * xg * u) - mw * (zq + m * u)
     poly_v = characteristic_polynomial(m_v, a_v)
     a3, a2, a1, a0 = poly_v
-    x_np_v = -mw / zw  # M = −x_np Z for a heave velocity w
+    x_np_v = -mw / _force_per_velocity(zw, "Z_w = Zw + Zuw U")  # M = −x_np Z for a heave velocity w
     vertical = PlaneStability(
         plane="vertical",
         states=VERTICAL_STATES,
@@ -251,3 +252,15 @@ def roll_mode(lam: ComplexArray, inertia: float, damping: float, stiffness: floa
         "damping_ratio_1dof": zeta,
         "natural_frequency_1dof_rad_s": wn,
     }
+
+
+def _force_per_velocity(value: float, name: str) -> float:
+    """The force per sway or heave velocity, which a neutral point divides by: never 0 from the
+    methods (the hull's and fins' lift give it), so a 0 is the design's ``derivatives_override``."""
+    if value == 0.0:
+        raise DesignError(
+            "derivatives_override",
+            0.0,
+            f"derivatives whose {name} is not 0 (the neutral point divides by it)",
+        )
+    return value

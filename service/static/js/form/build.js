@@ -1,19 +1,17 @@
 // The form built into the page's boxes (index.html) from its spec (form/spec.js), the hull
-// families of GET /catalog/hull-families, the switches of GET /catalog/hydro-switches and the
-// maneuvers of GET /catalog/maneuvers.
+// families of GET /catalog/hull-families, the fin sections of GET /catalog/fin-sections, the
+// switches of GET /catalog/hydro-switches, the design's methods of GET /catalog/design-fields and
+// the maneuvers of GET /catalog/maneuvers.
 
 import { el } from "../dom.js";
-import { catalog, settingPath } from "./catalog.js";
+import { catalog, designField, designUnit, settingPath } from "./catalog.js";
 import { checkField, errorParagraph, inputId, numberField, selectField, specField, textField } from "./fields.js";
 import { FIN, SECTIONS } from "./spec.js";
 
 export function buildForm(root, families, switches) {
   const q = (sel) => root.querySelector(sel);
   q("#hydro-fields").append(
-    selectField("design:method", "Method", [
-      { value: "seed", label: "seed (the paper)" },
-      { value: "prestero", label: "prestero (Prestero 2001)" },
-    ]),
+    selectField("design:method", "Method", designField("method").choices),
     ...switches.map((s) => selectField(`design:hydro.${s.key}`, s.label, [{ value: "", label: `default (${s.default ?? "none"})` }, ...s.choices])),
     numberField("design:hydro.fin_aspect_ratio_factor", "Fin AR factor (blank: default)", "–", { step: 0.1 }),
   );
@@ -32,15 +30,18 @@ export function buildForm(root, families, switches) {
   ]) {
     const box = el("fieldset", { class: "sub grid" }, el("legend", { text: title }));
     box.append(checkField(`design:fins.${key}.present`, "fitted"));
-    for (const [name, label, unit, step] of FIN) box.append(numberField(`design:fins.${key}.${name}`, label, unit, { step }));
+    for (const [name, label, step] of FIN) {
+      const path = `design:fins.${key}.${name}`;
+      box.append(numberField(path, label, designUnit(path), { step }));
+    }
     q("#fin-fields").append(box);
   }
   q("#fin-fields").append(
     el(
       "div",
       { class: "grid" },
-      numberField("design:fins.max_deflection_deg", "Max deflection", "deg"),
-      numberField("design:fins.max_rate_deg_s", "Max rate", "deg/s"),
+      numberField("design:fins.max_deflection_deg", "Max deflection", designUnit("design:fins.max_deflection_deg")),
+      numberField("design:fins.max_rate_deg_s", "Max rate", designUnit("design:fins.max_rate_deg_s")),
     ),
   );
   q("#section-fields").append(sectionRadios());
@@ -83,7 +84,7 @@ function settingField(type, s) {
 }
 
 function sectionFields(box) {
-  return SECTIONS[box].map(([path, label, unit, step]) => specField(path, label, unit, { step }));
+  return SECTIONS[box].map(([path, label, unit, step]) => specField(path, label, unit ?? designUnit(path), { step }));
 }
 
 function familySelect(families) {
@@ -117,10 +118,11 @@ function familyParams(f) {
   return box;
 }
 
-// The wing section profile of the fins: one radio a profile.
+// The wing section profile of the fins: one radio a section of GET /catalog/fin-sections.
 function sectionRadios() {
   const sections = el("div", { class: "radios", role: "radiogroup", "aria-label": "Wing section profile" });
-  for (const [value, label] of [["ELLIPSE", "Ellipse"], ["NACA0009", "NACA 0009"], ["NACA0012", "NACA 0012"], ["NACA0015", "NACA 0015"]]) {
+  for (const { name: value } of catalog.sections) {
+    const label = value.replace(/^NACA/, "NACA ");
     const id = inputId(value);
     sections.append(
       el("span", { class: "radio" },

@@ -1,19 +1,32 @@
-// The core's catalogs, read once at start: the hull families, the hydro switches, the maneuvers
-// (their settings, defaults and durations), and the shipped design and scenario the form starts
-// from (GET /catalog/…). The GUI keeps no copy of them.
+// The core's catalogs, read once at start: the hull families, the fin sections, the hydro switches,
+// the design's declared fields (their defaults), the maneuvers (their settings, defaults and
+// durations), and the shipped design and scenario the form starts from (GET /catalog/…). The GUI
+// keeps no copy of them.
 
 export const DEMO_DESIGN = "fig5-myring"; // the paper's Fig. 5 inputs
 export const DEMO_SCENARIO = "turning"; // and its turning maneuver (section 6.1)
 
-export const catalog = { families: [], switches: [], maneuvers: [], design: null, scenario: null };
+export const catalog = { families: [], sections: [], switches: [], designFields: [], maneuvers: [], design: null, scenario: null };
 
 export async function loadCatalog(api) {
-  const [families, switches, maneuvers, designs, scenarios] = await Promise.all(
-    ["hull-families", "hydro-switches", "maneuvers", "designs", "scenarios"].map((what) => api.get(`/catalog/${what}`)),
+  const [families, sections, switches, designFields, maneuvers, designs, scenarios] = await Promise.all(
+    ["hull-families", "fin-sections", "hydro-switches", "design-fields", "maneuvers", "designs", "scenarios"].map((what) => api.get(`/catalog/${what}`)),
   );
   const named = (list, name) => list.find((d) => d.name === name)?.document ?? null;
-  Object.assign(catalog, { families, switches, maneuvers, design: named(designs, DEMO_DESIGN), scenario: named(scenarios, DEMO_SCENARIO) });
+  Object.assign(catalog, { families, sections, switches, designFields, maneuvers, design: named(designs, DEMO_DESIGN), scenario: named(scenarios, DEMO_SCENARIO) });
   return catalog;
+}
+
+// The declared field of the design at a dotted path ("fins.max_rate_deg_s"), or undefined.
+export function designField(path) {
+  return catalog.designFields.find((f) => f.path === path);
+}
+
+// The unit of a design input ("design:propeller.kt[1]") as its declared field gives it, written for
+// a label: "kg/m^3" as kg/m³, "-" as –.
+export function designUnit(path) {
+  const unit = designField(path.replace(/^design:/, "").replace(/\[\d+\]$/, "")).unit;
+  return unit === "-" ? "–" : unit.replace(/\^2/g, "²").replace(/\^3/g, "³").replace(/\*/g, " ");
 }
 
 // The catalog's entry of a maneuver type (its settings, duration_s, metrics), or undefined.

@@ -22,8 +22,19 @@ export function val(root, path) {
 function set(root, path, value) {
   const node = input(root, path);
   if (!node) return;
-  if (node.type === "checkbox") node.checked = Boolean(value);
+  if (node.type === "radio") for (const r of root.querySelectorAll(`[data-path="${CSS.escape(path)}"]`)) r.checked = r.value === value;
+  else if (node.type === "checkbox") node.checked = Boolean(value);
   else node.value = value === null || value === undefined ? "" : String(value);
+}
+
+// The value at a dotted path of a document ("fins.rudder.area_m2"), or undefined.
+function at(doc, path) {
+  return path.split(".").reduce((node, key) => (node === null || node === undefined ? undefined : node[key]), doc);
+}
+
+// ``obj`` without its blank members: the core fills them with its defaults.
+function given(obj) {
+  return Object.fromEntries(Object.entries(obj).filter(([, v]) => v !== null && v !== undefined && v !== ""));
 }
 
 function parseTable(text, columns) {
@@ -78,18 +89,15 @@ export function readDesign(root, families) {
     hull.offsets = { x_m: rows.map((r) => r.x_m), r_m: rows.map((r) => r.r_m) };
   }
   const inertia = ["ixx", "iyy", "izz"].map((k) => num(root, `design:mass.inertia_kg_m2.${k}`));
-  const fins = {
-    section: root.querySelector('[data-path="design:fins.section"]:checked')?.value || "NACA0012",
+  const fins = given({
+    section: root.querySelector('[data-path="design:fins.section"]:checked')?.value,
     max_deflection_deg: num(root, "design:fins.max_deflection_deg"),
     max_rate_deg_s: num(root, "design:fins.max_rate_deg_s"),
-  };
+  });
   for (const key of ["rudder", "stern_plane"]) {
-    if (!input(root, `design:fins.${key}.present`).checked) {
-      fins[key] = null;
-      continue;
-    }
-    fins[key] = {};
-    for (const [name] of FIN) fins[key][name] = num(root, `design:fins.${key}.${name}`);
+    fins[key] = input(root, `design:fins.${key}.present`).checked
+      ? given(Object.fromEntries(FIN.map(([name]) => [name, num(root, `design:fins.${key}.${name}`)])))
+      : null;
   }
   const hydro = {};
   for (const { key } of catalog.switches) {
@@ -99,31 +107,31 @@ export function readDesign(root, families) {
   const far = num(root, "design:hydro.fin_aspect_ratio_factor");
   if (far !== null) hydro.fin_aspect_ratio_factor = far;
   const imported = root.querySelector("#hydro-imported").checked;
-  const doc = {
-    name: val(root, "design:name") || "unnamed",
+  const doc = given({
+    name: val(root, "design:name"),
     hull,
-    mass: {
+    mass: given({
       mass_kg: num(root, "design:mass.mass_kg"),
-      xg_m: num(root, "design:mass.xg_m") ?? 0,
-      zg_m: num(root, "design:mass.zg_m") ?? 0,
+      xg_m: num(root, "design:mass.xg_m"),
+      zg_m: num(root, "design:mass.zg_m"),
       inertia_kg_m2: inertia.every((v) => v === null) ? null : { ixx: inertia[0], iyy: inertia[1], izz: inertia[2] },
-    },
+    }),
     fins,
-    propeller: {
+    propeller: given({
       diameter_m: num(root, "design:propeller.diameter_m"),
       kt: [0, 1, 2].map((i) => num(root, `design:propeller.kt[${i}]`)),
-      wake_fraction: num(root, "design:propeller.wake_fraction") ?? 0,
-      thrust_deduction: num(root, "design:propeller.thrust_deduction") ?? 0,
-    },
-    fluid: {
+      wake_fraction: num(root, "design:propeller.wake_fraction"),
+      thrust_deduction: num(root, "design:propeller.thrust_deduction"),
+    }),
+    fluid: given({
       density_kg_m3: num(root, "design:fluid.density_kg_m3"),
       gravity_m_s2: num(root, "design:fluid.gravity_m_s2"),
       kinematic_viscosity_m2_s: num(root, "design:fluid.kinematic_viscosity_m2_s"),
-    },
+    }),
     method: val(root, "design:method"),
     speed_m_s: num(root, "design:speed_m_s"),
     derivatives_override: imported ? parseOverride(val(root, "design:derivatives_override")) : {},
-  };
+  });
   if (Object.keys(hydro).length) doc.hydro = hydro;
   if (root.dataset.description) doc.description = root.dataset.description;
   return doc;
@@ -166,32 +174,17 @@ export function fillDesign(root, doc, families) {
     for (const p of f.parameters) set(root, `design:hull.${f.name}.${p.name}`, (h[f.name] || {})[p.name] ?? p.default);
   }
   if (h.offsets) set(root, "design:hull.offsets", h.offsets.x_m.map((x, i) => `${x} ${h.offsets.r_m[i]}`).join("\n"));
-  const m = doc.mass || {};
-  set(root, "design:mass.mass_kg", m.mass_kg);
-  set(root, "design:mass.xg_m", m.xg_m ?? 0);
-  set(root, "design:mass.zg_m", m.zg_m ?? 0);
-  for (const k of ["ixx", "iyy", "izz"]) set(root, `design:mass.inertia_kg_m2.${k}`, m.inertia_kg_m2?.[k]);
-  set(root, "design:speed_m_s", doc.speed_m_s ?? 1.0);
+  // every declared field (GET /catalog/design-fields) from the document, else the core's default; a
+  // pair of fins the design has not got shows the shipped design's, for when it is ticked
   const fins = doc.fins || {};
-  for (const key of ["rudder", "stern_plane"]) {
-    const fin = fins[key];
-    set(root, `design:fins.${key}.present`, Boolean(fin));
-    const fallback = catalog.design.fins[key];
-    for (const [name] of FIN) set(root, `design:fins.${key}.${name}`, (fin || fallback)[name] ?? fallback[name]);
+  set(root, "design:fins.rudder.present", Boolean(fins.rudder));
+  set(root, "design:fins.stern_plane.present", Boolean(fins.stern_plane));
+  const shown = { ...doc, fins: { ...fins, rudder: fins.rudder || catalog.design.fins.rudder, stern_plane: fins.stern_plane || catalog.design.fins.stern_plane } };
+  for (const f of catalog.designFields) {
+    const value = at(shown, f.path) ?? f.default;
+    if (f.kind === "numbers") (value || []).forEach((v, i) => set(root, `design:${f.path}[${i}]`, v));
+    else set(root, `design:${f.path}`, value);
   }
-  set(root, "design:fins.max_deflection_deg", fins.max_deflection_deg ?? 15);
-  set(root, "design:fins.max_rate_deg_s", fins.max_rate_deg_s ?? 30);
-  for (const r of root.querySelectorAll('[data-path="design:fins.section"]')) r.checked = r.value === (fins.section || "NACA0012");
-  const p = doc.propeller || {};
-  set(root, "design:propeller.diameter_m", p.diameter_m);
-  (p.kt || [0.28, -0.22, -0.015]).forEach((k, i) => set(root, `design:propeller.kt[${i}]`, k));
-  set(root, "design:propeller.wake_fraction", p.wake_fraction ?? 0);
-  set(root, "design:propeller.thrust_deduction", p.thrust_deduction ?? 0);
-  const fl = doc.fluid || {};
-  set(root, "design:fluid.density_kg_m3", fl.density_kg_m3 ?? 1026);
-  set(root, "design:fluid.gravity_m_s2", fl.gravity_m_s2 ?? 9.81);
-  set(root, "design:fluid.kinematic_viscosity_m2_s", fl.kinematic_viscosity_m2_s ?? 1.19e-6);
-  set(root, "design:method", doc.method || "seed");
   const hydro = doc.hydro || {};
   for (const { key } of catalog.switches) set(root, `design:hydro.${key}`, hydro[key] ?? "");
   set(root, "design:hydro.fin_aspect_ratio_factor", hydro.fin_aspect_ratio_factor);

@@ -3,40 +3,41 @@
 // (hull and mass, propeller, fluid and run). A row's unit says the kind of input: a unit, a number;
 // "check", a checkbox; "table", a textarea of rows; a list, a select.
 
-// [key, label, unit, step]
+// [key, label, step]; the unit is the core's (GET /catalog/design-fields)
 export const FIN = [
-  ["area_m2", "Area", "m²", 0.0001],
-  ["span_m", "Span", "m", 0.001],
-  ["taper_ratio", "Taper ratio", "–", 0.05],
-  ["sweep_deg", "Sweep", "deg", 1],
-  ["position_from_nose_m", "Position from nose", "m", 0.01],
+  ["area_m2", "Area", 0.0001],
+  ["span_m", "Span", 0.001],
+  ["taper_ratio", "Taper ratio", 0.05],
+  ["sweep_deg", "Sweep", 1],
+  ["position_from_nose_m", "Position from nose", 0.01],
 ];
 
-// The sections without a rule of their own, by the id of their box: [path, label, unit, step].
+// The sections without a rule of their own, by the id of their box: [path, label, unit, step]; a
+// null unit is the declared field's (GET /catalog/design-fields).
 export const SECTIONS = {
   "#hull-fields": [
     ["design:hull.length_m", "Length L", "m"],
     ["design:hull.diameter_m", "Diameter D", "m"],
-    ["design:mass.mass_kg", "Mass (blank: neutrally buoyant)", "kg"],
-    ["design:mass.xg_m", "CG ahead of CB, x_G", "m"],
-    ["design:mass.zg_m", "CG below CB, z_G", "m"],
-    ["design:speed_m_s", "Speed", "m/s"],
-    ["design:mass.inertia_kg_m2.ixx", "Ixx (blank: ITTC estimate)", "kg m²"],
-    ["design:mass.inertia_kg_m2.iyy", "Iyy", "kg m²"],
-    ["design:mass.inertia_kg_m2.izz", "Izz", "kg m²"],
+    ["design:mass.mass_kg", "Mass (blank: neutrally buoyant)", null],
+    ["design:mass.xg_m", "CG ahead of CB, x_G", null],
+    ["design:mass.zg_m", "CG below CB, z_G", null],
+    ["design:speed_m_s", "Speed", null],
+    ["design:mass.inertia_kg_m2.ixx", "Ixx (blank: ITTC estimate)", null],
+    ["design:mass.inertia_kg_m2.iyy", "Iyy", null],
+    ["design:mass.inertia_kg_m2.izz", "Izz", null],
   ],
   "#propeller-fields": [
-    ["design:propeller.diameter_m", "Diameter D_p", "m"],
-    ["design:propeller.kt[0]", "k0", "–"],
-    ["design:propeller.kt[1]", "k1", "–"],
-    ["design:propeller.kt[2]", "k2", "–"],
-    ["design:propeller.wake_fraction", "Wake fraction w", "–"],
-    ["design:propeller.thrust_deduction", "Thrust deduction t", "–"],
+    ["design:propeller.diameter_m", "Diameter D_p", null],
+    ["design:propeller.kt[0]", "k0", null],
+    ["design:propeller.kt[1]", "k1", null],
+    ["design:propeller.kt[2]", "k2", null],
+    ["design:propeller.wake_fraction", "Wake fraction w", null],
+    ["design:propeller.thrust_deduction", "Thrust deduction t", null],
   ],
   "#fluid-fields": [
-    ["design:fluid.density_kg_m3", "Density ρ", "kg/m³"],
-    ["design:fluid.gravity_m_s2", "Gravity g", "m/s²"],
-    ["design:fluid.kinematic_viscosity_m2_s", "Kinematic viscosity ν", "m²/s"],
+    ["design:fluid.density_kg_m3", "Density ρ", null],
+    ["design:fluid.gravity_m_s2", "Gravity g", null],
+    ["design:fluid.kinematic_viscosity_m2_s", "Kinematic viscosity ν", null],
     ["scenario:duration_s", "Time", "s"],
     ["scenario:dt_s", "Time step", "s"],
     ["scenario:output_every", "Output every", "steps", 1],

@@ -4,6 +4,7 @@
 
 import { ApiError, api, explain } from "../api.js";
 import { $, banner, el, fmt } from "../dom.js";
+import { designField } from "../form/catalog.js";
 import { clearErrors } from "../form/errors.js";
 import { drawHull } from "../hull.js";
 import { refreshDerivatives } from "./derivatives.js";
@@ -68,7 +69,7 @@ function rows(table, entries) {
 }
 
 function geometryTable(g, design) {
-  const rho = design.fluid?.density_kg_m3 || 1026;
+  const rho = design.fluid?.density_kg_m3 ?? designField("fluid.density_kg_m3").default; // the core's, when left out
   rows($("#geometry-table"), [
     ["Volume ∇", g.volume_m3, "m³"],
     ["Wetted area", g.wetted_area_m2, "m²"],
