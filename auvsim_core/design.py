@@ -421,8 +421,8 @@ def section_schemas(ref: str = "#/components/schemas/") -> dict[str, dict[str, A
         "speed_m_s": SPEED.schema(),
         "derivatives_override": {
             "anyOf": [
-                {"type": "object", "properties": {name: {"type": "number"} for name in NAMES},
-                 "additionalProperties": False},
+                {"type": "object", "propertyNames": {"enum": list(NAMES)},
+                 "additionalProperties": {"type": "number"}},  # a name each: fewer fuzz cases than properties
                 {"type": "null"},
             ],
             "description": "derivatives by their SNAME name (docs/derivatives.md), in place of the method's",

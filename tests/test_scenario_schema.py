@@ -84,12 +84,14 @@ def test_an_unknown_scenario_key_is_refused_by_both_naming_it() -> None:
 def test_a_hull_length_at_the_schemas_open_bound_is_refused_naming_it() -> None:
     # the typed design schema lets a client (schemathesis) send tail_length_m = 5e-324 (> 0): the
     # cubic tail (Table 4) divides by its cube, so the core refuses it instead of dividing by zero
+    # (a subnormal number is refused by every reader; a normal one whose cube underflows by the family)
     doc = api.library.load("designs", "fig5-myring")
-    doc["hull"]["myring"]["tail_length_m"] = 5e-324
-    assert validator("DesignCreate").is_valid(doc)
-    with pytest.raises(api.DesignError) as e:
-        api.load_design(doc)
-    assert e.value.field == "hull.myring.tail_length_m" and "its cube is a normal float" in str(e.value)
+    for length, message in ((5e-324, "(a normal float)"), (1e-120, "its cube is a normal float")):
+        doc["hull"]["myring"]["tail_length_m"] = length
+        assert validator("DesignCreate").is_valid(doc)
+        with pytest.raises(api.DesignError) as e:
+            api.load_design(doc)
+        assert e.value.field == "hull.myring.tail_length_m" and message in str(e.value), length
 
 
 def _at(schemas: dict[str, Any], path: str) -> dict[str, Any]:
