@@ -1,6 +1,8 @@
 // The live side view and cross-section of the hull with its C-type fins (SVG), drawn from the
 // profile of POST /geometry and the fin planforms of the design document.
 
+import { designField } from "./form/catalog.js";
+
 const NS = "http://www.w3.org/2000/svg";
 
 function svg(tag, attrs = {}) {
@@ -24,10 +26,10 @@ function radiusAt(profile, x) {
 
 // Root chord, tip chord and leading-edge offset of the tip of a trapezoidal fin [m].
 function planform(fin) {
-  const taper = fin.taper_ratio ?? 1;
+  const taper = fin.taper_ratio ?? designField("fins.rudder.taper_ratio").default; // the core's, when left out
   const root = (2 * fin.area_m2) / (fin.span_m * (1 + taper));
   const tip = taper * root;
-  const sweep = Math.tan(((fin.sweep_deg || 0) * Math.PI) / 180) * fin.span_m;
+  const sweep = Math.tan(((fin.sweep_deg ?? designField("fins.rudder.sweep_deg").default) * Math.PI) / 180) * fin.span_m;
   return { root, tip, sweep };
 }
 
