@@ -197,6 +197,18 @@ def test_a_design_that_leaves_sections_out_shows_the_cores_defaults(gui: Page) -
     for name in ("fillDesign", "readDesign"):
         body = source[source.index(f"export function {name}(") :].split("\n}\n", 1)[0]
         assert not re.findall(r"(?:\?\?|\|\|)\s*(?:-?\d|\[-?\d|\"\w)", body), name
+    # a scenario that leaves its current and integrator out: the core's settings' defaults
+    filled = gui.page.evaluate("""async () => {
+      const { fillScenario } = await import("/static/js/form/documents.js");
+      const form = document.querySelector("#design-form");
+      fillScenario(form, { maneuver: { type: "straight" } });
+      const at = (p) => form.querySelector(`[data-path="${p}"]`).value;
+      return ["current.speed_m_s", "current.direction_deg", "integrator"].map((k) => at(`scenario:${k}`));
+    }""")
+    settings = api.scenario_settings()
+    current = [str(float(c["default"])).removesuffix(".0") for c in settings["current"]]
+    integrator = next(s for s in settings["settings"] if s["name"] == "integrator")
+    assert filled == [*current, integrator["default"]]
     # the units of the labels are the core's too ("kg/m^3" written kg/m³)
     density = gui.page.locator("label", has_text="Density ρ").first.inner_text()
     assert density == "Density ρ [kg/m³]", density

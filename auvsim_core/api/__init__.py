@@ -34,6 +34,7 @@ from auvsim_core.api.simulation import (
     merge_patch,
     parse_scenario,
     scenario_schemas,
+    scenario_settings,
     simulate,
     warm_up,
 )
@@ -146,6 +147,7 @@ __all__ = [
     "run_study",
     "run_uncertainty",
     "scenario_schemas",
+    "scenario_settings",
     "simulate",
     "stability",
     "study_names",

@@ -132,6 +132,28 @@ def maneuvers() -> list[dict[str, Any]]:
     return catalog()
 
 
+def scenario_settings() -> dict[str, list[dict[str, Any]]]:
+    """The scenario's own settings and its current's, as their declarations give them.
+
+    Returns
+    -------
+    dict of str to list of dict
+        ``settings`` (``duration_s``, ``dt_s``, ``integrator``, …) and ``current`` (a constant
+        current's ``speed_m_s`` and ``direction_deg``), each setting's name, kind, label, unit,
+        default (or the rule of one), range and choices, as ``GET /catalog/maneuvers`` gives a
+        maneuver's.
+
+    Examples
+    --------
+    >>> found = scenario_settings()
+    >>> [(s["name"], s["default"]) for s in found["current"]]
+    [('speed_m_s', 0.0), ('direction_deg', 0.0)]
+    """
+    from auvsim_core.maneuvers.scenario import CURRENT, SETTINGS
+
+    return {"settings": [s.to_dict() for s in SETTINGS.values()], "current": [c.to_dict() for c in CURRENT]}
+
+
 def scenario_schemas(design_ref: str, ref: str = "#/components/schemas/") -> dict[str, dict[str, Any]]:
     """The scenario document's JSON Schemas, from the declarations its reader reads by.
 

@@ -47,6 +47,13 @@ def list_maneuvers(team: TeamDep) -> list[dict[str, Any]]:
     return api.maneuvers()
 
 
+@router.get("/scenario-settings")
+def list_scenario_settings(team: TeamDep) -> dict[str, list[dict[str, Any]]]:
+    """The scenario's own settings (time, step, integrator, start, …) and a constant current's: each
+    one's kind, label, unit, default or the rule of one, range and choices."""
+    return api.scenario_settings()
+
+
 @router.get("/export-targets")
 def list_export_targets(team: TeamDep) -> list[dict[str, Any]]:
     """The simulators a design exports to (``/designs/{id}/exports/{target}``): name, title, media

@@ -4,7 +4,7 @@
 // the maneuvers of GET /catalog/maneuvers.
 
 import { el } from "../dom.js";
-import { catalog, designField, designUnit, settingPath } from "./catalog.js";
+import { catalog, designField, designUnit, scenarioSetting, settingPath } from "./catalog.js";
 import { checkField, errorParagraph, inputId, numberField, selectField, specField, textField } from "./fields.js";
 import { FIN, SECTIONS } from "./spec.js";
 
@@ -83,8 +83,13 @@ function settingField(type, s) {
   return numberField(path, s.label, unit, { placeholder: s.default_rule ? `default: ${s.default_rule}` : undefined });
 }
 
+// A row's unit left null: the design field's, or for the scenario's choice (the integrator) its choices.
+function declaredUnit(path) {
+  return path.startsWith("scenario:") ? scenarioSetting(path.slice(9)).choices : designUnit(path);
+}
+
 function sectionFields(box) {
-  return SECTIONS[box].map(([path, label, unit, step]) => specField(path, label, unit ?? designUnit(path), { step }));
+  return SECTIONS[box].map(([path, label, unit, step]) => specField(path, label, unit ?? declaredUnit(path), { step }));
 }
 
 function familySelect(families) {

@@ -1,25 +1,31 @@
 // The core's catalogs, read once at start: the hull families, the fin sections, the hydro switches,
-// the design's declared fields (their defaults), the maneuvers (their settings, defaults and
+// the design's declared fields (their defaults), the scenario's and the current's settings, the maneuvers (their settings, defaults and
 // durations), and the shipped design and scenario the form starts from (GET /catalog/…). The GUI
 // keeps no copy of them.
 
 export const DEMO_DESIGN = "fig5-myring"; // the paper's Fig. 5 inputs
 export const DEMO_SCENARIO = "turning"; // and its turning maneuver (section 6.1)
 
-export const catalog = { families: [], sections: [], switches: [], designFields: [], maneuvers: [], design: null, scenario: null };
+export const catalog = { families: [], sections: [], switches: [], designFields: [], scenarioSettings: null, maneuvers: [], design: null, scenario: null };
 
 export async function loadCatalog(api) {
-  const [families, sections, switches, designFields, maneuvers, designs, scenarios] = await Promise.all(
-    ["hull-families", "fin-sections", "hydro-switches", "design-fields", "maneuvers", "designs", "scenarios"].map((what) => api.get(`/catalog/${what}`)),
+  const [families, sections, switches, designFields, scenarioSettings, maneuvers, designs, scenarios] = await Promise.all(
+    ["hull-families", "fin-sections", "hydro-switches", "design-fields", "scenario-settings", "maneuvers", "designs", "scenarios"].map((what) => api.get(`/catalog/${what}`)),
   );
   const named = (list, name) => list.find((d) => d.name === name)?.document ?? null;
-  Object.assign(catalog, { families, sections, switches, designFields, maneuvers, design: named(designs, DEMO_DESIGN), scenario: named(scenarios, DEMO_SCENARIO) });
+  Object.assign(catalog, { families, sections, switches, designFields, scenarioSettings, maneuvers, design: named(designs, DEMO_DESIGN), scenario: named(scenarios, DEMO_SCENARIO) });
   return catalog;
 }
 
 // The declared field of the design at a dotted path ("fins.max_rate_deg_s"), or undefined.
 export function designField(path) {
   return catalog.designFields.find((f) => f.path === path);
+}
+
+// The scenario's own setting ``name`` ("integrator"), or a constant current's ("current.speed_m_s").
+export function scenarioSetting(name) {
+  const [group, key] = name.startsWith("current.") ? ["current", name.slice(8)] : ["settings", name];
+  return catalog.scenarioSettings[group].find((s) => s.name === key);
 }
 
 // The unit of a design input ("design:propeller.kt[1]") as its declared field gives it, written for

@@ -1,6 +1,6 @@
 // The form read into a design and a scenario document, and filled from them.
 
-import { catalog, maneuverEntry, settingPath } from "./catalog.js";
+import { catalog, maneuverEntry, scenarioSetting, settingPath } from "./catalog.js";
 import { FIN } from "./spec.js";
 
 // The input that holds ``path`` ("design:hull.length_m").
@@ -153,13 +153,14 @@ export function readScenario(root) {
   const current =
     val(root, "scenario:current.mode") === "profile"
       ? { profile: parseTable(val(root, "scenario:current.profile"), ["depth_m", "speed_m_s", "direction_deg"]) }
-      : { speed_m_s: num(root, "scenario:current.speed_m_s") ?? 0, direction_deg: num(root, "scenario:current.direction_deg") ?? 0 };
+      : given({ speed_m_s: num(root, "scenario:current.speed_m_s"), direction_deg: num(root, "scenario:current.direction_deg") });
   const doc = { maneuver, current };
   for (const key of ["duration_s", "dt_s", "output_every", "initial_depth_m", "initial_heading_deg"]) {
     const v = num(root, `scenario:${key}`);
     if (v !== null) doc[key] = v;
   }
-  doc.integrator = val(root, "scenario:integrator") || "rk4";
+  const integrator = val(root, "scenario:integrator");
+  if (integrator) doc.integrator = integrator;
   return doc;
 }
 
@@ -209,11 +210,11 @@ export function fillScenario(root, doc) {
   }
   const c = doc.current || {};
   set(root, "scenario:current.mode", c.profile ? "profile" : "constant");
-  set(root, "scenario:current.speed_m_s", c.speed_m_s ?? 0);
-  set(root, "scenario:current.direction_deg", c.direction_deg ?? 0);
+  set(root, "scenario:current.speed_m_s", c.speed_m_s ?? scenarioSetting("current.speed_m_s").default);
+  set(root, "scenario:current.direction_deg", c.direction_deg ?? scenarioSetting("current.direction_deg").default);
   set(root, "scenario:current.profile", c.profile ? formatTable(c.profile, ["depth_m", "speed_m_s", "direction_deg"]) : "");
   for (const key of ["duration_s", "dt_s", "output_every", "initial_depth_m", "initial_heading_deg"]) {
     set(root, `scenario:${key}`, doc[key] ?? catalog.scenario[key] ?? "");
   }
-  set(root, "scenario:integrator", doc.integrator || "rk4");
+  set(root, "scenario:integrator", doc.integrator ?? scenarioSetting("integrator").default);
 }

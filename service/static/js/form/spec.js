@@ -41,7 +41,7 @@ export const SECTIONS = {
     ["scenario:duration_s", "Time", "s"],
     ["scenario:dt_s", "Time step", "s"],
     ["scenario:output_every", "Output every", "steps", 1],
-    ["scenario:integrator", "Integrator", ["rk4", "dopri5"]],
+    ["scenario:integrator", "Integrator", null],
     ["scenario:initial_depth_m", "Initial depth", "m"],
     ["scenario:initial_heading_deg", "Initial heading", "deg"],
   ],
