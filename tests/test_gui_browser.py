@@ -212,6 +212,8 @@ def test_a_design_that_leaves_sections_out_shows_the_cores_defaults(gui: Page) -
     # the units of the labels are the core's too ("kg/m^3" written kg/m³)
     density = gui.page.locator("label", has_text="Density ρ").first.inner_text()
     assert density == "Density ρ [kg/m³]", density
+    step = gui.page.locator("label", has_text="Time step").first.inner_text()
+    assert step == "Time step [s]", step  # the scenario setting dt_s's unit
     assert not gui.page_errors, gui.page_errors
 
 

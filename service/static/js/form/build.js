@@ -4,7 +4,7 @@
 // the maneuvers of GET /catalog/maneuvers.
 
 import { el } from "../dom.js";
-import { catalog, designField, designUnit, scenarioSetting, settingPath } from "./catalog.js";
+import { catalog, designField, designUnit, scenarioSetting, settingPath, shownUnit } from "./catalog.js";
 import { checkField, errorParagraph, inputId, numberField, selectField, specField, textField } from "./fields.js";
 import { FIN, SECTIONS } from "./spec.js";
 
@@ -52,8 +52,8 @@ export function buildForm(root, families, switches) {
       { value: "constant", label: "constant" },
       { value: "profile", label: "depth profile" },
     ]),
-    numberField("scenario:current.speed_m_s", "Speed", "m/s"),
-    numberField("scenario:current.direction_deg", "Towards (from north)", "deg"),
+    numberField("scenario:current.speed_m_s", "Speed", declaredUnit("scenario:current.speed_m_s")),
+    numberField("scenario:current.direction_deg", "Towards (from north)", declaredUnit("scenario:current.direction_deg")),
     textField("scenario:current.profile", "Profile: depth [m]  speed [m/s]  towards [deg], one a line", {
       rows: 3,
       placeholder: "0 0.2 90\n10 0.1 45",
@@ -83,9 +83,11 @@ function settingField(type, s) {
   return numberField(path, s.label, unit, { placeholder: s.default_rule ? `default: ${s.default_rule}` : undefined });
 }
 
-// A row's unit left null: the design field's, or for the scenario's choice (the integrator) its choices.
+// A row's unit left null: the design field's, or the scenario setting's (a choice's: its choices).
 function declaredUnit(path) {
-  return path.startsWith("scenario:") ? scenarioSetting(path.slice(9)).choices : designUnit(path);
+  if (!path.startsWith("scenario:")) return designUnit(path);
+  const setting = scenarioSetting(path.slice(9));
+  return setting.kind === "choice" ? setting.choices : shownUnit(setting.unit);
 }
 
 function sectionFields(box) {

@@ -28,10 +28,13 @@ export function scenarioSetting(name) {
   return catalog.scenarioSettings[group].find((s) => s.name === key);
 }
 
-// The unit of a design input ("design:propeller.kt[1]") as its declared field gives it, written for
-// a label: "kg/m^3" as kg/m³, "-" as –.
+// The unit of a design input ("design:propeller.kt[1]") as its declared field gives it, for a label.
 export function designUnit(path) {
-  const unit = designField(path.replace(/^design:/, "").replace(/\[\d+\]$/, "")).unit;
+  return shownUnit(designField(path.replace(/^design:/, "").replace(/\[\d+\]$/, "")).unit);
+}
+
+// A core unit written for a label: "kg/m^3" as kg/m³, "kg*m^2" as kg m², "-" as –.
+export function shownUnit(unit) {
   return unit === "-" ? "–" : unit.replace(/\^2/g, "²").replace(/\^3/g, "³").replace(/\*/g, " ");
 }
 

@@ -13,7 +13,7 @@ export const FIN = [
 ];
 
 // The sections without a rule of their own, by the id of their box: [path, label, unit, step]; a
-// null unit is the declared field's (GET /catalog/design-fields).
+// null unit is the declared field's or setting's (GET /catalog/design-fields, /catalog/scenario-settings).
 export const SECTIONS = {
   "#hull-fields": [
     ["design:hull.length_m", "Length L", "m"],
@@ -38,11 +38,11 @@ export const SECTIONS = {
     ["design:fluid.density_kg_m3", "Density ρ", null],
     ["design:fluid.gravity_m_s2", "Gravity g", null],
     ["design:fluid.kinematic_viscosity_m2_s", "Kinematic viscosity ν", null],
-    ["scenario:duration_s", "Time", "s"],
-    ["scenario:dt_s", "Time step", "s"],
+    ["scenario:duration_s", "Time", null],
+    ["scenario:dt_s", "Time step", null],
     ["scenario:output_every", "Output every", "steps", 1],
     ["scenario:integrator", "Integrator", null],
-    ["scenario:initial_depth_m", "Initial depth", "m"],
-    ["scenario:initial_heading_deg", "Initial heading", "deg"],
+    ["scenario:initial_depth_m", "Initial depth", null],
+    ["scenario:initial_heading_deg", "Initial heading", null],
   ],
 };
