@@ -9,6 +9,7 @@ from typing import Any
 import pytest
 from conftest import design_doc, load_design
 
+from auvsim_core import library
 from auvsim_core.design import parse_design
 from auvsim_core.errors import DesignError, UnknownFieldError
 
@@ -149,3 +150,16 @@ def test_fin_planform_chords() -> None:
     assert fin.root_chord_m == pytest.approx(2 * 0.0084 / (0.09 * 1.5))
     assert fin.span_m * (fin.root_chord_m + fin.tip_chord_m) / 2 == pytest.approx(0.0084)
     assert fin.aspect_ratio == pytest.approx(0.09**2 / 0.0084)
+
+
+def test_a_subnormal_number_is_refused_wherever_a_number_is_read() -> None:
+    # schemathesis posted a stern plane of 5e-324 m² (its aspect ratio b²/S was inf) and a kinematic
+    # viscosity of 5e-324 m²/s (the Reynolds number U L/ν was inf): each a 500
+    doc = library.load("designs", "fig5-myring")
+    doc["fins"]["stern_plane"]["area_m2"] = 5e-324
+    with pytest.raises(DesignError, match=r"fins\.stern_plane\.area_m2.*normal float"):
+        parse_design(doc)
+    doc["fins"]["stern_plane"]["area_m2"] = 0.007
+    doc["mass"]["zg_m"] = -5e-324  # a bound of ±1e3 m admits it: the guard is the reader's own
+    with pytest.raises(DesignError, match=r"mass\.zg_m.*normal float"):
+        parse_design(doc)

@@ -34,6 +34,7 @@ from auvsim_core.api.simulation import (
     merge_patch,
     parse_scenario,
     scenario_schemas,
+    scenario_settings,
     simulate,
     warm_up,
 )
@@ -44,7 +45,9 @@ from auvsim_core.api.trajectories import (
     trajectory_npz,
     trajectory_text,
 )
-from auvsim_core.design import MAX_SPEED_M_S, hydro_switches
+from auvsim_core.design import MAX_SPEED_M_S, design_fields, hydro_switches
+from auvsim_core.design import section_schemas as design_schemas
+from auvsim_core.design import shared_schemas as design_shared_schemas
 from auvsim_core.errors import (
     AuvsimError,
     BemUnavailableError,
@@ -114,6 +117,9 @@ __all__ = [
     "csv_cell",
     "derivatives",
     "derivatives_table",
+    "design_fields",
+    "design_schemas",
+    "design_shared_schemas",
     "evaluate_points",
     "export_design",
     "export_targets",
@@ -141,6 +147,7 @@ __all__ = [
     "run_study",
     "run_uncertainty",
     "scenario_schemas",
+    "scenario_settings",
     "simulate",
     "stability",
     "study_names",

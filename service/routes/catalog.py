@@ -34,10 +34,24 @@ def list_hydro_switches(team: TeamDep) -> list[dict[str, Any]]:
     return api.hydro_switches()
 
 
+@router.get("/design-fields")
+def list_design_fields(team: TeamDep) -> list[dict[str, Any]]:
+    """Each field of a design's sections (``mass``, ``fins`` and its pairs, ``propeller``, ``fluid``,
+    the method and speed): dotted path, kind, unit, default, bounds, the rule a bound follows."""
+    return api.design_fields()
+
+
 @router.get("/maneuvers")
 def list_maneuvers(team: TeamDep) -> list[dict[str, Any]]:
     """Each maneuver type with its settings (kind, label, unit, default, range), metrics and duration."""
     return api.maneuvers()
+
+
+@router.get("/scenario-settings")
+def list_scenario_settings(team: TeamDep) -> dict[str, list[dict[str, Any]]]:
+    """The scenario's own settings (time, step, integrator, start, …) and a constant current's: each
+    one's kind, label, unit, default or the rule of one, range and choices."""
+    return api.scenario_settings()
 
 
 @router.get("/export-targets")
