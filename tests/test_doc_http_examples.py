@@ -22,8 +22,9 @@ How an output is compared, line by line, blank lines left out:
   (tests/doc_examples.py's rule).
 - Of a ``curl -i`` answer the page shows the status line and only the headers it discusses: each
   must be among the answer's headers; the body follows line by line.
-- A ``GET`` whose answer changes while a job runs (``succeeded`` on the page, ``running`` at first)
-  is asked again, as a reader would, while a job is queued or running (at most 180 s).
+- A ``GET`` whose answer changes while a job or a study runs (``succeeded`` on the page,
+  ``running`` at first) is asked again, as a reader would, while one is queued or running (at most
+  180 s).
 """
 
 from __future__ import annotations
@@ -53,6 +54,14 @@ PLACEHOLDER = re.compile(rf"(?P<id>\b{ID}\b)|(?P<timestamp>{TIMESTAMP})|(?P<gap>
 ASSIGNMENT = re.compile(r"^(?P<name>[A-Z][A-Z0-9_]*)=(?P<value>\S+)$")
 HEADER = re.compile(r"^[A-Za-z][A-Za-z0-9-]*: ")
 FINAL_NOT = ("queued", "running")
+QUEUES = (
+    "jobs",
+    "sweeps",
+    "sensitivities",
+    "comparisons",
+    "optimizations",
+    "uncertainties",
+)  # listed by status
 TIMINGS = {"queued_s", "run_s"}  # a job's timings: any number where the page has one
 RETRY_S = 180.0
 DOC_ADDRESS = "localhost:8000"
@@ -236,9 +245,14 @@ def shell(command: str, server: Server, session: Session) -> str:
 
 
 def unfinished(server: Server, session: Session) -> bool:
-    """A simulation job is queued or running, or a derivative job the session named has not ended."""
+    """A simulation job or a study is queued or running, or a derivative job the session named has
+    not ended."""
     with server.client() as client:
-        if any(client.get("/jobs", params={"status": s, "limit": 1}).json()["items"] for s in FINAL_NOT):
+        if any(
+            client.get(f"/{rows}", params={"status": s, "limit": 1}).json()["items"]
+            for rows in QUEUES
+            for s in FINAL_NOT
+        ):
             return True
         for value in session.variables.values():
             job = client.get(f"/derivative-jobs/{value}")
