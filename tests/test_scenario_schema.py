@@ -94,6 +94,17 @@ def test_a_hull_length_at_the_schemas_open_bound_is_refused_naming_it() -> None:
         assert e.value.field == "hull.myring.tail_length_m" and message in str(e.value), length
 
 
+def test_an_offsets_table_shorter_than_the_reader_takes_is_refused_by_both() -> None:
+    # the table's fewest points: the reader's (hull/offsets.py), which the schema's minItems is made from
+    doc = {"name": "short", "hull": {"family": "offsets", "offsets": {"x_m": [0.0, 1.0], "r_m": [0.0, 0.1]}}}
+    assert not validator("DesignCreate").is_valid(doc)
+    with pytest.raises(api.DesignError) as e:
+        api.load_design(doc)
+    assert e.value.field == "hull.offsets.x_m" and "3" in str(e.value)
+    doc["hull"]["offsets"] = {"x_m": [0.0, 0.5, 1.0], "r_m": [0.0, 0.1, 0.0]}
+    assert validator("DesignCreate").is_valid(doc)
+
+
 def _at(schemas: dict[str, Any], path: str) -> dict[str, Any]:
     """The schema of a design field at its dotted path (through a nullable object's ``anyOf`` and
     the references to the shared schemas)."""

@@ -38,6 +38,8 @@ class Family:
         What the family's sub-object may give, with defaults and ranges.
     constraints : tuple of str
         The rules between the values, in words.
+    table_min_points : int or None
+        The fewest points of its table of offsets (``hull.offsets``); None when it has none.
     """
 
     name: str
@@ -45,6 +47,7 @@ class Family:
     reference: str
     parameters: tuple[Parameter, ...]
     constraints: tuple[str, ...]
+    table_min_points: int | None
 
     @classmethod
     def of(cls, hull_type: type[Hull]) -> Family:
@@ -66,6 +69,7 @@ class Family:
             hull_type.REFERENCE,
             family_parameters(hull_type),
             hull_type.CONSTRAINTS,
+            hull_type.TABLE_MIN_POINTS,
         )
 
     def to_dict(self) -> dict[str, object]:

@@ -44,6 +44,7 @@ class OffsetsHull(Hull):
         "x_m strictly increasing from 0 to length_m",
         "r_m >= 0, max(2 r_m) = diameter_m within 1 %",
     )
+    TABLE_MIN_POINTS: ClassVar[int] = 3  # the nose, a station and the tail
 
     @classmethod
     def _sections(cls, declared: Sequence[Parameter]) -> tuple[str, ...]:
@@ -56,7 +57,7 @@ class OffsetsHull(Hull):
         sub = section(doc, "offsets", path)
         sub_path = join(path, "offsets")
         known_keys(sub, ("x_m", "r_m"), sub_path)
-        xs = number_list(sub, "x_m", sub_path, min_length=3)
+        xs = number_list(sub, "x_m", sub_path, min_length=cls.TABLE_MIN_POINTS)
         if xs[0] != 0.0:
             raise DesignError(join(sub_path, "x_m[0]"), xs[0], "0 (x is measured from the nose tip)")
         for i in range(1, len(xs)):
@@ -64,7 +65,7 @@ class OffsetsHull(Hull):
                 raise DesignError(
                     f"{sub_path}.x_m[{i}]", xs[i], f"> x_m[{i - 1}] = {xs[i - 1]:g} (strictly increasing)"
                 )
-        rs = number_list(sub, "r_m", sub_path, min_length=3)
+        rs = number_list(sub, "r_m", sub_path, min_length=cls.TABLE_MIN_POINTS)
         if len(xs) != len(rs):
             raise DesignError(
                 join(sub_path, "r_m"), f"<{len(rs)} items>", f"as long as x_m ({len(xs)} items)"

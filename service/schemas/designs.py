@@ -41,7 +41,8 @@ def _hull() -> dict[str, Any]:
         for f in families
         if f["parameters"]
     }
-    offsets = {"type": "array", "items": {"type": "number"}, "minItems": 2}
+    fewest = max(f["table_min_points"] for f in families if f["table_min_points"] is not None)  # the reader's
+    offsets = {"type": "array", "items": {"type": "number"}, "minItems": fewest}
     return {
         "type": "object",
         "required": ["family"],

@@ -3,7 +3,7 @@
 // side by side, and a single job's trajectory to download.
 
 import { api, download, explain } from "../api.js";
-import { catalog } from "../form/catalog.js";
+import { catalog, designField, scenarioSetting } from "../form/catalog.js";
 import { $, banner, el, fmt, headRow } from "../dom.js";
 import { PathView3D, drawPlan, drawTimeSeries } from "../plots.js";
 import { state } from "./state.js";
@@ -77,8 +77,11 @@ function describe(sc) {
     .join(", ");
   const d = sc.design || {};
   const c = sc.current || {};
-  const current = c.profile ? `current profile of ${c.profile.length} points` : `current ${c.speed_m_s ?? 0} m/s towards ${c.direction_deg ?? 0}°`;
-  return `${type} (${settings}); ${d.hull?.family} hull ${d.hull?.length_m} m × ${d.hull?.diameter_m} m, ${d.mass?.mass_kg ?? "neutral"} kg, method ${d.method || "seed"}; ${sc.speed_m_s ?? d.speed_m_s ?? 1} m/s, ${sc.duration_s} s at dt ${sc.dt_s} s; ${current}`;
+  // what the document leaves out is the core's default (GET /catalog/design-fields, /catalog/scenario-settings)
+  const current = c.profile
+    ? `current profile of ${c.profile.length} points`
+    : `current ${c.speed_m_s ?? scenarioSetting("current.speed_m_s").default} m/s towards ${c.direction_deg ?? scenarioSetting("current.direction_deg").default}°`;
+  return `${type} (${settings}); ${d.hull?.family} hull ${d.hull?.length_m} m × ${d.hull?.diameter_m} m, ${d.mass?.mass_kg ?? "neutral"} kg, method ${d.method || designField("method").default}; ${sc.speed_m_s ?? d.speed_m_s ?? designField("speed_m_s").default} m/s, ${sc.duration_s} s at dt ${sc.dt_s} s; ${current}`;
 }
 
 // A metric's label and unit as the core gives them (GET /catalog/maneuvers: each maneuver's
