@@ -39,6 +39,9 @@ def test_each_metric_is_served_with_the_unit_a_run_reports_and_its_name_in_words
         "-",
         "turn direction",
     )
+    depth = next(m for m in api.maneuvers() if m["type"] == "depth_change")
+    name = "depth_change_rate_L_per_10s"
+    assert (depth["metric_units"][name], depth["metric_labels"][name]) == ("L per 10 s", "depth change rate")
 
 
 @pytest.mark.parametrize("kind", list(MANEUVERS))

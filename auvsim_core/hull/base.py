@@ -45,9 +45,10 @@ class Hull(ABC):
     """Where the profile is published."""
 
     CONSTRAINTS: ClassVar[tuple[str, ...]] = ()
+    """The family's constraints in words, as the catalog serves them; ``_check`` enforces them."""
+
     TABLE_MIN_POINTS: ClassVar[int | None] = None
     """The fewest points of the family's table of offsets (None: it has no table)."""
-    """The family's constraints in words, as the catalog serves them; ``_check`` enforces them."""
 
     @classmethod
     def from_document(cls, doc: Mapping[str, Any], path: str) -> Self:

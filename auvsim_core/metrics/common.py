@@ -16,7 +16,7 @@ FINAL_WINDOW = 0.2  # the final value is the mean over the last 20 % of the mane
 
 
 UNIT_SUFFIXES = (
-    ("_deg_s", "deg/s"), ("_m_s", "m/s"), ("_per_10s", "L per 10 s"), ("_fraction", "-"), ("_deg", "deg"),
+    ("_deg_s", "deg/s"), ("_m_s", "m/s"), ("_L_per_10s", "L per 10 s"), ("_fraction", "-"), ("_deg", "deg"),
     ("_rpm", "rpm"), ("_kg", "kg"), ("_m", "m"), ("_L", "L (hull lengths)"), ("_s", "s"), ("_n", "N"),
 )  # fmt: skip
 """A metric's unit, from the suffix of its snake-case name (longest suffixes first)."""
@@ -230,8 +230,9 @@ def fit_circle(x: FloatArray, y: FloatArray) -> tuple[float, float, float]:
     # (u, v): its normal equations, 3 × 3, are then well conditioned, and a solve of them costs a
     # few sums over the points where a QR/SVD least squares of the n × 3 system costs the most. The
     # sums are numpy's own (np.sum of products), not BLAS dot products: OpenBLAS hands a dot of a
-    # turn's ~20,000 points to its threads, which cost 25× the CPU of the sum on a loaded machine
-    # (bench/uncertainty.py --breakdown) and make the last digit depend on the thread count.
+    # turn's ~20,000 points to its threads, which took about 25 ms of CPU a fit against 1 ms on one
+    # thread on a loaded machine (timed apart; a sample's metrics 13.3 ms against 2.2 ms in
+    # bench/uncertainty.py's breakdown), and make the last digit depend on the thread count.
     x0, y0 = float(np.mean(x)), float(np.mean(y))
     u, v = x - x0, y - y0
     w = u * u + v * v
