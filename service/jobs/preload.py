@@ -9,9 +9,10 @@ import os
 
 # One unit per worker, one worker per core: BLAS's threads (OpenBLAS starts one per core) only take
 # the cores from the other workers. Handing a large product to them (the turn's circle fit over
-# 20,000 points) made a 250 s turn's metrics 13 ms of CPU on a busy machine, 2 ms on one thread
-# (``python bench/uncertainty.py``). Read when numpy loads its BLAS, below; the fork server's
-# children inherit it. A value the operator set is kept.
+# 20,000 points, before it summed without BLAS) made a 250 s turn's metrics 13 ms of CPU on a busy
+# machine, 2 ms on one thread (``python bench/uncertainty.py``); this stays the guard for any other
+# product. Read when numpy loads its BLAS, below; the fork server's children inherit it. A value
+# the operator set is kept.
 for _threads in ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "OMP_NUM_THREADS"):
     os.environ.setdefault(_threads, "1")
 
