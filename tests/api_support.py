@@ -9,6 +9,7 @@ import signal
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager, suppress
@@ -17,6 +18,7 @@ from pathlib import Path
 from typing import Any
 
 import httpx
+import warm_parent
 from sqlalchemy import create_engine, text
 from sqlalchemy.pool import NullPool
 
@@ -67,15 +69,42 @@ def service_env(data_dir: Path, **settings: str) -> dict[str, str]:
     return env
 
 
+# Fork servers and CLI runs from tests/warm_parent.py's warm parent instead of starting Python afresh
+# (the test suite sets it, tests/conftest.py; the benchmarks start theirs cold).
+WARM = False
+
+Process = subprocess.Popen[str] | warm_parent.WarmProcess
+
+
+def warm(env: dict[str, str]) -> bool:
+    """Whether a process of ``env`` forks from the warm parent (:data:`WARM`, and it can)."""
+    return WARM and warm_parent.parent().serves(env)
+
+
+def command_path() -> str:
+    """A ``PATH`` whose ``auvsim`` is this environment's: the warm parent's shim (:data:`WARM`), else
+    the console script beside this Python."""
+    first = warm_parent.parent().shim_dir() if WARM else Path(sys.executable).parent
+    return f"{first}{os.pathsep}{os.environ.get('PATH', '')}"
+
+
 def cli(data_dir: Path, *args: str, **settings: str) -> subprocess.CompletedProcess[str]:
     """``auvsim ARGS`` on ``data_dir``; output captured."""
-    return subprocess.run(
-        [sys.executable, "-m", "auvsim_cli", *args],
-        env=service_env(data_dir, **settings),
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
+    env = service_env(data_dir, **settings)
+    if not warm(env):
+        return subprocess.run(
+            [sys.executable, "-m", "auvsim_cli", *args], env=env, capture_output=True, text=True, timeout=120
+        )
+    with tempfile.TemporaryFile("w+") as out, tempfile.TemporaryFile("w+") as err:
+        process = warm_parent.parent().spawn(["auvsim", *args], env, stdout=out, stderr=err)
+        try:
+            code = process.wait(timeout=120)
+        except subprocess.TimeoutExpired:
+            process.kill()
+            raise
+        out.seek(0)
+        err.seek(0)
+        return subprocess.CompletedProcess(["auvsim", *args], code, out.read(), err.read())
 
 
 @dataclass
@@ -84,7 +113,7 @@ class Server:
 
     data_dir: Path
     port: int
-    process: subprocess.Popen[str]
+    process: Process
     log_path: Path
     settings: dict[str, str] = field(default_factory=dict)
 
@@ -120,7 +149,7 @@ class Server:
                 self.process.kill()
                 self.process.wait(timeout=STOP_TIMEOUT_S)
         self._kill_group()
-        return int(self.process.returncode)
+        return self.process.wait(timeout=STOP_TIMEOUT_S)
 
     def crash(self) -> None:
         """SIGKILL the server and its workers at once, as a power cut or OOM kill would."""
@@ -161,14 +190,22 @@ def _start(data_dir: Path, args: tuple[str, ...], port: int, settings: dict[str,
     data_dir.mkdir(parents=True, exist_ok=True)
     log_path = data_dir / f"server-{port}-{time.monotonic_ns()}.log"
     log = log_path.open("w")
-    process = subprocess.Popen(
-        [sys.executable, "-m", "auvsim_cli", "serve", "--port", str(port), *args],
-        env=service_env(data_dir, **settings),
-        stdout=log,
-        stderr=subprocess.STDOUT,
-        text=True,
-        start_new_session=True,
-    )
+    argv, env = ["serve", "--port", str(port), *args], service_env(data_dir, **settings)
+    process: Process
+    if warm(env):
+        process = warm_parent.parent().spawn(
+            ["auvsim", *argv], env, stdout=log, stderr=subprocess.STDOUT, new_session=True
+        )
+    else:
+        process = subprocess.Popen(
+            [sys.executable, "-m", "auvsim_cli", *argv],
+            env=env,
+            stdout=log,
+            stderr=subprocess.STDOUT,
+            text=True,
+            start_new_session=True,
+        )
+    log.close()
     die_with_this_process(process.pid)
     server = Server(data_dir, port, process, log_path, dict(settings))
     deadline = time.monotonic() + START_TIMEOUT_S

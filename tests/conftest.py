@@ -4,6 +4,7 @@ storage and service tests."""
 from __future__ import annotations
 
 import json
+import os
 import threading
 import time
 from collections.abc import Callable, Iterator, Sequence
@@ -11,6 +12,7 @@ from contextlib import AbstractContextManager, contextmanager
 from pathlib import Path
 from typing import Any
 
+import api_support
 import httpx
 import pytest
 from api_support import Server
@@ -22,6 +24,10 @@ from auvsim_core import library
 from auvsim_core.design import Design, parse_design
 from service import migrations
 from service.db import Database
+
+# The servers and CLI runs of the tests fork from a warm parent (tests/warm_parent.py), unless
+# AUVSIM_TEST_COLD=1 asks for each to start Python afresh (to rule the warm start out of a failure).
+api_support.WARM = os.environ.get("AUVSIM_TEST_COLD", "") != "1"
 
 # -- the order of the files: the longest first -----------------------------------------------------
 

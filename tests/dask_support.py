@@ -52,9 +52,22 @@ class DaskCluster:
         return "\n".join(p.read_text() for p in sorted(self.log_dir.glob("*.log")))
 
 
+# Fewer idle wake-ups of the cluster's processes, none of them what the tests test: no sampling
+# profiler (a thread walking every stack each 10 ms, for the dashboard), the event loop's tick
+# (20 ms: the watch for a blocked loop) and the resource monitor (0.5 s, the dashboard's charts)
+# every second and every 5 s. An idle cluster of a scheduler and two workers took 2.96 s of CPU
+# in 30 s with Dask's defaults, 0.84 s with these (/proc, this machine).
+QUIET = {
+    "DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED": "False",
+    "DASK_DISTRIBUTED__ADMIN__TICK__INTERVAL": "1s",
+    "DASK_DISTRIBUTED__ADMIN__SYSTEM_MONITOR__INTERVAL": "5s",
+}
+
+
 def env() -> dict[str, str]:
     return {k: v for k, v in os.environ.items() if not k.startswith("AUVSIM_")} | {
         "PYTHONPATH": str(ROOT),
+        **QUIET,
     }
 
 

@@ -22,11 +22,12 @@ import math
 import os
 import re
 import subprocess
-import sys
 import tempfile
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+
+from api_support import command_path
 
 ROOT = Path(__file__).resolve().parents[1]
 FILES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
@@ -78,7 +79,7 @@ def examples() -> list[Example]:
 
 
 def run(example: Example, workdir: Path) -> list[str]:
-    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}"}
+    env = {**os.environ, "PATH": command_path()}
     env["COLUMNS"] = "200"
     done = subprocess.run(
         example.command, shell=True, cwd=workdir, env=env, capture_output=True, text=True, timeout=300

@@ -35,7 +35,6 @@ import os
 import re
 import shlex
 import subprocess
-import sys
 import time
 from collections.abc import Iterator
 from dataclasses import dataclass, field
@@ -43,7 +42,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from api_support import Server, running
+from api_support import Server, command_path, running
 from doc_examples import ROOT, Example, console_examples, same
 
 pytestmark = pytest.mark.server  # starts a real `auvsim serve`
@@ -228,7 +227,7 @@ def is_get(command: str) -> bool:
 def shell(command: str, server: Server, session: Session) -> str:
     env = {
         **os.environ,
-        "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}",
+        "PATH": command_path(),
         **session.variables,
     }
     done = subprocess.run(
