@@ -13,10 +13,11 @@ import dataclasses
 import doctest
 import json
 import subprocess
-import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
+from api_support import cli
 from conftest import design_doc, load_design
 
 import auvsim_core.stability
@@ -236,13 +237,10 @@ def test_docstring_examples_run() -> None:
     assert attempted > 0 and failed == 0
 
 
-def run_cli(*args: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [sys.executable, "-m", "auvsim_cli", "stability", *args], capture_output=True, text=True, check=False
-    )
+def test_cli_json_txt_and_bad_speed(tmp_path: Path) -> None:
+    def run_cli(*args: str) -> subprocess.CompletedProcess[str]:
+        return cli(tmp_path, "stability", *args)
 
-
-def test_cli_json_txt_and_bad_speed() -> None:
     out = run_cli("fig5-myring", "--format", "json", "--speed-m-s", "1.0")
     assert out.returncode == 0, out.stderr
     doc = json.loads(out.stdout)
