@@ -28,9 +28,11 @@ Standard library only, on the client's side (as tests/api_support.py, which uses
 
 from __future__ import annotations
 
+import atexit
 import json
 import os
 import select
+import shutil
 import signal
 import socket
 import subprocess
@@ -95,8 +97,6 @@ def _child(request: dict[str, Any], fds: list[int]) -> int:
         code = 1
     # The interpreter's shutdown, as ``sys.exit`` would run it: threads joined, then atexit.
     threading._shutdown()  # type: ignore[attr-defined]
-    import atexit
-
     atexit._run_exitfuncs()
     return code
 
@@ -118,8 +118,8 @@ def serve(path: str, owner: int) -> None:
             if pid == 0:
                 code = 1
                 try:
-                    listener.close()
-                    connection.close()
+                    for each in (listener, connection, *waiting.values()):  # the parent's, not its
+                        each.close()
                     code = _child(json.loads(message), fds)
                 finally:
                     for stream in (sys.stdout, sys.stderr):
@@ -196,8 +196,13 @@ class WarmParent:
         self.at_start = {k: v for k, v in os.environ.items() if k.startswith(AT_START)}
         log = (self.folder / "parent.log").open("w")
         self.process = subprocess.Popen(
-            [sys.executable, __file__, self.path, str(os.getpid())], stdout=log, stderr=subprocess.STDOUT
+            [sys.executable, __file__, self.path, str(os.getpid())],
+            stdin=subprocess.DEVNULL,
+            stdout=log,
+            stderr=subprocess.STDOUT,
         )
+        log.close()
+        atexit.register(self.stop)
         deadline = time.monotonic() + START_TIMEOUT_S
         while not os.path.exists(self.path):
             if self.process.poll() is not None or time.monotonic() > deadline:
@@ -257,8 +262,10 @@ class WarmParent:
         return shim.parent
 
     def stop(self) -> None:
+        """End the parent (its children live on, each in its own session) and remove its folder."""
         self.process.kill()
         self.process.wait()
+        shutil.rmtree(self.folder, ignore_errors=True)
 
 
 # The shell's ``auvsim``: Python without site (-I -S, a few ms), the request, the status. A signal
