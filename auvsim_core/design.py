@@ -16,6 +16,7 @@ from auvsim_core.errors import DesignError, suggestion
 from auvsim_core.fins.planform import FinPlanform
 from auvsim_core.fins.sections import SECTIONS
 from auvsim_core.hull import Hull, hull_from_document
+from auvsim_core.hull.base import DIMENSIONS
 from auvsim_core.sname import NAMES
 from auvsim_core.validate import (
     REQUIRED,
@@ -316,11 +317,12 @@ ASPECT_RATIO_FACTOR = Field(
 
 
 DECLARED = {
-    "": (METHOD, SPEED), "mass": MASS, "mass.inertia_kg_m2": INERTIA, "fins": FINS,
+    "": (METHOD, SPEED), "hull": DIMENSIONS, "mass": MASS, "mass.inertia_kg_m2": INERTIA, "fins": FINS,
     **{f"fins.{pair}": PLANFORM for pair in PAIRS}, "propeller": PROPELLER, "fluid": FLUID,
 }  # fmt: skip
-"""The declared fields of the design document by their section's dotted path (``hull`` is its
-families' and ``hydro`` its switches', :data:`SWITCHES`)."""
+"""The declared fields of the design document by their section's dotted path (the ``hull``'s own
+length and diameter; its families' parameters are the hull catalog's and ``hydro`` its switches',
+:data:`SWITCHES`)."""
 
 
 def design_fields() -> list[dict[str, Any]]:
@@ -338,7 +340,9 @@ def design_fields() -> list[dict[str, Any]]:
     >>> fields["fluid.density_kg_m3"]["default"], fields["fins.rudder.span_m"]["required"]
     (1026.0, True)
     """
-    return [f.to_dict(path) for path, declared in DECLARED.items() for f in declared]
+    return [
+        {"path": join(path, f.name)} | f.to_dict() for path, declared in DECLARED.items() for f in declared
+    ]
 
 
 def shared_schemas(ref: str = "#/components/schemas/") -> dict[str, dict[str, Any]]:
@@ -504,8 +508,8 @@ def _fluid(doc: Mapping[str, Any]) -> Fluid:
 
 def _mass(doc: Mapping[str, Any]) -> MassSpec:
     p = "mass"
-    known_keys(doc, (*(f.key for f in MASS), "inertia_kg_m2"), p)
-    values = {f.key: f.read(doc, p) for f in MASS}
+    known_keys(doc, (*(f.name for f in MASS), "inertia_kg_m2"), p)
+    values = {f.name: f.read(doc, p) for f in MASS}
     inertia_doc = doc.get("inertia_kg_m2")
     inertia: tuple[float, float, float] | None = None
     if inertia_doc is not None:
@@ -576,8 +580,8 @@ def _hydro(doc: Mapping[str, Any], method: str) -> HydroOptions:
 
 def _fins(doc: Mapping[str, Any], hull: Hull) -> FinSpec:
     p = "fins"
-    known_keys(doc, (*(f.key for f in FINS), *PAIRS), p)
-    values: dict[str, Any] = {f.key: f.read(doc, p) for f in FINS}
+    known_keys(doc, (*(f.name for f in FINS), *PAIRS), p)
+    values: dict[str, Any] = {f.name: f.read(doc, p) for f in FINS}
     rudder, stern_plane = (_optional_planform(doc, key, hull) for key in PAIRS)
     return FinSpec(**values, rudder=rudder, stern_plane=stern_plane)
 

@@ -7,16 +7,18 @@ value always gives one clear message: the dotted field, the value and the allowe
 from __future__ import annotations
 
 import copy
+import dataclasses
 import math
 import re
 import sys
 from collections.abc import Callable, Collection, Mapping, MutableMapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any, Generic, NamedTuple, TypeVar
 
 from auvsim_core.errors import DesignError, OutOfRangeError, UnknownFieldError
 
 _MISSING: Any = object()
+_SAME: Any = object()  # :meth:`Field.read`'s default: the declared one
 T = TypeVar("T")
 
 
@@ -251,22 +253,30 @@ def number_list(
 
 @dataclass(frozen=True)
 class Field:
-    """One field of a document's section, declared once: the reader reads by it (:meth:`read`) and the
-    published JSON Schema is made from it (:meth:`schema`), so neither holds a second list of fields.
+    """One bounded, documented field of a document, declared once: the reader reads by it
+    (:meth:`read`), the published JSON Schema is made from it (:meth:`schema`) and the catalog serves
+    it (:meth:`to_dict`, the GUI's form), so none of them holds a second list of fields.
+
+    A design section's fields (``design.py``), a hull family's parameters (``hull/parameter.py``) and
+    a maneuver's and a scenario's settings (``maneuvers/setting.py``) are all declared with it.
 
     Parameters
     ----------
-    key : str
-        The key in the section.
+    name : str
+        The key in its object (a dataclass field's declaration is named by the field: :func:`declared`).
     kind : str
-        ``number`` (a finite real within the bounds), ``choice`` (one of ``choices``) or ``numbers``
-        (a list of ``length`` finite reals).
+        ``number`` (a finite real within the bounds), ``integer``, ``angle`` (a fin angle [deg]: a
+        number also within ± the design's ``fins.max_deflection_deg``), ``flag`` (true or false),
+        ``choice`` (one of ``choices``), ``numbers`` (a list of ``length`` finite reals) or ``table``
+        (a list of 1 to ``max_rows`` objects whose keys are ``columns``, ``t_s`` first and never
+        decreasing).
     unit : str
         Its unit (``m``, ``kg/m^3``; ``-`` for none).
-    description : str
-        What it is, in a few words.
+    label : str
+        What it is, in a few words (the GUI's label, the schema's description).
     default : Any
-        The value when the section leaves it out [unit]; :data:`REQUIRED` when it must give it.
+        The value when the object leaves it out [unit], as the document writes it; :data:`REQUIRED`
+        when it must give it; None when it is null (``nullable``) or when ``default_rule`` sets it.
     gt, ge, lt, le : float or None
         The fixed bounds of a number [unit] (a bound that depends on another section, such as the hull's
         length, is the reader's and is said in ``rule``).
@@ -278,12 +288,20 @@ class Field:
         The length of a ``numbers`` list.
     rule : str
         A further condition, in words (for the schema's description).
+    default_rule : str
+        When the default depends on the design or another field: the rule, in words.
+    columns : tuple of Field
+        A table's columns, ``t_s`` first.
+    max_rows : int
+        A table's largest number of rows.
+    example : Any
+        A valid value of a required field, for a form to start from (None otherwise).
     """
 
-    key: str
+    name: str
     kind: str
     unit: str
-    description: str
+    label: str
     default: Any = _MISSING
     gt: float | None = None
     ge: float | None = None
@@ -293,65 +311,119 @@ class Field:
     choices: tuple[str, ...] = ()
     length: int = 0
     rule: str = ""
+    default_rule: str = ""
+    columns: tuple[Field, ...] = ()
+    max_rows: int = 0
+    example: Any = None
+
+    def __post_init__(self) -> None:
+        if self.kind not in KINDS:
+            raise ValueError(f"a field's kind is one of {', '.join(KINDS)}, not {self.kind!r}")
 
     @property
     def required(self) -> bool:
-        """The section must give it."""
+        """The object must give it."""
         return self.default is _MISSING
 
-    def read(self, doc: Mapping[str, Any], path: str = "") -> Any:
+    def read(
+        self, doc: Mapping[str, Any], path: str = "", *, default: Any = _SAME, limit: float | None = None
+    ) -> Any:
         """The field's value in ``doc`` (its default when left out), checked.
 
         Parameters
         ----------
         doc : mapping
-            The section.
+            The object holding it.
         path : str
-            The section's dotted path, for messages.
+            The object's dotted path, for messages.
+        default : Any
+            The value when ``doc`` leaves it out, in place of the declared one (a maneuver's setting:
+            in the maneuver's own form, or a default its rule sets); :data:`REQUIRED`: it must be given.
+        limit : float or None
+            An angle's bound [deg]: the design's ``fins.max_deflection_deg`` (an angle is read against it).
 
         Returns
         -------
         Any
-            A float (or None where nullable), a choice's canonical spelling, or a tuple of floats.
+            A float (or None where nullable), an int, a bool, a choice's canonical spelling, a tuple of
+            floats, or a table as a tuple of row tuples (the columns in order).
 
         Raises
         ------
         DesignError
             Missing where required, of the wrong type or out of its bounds, naming the field.
         """
-        if self.kind == "number":
-            bounds = {"gt": self.gt, "ge": self.ge, "lt": self.lt, "le": self.le}
-            return number(doc, self.key, path, default=self.default, nullable=self.nullable, **bounds)
+        given = self.default if default is _SAME else default
+        field = join(path, self.name)
+        if self.kind in ("number", "angle"):
+            if self.kind == "angle" and limit is None:
+                raise ValueError(f"the angle {field} is read against a design's max deflection")
+            value = number(doc, self.name, path, default=given, nullable=self.nullable)
+            if value is None:
+                return None
+            if self.kind == "angle" and abs(value) > limit + 1e-9:  # type: ignore[operator]
+                raise DesignError(
+                    field, value, f"within ±{limit:g} deg (the design's fins.max_deflection_deg)"
+                )
+            return check_number(field, value, gt=self.gt, ge=self.ge, lt=self.lt, le=self.le)
+        if self.kind == "integer":
+            low, high = (None if b is None else int(b) for b in (self.ge, self.le))
+            return integer(doc, self.name, path, default=given, ge=low, le=high)
+        if self.kind == "flag":
+            value = doc.get(self.name, given)
+            if not isinstance(value, bool):
+                raise DesignError(field, None if value is _MISSING else value, "true or false")
+            return value
         if self.kind == "choice":
-            return choice(doc, self.key, self.choices, path, default=None if self.required else self.default)
-        field = join(path, self.key)
-        value = doc.get(self.key, self.default)
-        if not isinstance(value, list | tuple) or len(value) != self.length:
-            raise DesignError(field, value, f"a list of {self.length} numbers ({self.description})")
-        return tuple(check_number(f"{field}[{i}]", v) for i, v in enumerate(value))
+            return choice(doc, self.name, self.choices, path, default=None if given is _MISSING else given)
+        if self.kind == "numbers":
+            value = doc.get(self.name, given)
+            if not isinstance(value, list | tuple) or len(value) != self.length:
+                raise DesignError(field, value, f"a list of {self.length} numbers ({self.label})")
+            return tuple(check_number(f"{field}[{i}]", v) for i, v in enumerate(value))
+        raw = doc.get(self.name)
+        if raw is None and given is not _MISSING:
+            return given
+        return tuple(
+            (t, *(c.read(row, p, limit=limit) for c in self.columns[1:]))
+            for t, row, p in timed_rows(raw, field, self.columns, self.max_rows)
+        )
 
-    def to_dict(self, path: str = "") -> dict[str, Any]:
-        """The field as ``GET /catalog/design-fields`` serves it.
+    def write(self, value: Any) -> Any:
+        """A value in its reader's form (:meth:`read`) as the document writes it (a table's rows as objects).
 
         Parameters
         ----------
-        path : str
-            Its section's dotted path in the document (``""`` at the top).
+        value : Any
+            The value as :meth:`read` gives it.
+
+        Returns
+        -------
+        Any
+            The value in the document's form.
+        """
+        if self.kind != "table":
+            return list(value) if isinstance(value, tuple) else value
+        return [{c.name: v for c, v in zip(self.columns, row, strict=True)} for row in value]
+
+    def to_dict(self) -> dict[str, Any]:
+        """The field as the catalog serves it (``GET /catalog/design-fields``, ``/catalog/hull-families``,
+        ``/catalog/maneuvers``, ``/catalog/scenario-settings``).
 
         Returns
         -------
         dict
-            ``path`` (the field's dotted path), ``kind``, ``unit``, ``description``, ``required``,
-            ``default`` (None when required; a list for ``numbers``) and the bounds, choices,
-            length and rule.
+            The fields above as JSON has them, and ``required``; ``default`` None when required, a
+            list for ``numbers``; a table's columns as such objects.
         """
         default = None if self.required else self.default
-        default = list(default) if isinstance(default, tuple) else default
         return {
-            "path": join(path, self.key), "kind": self.kind, "unit": self.unit,
-            "description": self.description, "required": self.required, "default": default,
+            "name": self.name, "kind": self.kind, "label": self.label, "unit": self.unit,
+            "required": self.required, "default": list(default) if isinstance(default, tuple) else default,
             "gt": self.gt, "ge": self.ge, "lt": self.lt, "le": self.le, "nullable": self.nullable,
             "choices": list(self.choices), "length": self.length, "rule": self.rule,
+            "default_rule": self.default_rule, "columns": [c.to_dict() for c in self.columns],
+            "max_rows": self.max_rows, "example": self.example,
         }  # fmt: skip
 
     def schema(self) -> dict[str, Any]:
@@ -360,12 +432,18 @@ class Field:
         Returns
         -------
         dict
-            Its type, bounds, default, unit (``x-unit``) and description.
+            Its type, bounds, default, unit (``x-unit``) and description (the label, the unit and the
+            rules in words).
         """
-        unit = f" [{self.unit}]" if self.unit != "-" else ""
+        words = [self.label + (f" [{self.unit}]" if self.unit != "-" else "")]
         out: dict[str, Any] = {"type": _JSON_TYPES[self.kind]}
+        if self.kind == "table":
+            out |= {"items": object_schema(self.columns), "minItems": 1, "maxItems": self.max_rows}
+            words.append("one object a row, t_s never decreasing")
         if self.kind == "numbers":
             out |= {"items": {"type": "number"}, "minItems": self.length, "maxItems": self.length}
+        if self.kind == "angle":
+            words.append("within ± the design's fins.max_deflection_deg")
         for name, bound in (("exclusiveMinimum", self.gt), ("minimum", self.ge),
                             ("exclusiveMaximum", self.lt), ("maximum", self.le)):  # fmt: skip
             if bound is not None:
@@ -374,9 +452,10 @@ class Field:
             out["enum"] = list(self.choices)
         if self.unit != "-":
             out["x-unit"] = self.unit
-        if not self.required:
+        if not self.required and self.default is not None:
             out["default"] = list(self.default) if isinstance(self.default, tuple) else self.default
-        out["description"] = "; ".join(s for s in (self.description + unit, self.rule) if s)
+        words += [self.rule, f"default: {self.default_rule}" if self.default_rule else ""]
+        out["description"] = "; ".join(s for s in words if s)
         if self.nullable:
             unit_of = {"x-unit": out["x-unit"]} if "x-unit" in out else {}
             return {"anyOf": [out, {"type": "null"}], "default": out.pop("default", None),
@@ -385,8 +464,52 @@ class Field:
 
 
 REQUIRED: Any = _MISSING
-"""A :class:`Field`'s ``default`` when the section must give it."""
-_JSON_TYPES = {"number": "number", "choice": "string", "numbers": "array"}
+"""A :class:`Field`'s ``default`` when the object must give it."""
+KINDS = ("number", "integer", "angle", "flag", "choice", "numbers", "table")
+"""The kinds of a :class:`Field`."""
+_JSON_TYPES = {
+    "number": "number", "integer": "integer", "angle": "number", "flag": "boolean", "choice": "string",
+    "numbers": "array", "table": "array",
+}  # fmt: skip
+_METADATA_KEY = "declared_field"
+
+
+def declare(spec: Field, default: Any) -> Any:
+    """A dataclass field declared by ``spec`` (named by the dataclass field: :func:`declared`).
+
+    Parameters
+    ----------
+    spec : Field
+        The declaration (its ``name`` left ``""``).
+    default : Any
+        The dataclass field's default, in the class's own form (a table: a tuple of row tuples).
+
+    Returns
+    -------
+    dataclasses.Field
+        ``field(default=default)`` carrying ``spec`` in its metadata.
+    """
+    return dataclasses.field(default=default, metadata={_METADATA_KEY: spec})
+
+
+def declared(cls: type) -> tuple[Field, ...]:
+    """The fields that the dataclass ``cls`` declares with :func:`declare`, in the order of its fields.
+
+    Parameters
+    ----------
+    cls : type
+        A dataclass (a hull family, a maneuver, the autopilot's gains).
+
+    Returns
+    -------
+    tuple of Field
+        One per declared dataclass field, named by it.
+    """
+    return tuple(
+        replace(f.metadata[_METADATA_KEY], name=f.name)
+        for f in dataclasses.fields(cls)
+        if _METADATA_KEY in f.metadata
+    )
 
 
 def read_fields(doc: Mapping[str, Any], fields: Sequence[Field], path: str) -> dict[str, Any]:
@@ -406,11 +529,11 @@ def read_fields(doc: Mapping[str, Any], fields: Sequence[Field], path: str) -> d
     dict of str to Any
         Each field's value (:meth:`Field.read`), by key, in the declarations' order.
     """
-    known_keys(doc, [f.key for f in fields], path)
-    return {f.key: f.read(doc, path) for f in fields}
+    known_keys(doc, [f.name for f in fields], path)
+    return {f.name: f.read(doc, path) for f in fields}
 
 
-def object_schema(fields: Sequence[Field], description: str, **properties: Any) -> dict[str, Any]:
+def object_schema(fields: Sequence[Field], description: str = "", **properties: Any) -> dict[str, Any]:
     """A closed object's JSON Schema: the fields' schemas (and ``properties``), any other key refused.
 
     Parameters
@@ -418,7 +541,7 @@ def object_schema(fields: Sequence[Field], description: str, **properties: Any) 
     fields : sequence of Field
         Its declared fields.
     description : str
-        What the object is.
+        What the object is (``""``: no description).
     **properties : dict
         The schemas of keys that are not a :class:`Field` (a sub-object).
 
@@ -430,9 +553,52 @@ def object_schema(fields: Sequence[Field], description: str, **properties: Any) 
     """
     out: dict[str, Any] = {
         "type": "object",
-        "properties": {f.key: f.schema() for f in fields} | properties,
+        "properties": {f.name: f.schema() for f in fields} | properties,
         "additionalProperties": False,
-        "description": description,
-    }
-    required = [f.key for f in fields if f.required]
+    } | ({"description": description} if description else {})
+    required = [f.name for f in fields if f.required]
     return out | ({"required": required} if required else {})
+
+
+def timed_rows(
+    raw: Any, field_: str, columns: Sequence[Field], max_rows: int
+) -> list[tuple[float, Mapping[str, Any], str]]:
+    """The rows of a timed table: 1 to ``max_rows`` objects whose first column (``t_s``) never decreases.
+
+    Parameters
+    ----------
+    raw : Any
+        The list as the document gives it.
+    field_ : str
+        Its dotted path, for messages.
+    columns : sequence of Field
+        The rows' keys, the time first (its bounds as declared); any other key is refused.
+    max_rows : int
+        The most rows allowed.
+
+    Returns
+    -------
+    list of (float, mapping, str)
+        (the time [s], the row, its path) of each row, in order.
+
+    Raises
+    ------
+    DesignError
+        Not such a list, a row not an object or with another key, a time out of its bounds or
+        decreasing.
+    """
+    keys = tuple(c.name for c in columns)
+    shown = ", ".join(f'"{k}"' for k in keys)
+    if not isinstance(raw, list) or not 1 <= len(raw) <= max_rows:
+        raise DesignError(field_, raw, f"a list of 1 to {max_rows} {{{shown}}} points")
+    out: list[tuple[float, Mapping[str, Any], str]] = []
+    for i, row in enumerate(raw):
+        p = f"{field_}[{i}]"
+        if not isinstance(row, Mapping):
+            raise DesignError(p, row, f"an object {{{shown}}}")
+        known_keys(row, keys, p)
+        t = float(columns[0].read(row, p))
+        if out and t < out[-1][0]:
+            raise DesignError(join(p, keys[0]), t, f">= {out[-1][0]:g} (times must not decrease)")
+        out.append((t, row, p))
+    return out

@@ -178,7 +178,10 @@ def test_a_design_that_leaves_sections_out_shows_the_cores_defaults(gui: Page) -
     shown = gui.page.evaluate(FILLED, bare)
     fields = shown["fields"]
     for f in api.design_fields():
-        if f["path"].startswith(("fins.rudder.", "fins.stern_plane.")) or f["path"] == "propeller.diameter_m":
+        if (
+            f["path"].startswith(("hull.", "fins.rudder.", "fins.stern_plane."))
+            or f["path"] == "propeller.diameter_m"
+        ):
             continue  # given, or the shipped design's pair
         if f["kind"] == "numbers":
             got = [fields.get(f"design:{f['path']}[{i}]") for i in range(f["length"])]
@@ -217,6 +220,12 @@ def test_a_design_that_leaves_sections_out_shows_the_cores_defaults(gui: Page) -
     assert density == "Density ρ [kg/m³]", density
     step = gui.page.locator("label", has_text="Time step").first.inner_text()
     assert step == "Time step [s]", step  # the scenario setting dt_s's unit
+    # the hull's length and diameter are declared fields too: their units are the declarations'
+    declared = {f["path"]: f["unit"] for f in api.design_fields()}
+    for label in ("Length L", "Diameter D"):
+        shown_label = gui.page.locator("#hull-fields label", has_text=label).first.inner_text()
+        path = "hull.length_m" if label == "Length L" else "hull.diameter_m"
+        assert shown_label == f"{label} [{declared[path]}]" == f"{label} [m]", shown_label
     assert not gui.page_errors, gui.page_errors
 
 

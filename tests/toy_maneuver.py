@@ -33,10 +33,8 @@ class Pulse(Maneuver):
     METRICS: ClassVar[tuple[str, ...]] = ("heading_change_deg",)
     SENSITIVITY_METRICS: ClassVar[tuple[str, ...]] = ("heading_change_deg",)
     rudder_deg: float = setting("angle", 10.0, "Pulse rudder", "deg")
-    start_s: float = setting("number", 2.0, "Pulse start", "s", minimum=0.0, maximum=100.0)
-    pulse_s: float = setting(
-        "number", 3.0, "Pulse length", "s", minimum=0.0, exclusive_minimum=True, maximum=100.0
-    )
+    start_s: float = setting("number", 2.0, "Pulse start", "s", ge=0.0, le=100.0)
+    pulse_s: float = setting("number", 3.0, "Pulse length", "s", gt=0.0, le=100.0)
 
     def _fins(self, initial_depth_m: float, initial_heading_rad: float) -> tuple[Channel, Channel]:
         times = np.array([0.0, self.start_s, self.start_s + self.pulse_s])

@@ -75,6 +75,7 @@ from auvsim_core.explore import (  # no simulator at import: the studies' docume
 from auvsim_core.explore.optimize import optimize  # from its module of the same name: the package's
 from auvsim_core.explore.tornado import tornado  # `optimize` and `tornado` read as the modules in the docs
 from auvsim_core.export.uncertainty import uncertainty_text
+from auvsim_core.hull.catalog import hull_schema
 from auvsim_core.simulation.trajectory import Trajectory  # numpy only
 from auvsim_core.stability import MIN_SPEED_M_S as MIN_STABILITY_SPEED_M_S  # numpy only
 from auvsim_core.uncertainty import Outcome as SampleOutcome  # no simulator at import
@@ -128,6 +129,7 @@ __all__ = [
     "geometry",
     "geometry_report",
     "hull_families",
+    "hull_schema",
     "hydro_switches",
     "kernel_cache",
     "library",

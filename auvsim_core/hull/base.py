@@ -16,10 +16,19 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from auvsim_core.errors import DesignError
-from auvsim_core.hull.parameter import Parameter, family_parameters
-from auvsim_core.validate import join, known_keys, number, section
+from auvsim_core.hull.parameter import family_parameters
+from auvsim_core.validate import REQUIRED, Field, join, known_keys, section
 
 FloatArray = NDArray[np.float64]
+
+DIMENSIONS = (
+    Field("length_m", "number", "m", "hull length L, nose tip to tail end", REQUIRED, gt=0.0, le=1e3,
+          rule="> diameter_m; with hull.offsets: optional, the table's within 1 %"),
+    Field("diameter_m", "number", "m", "maximum diameter D", REQUIRED, gt=0.0, le=1e2,
+          rule="with hull.offsets: optional, the table's within 1 %"),
+)  # fmt: skip
+"""The ``hull`` object's length and diameter, declared once: every family but one reads them by these
+(:meth:`Hull._dimensions`); the design's JSON Schema and ``GET /catalog/design-fields`` serve them."""
 
 
 @dataclass(frozen=True)
@@ -84,15 +93,13 @@ class Hull(ABC):
             sub = section(doc, cls.family, path, required=False)
             sub_path = join(path, cls.family)
             known_keys(sub, [p.name for p in declared], sub_path)
-            for p in declared:
-                gt, ge = (p.minimum, None) if p.exclusive_minimum else (None, p.minimum)
-                values[p.name] = number(sub, p.name, sub_path, default=p.default, gt=gt, ge=ge, le=p.maximum)
+            values |= {p.name: p.read(sub, sub_path) for p in declared}
         hull = cls(length, diameter, **values)
         hull._check(path)
         return hull
 
     @classmethod
-    def _sections(cls, declared: Sequence[Parameter]) -> tuple[str, ...]:
+    def _sections(cls, declared: Sequence[Field]) -> tuple[str, ...]:
         """The sub-objects of the ``hull`` object this family reads: its parameters' (named for the
         family), when it declares any; a family whose own table gives the dimensions adds it."""
         return (cls.family,) if declared else ()
@@ -101,10 +108,10 @@ class Hull(ABC):
     def _dimensions(cls, doc: Mapping[str, Any], path: str) -> tuple[float, float, dict[str, Any]]:
         """``length_m`` and ``diameter_m`` of :meth:`from_document` [m], and the fields that gave them.
 
-        Here the document's two numbers and no fields; a family whose own table gives them reads it.
+        Here the document's two numbers (:data:`DIMENSIONS`) and no fields; a family whose own table
+        gives them reads it.
         """
-        length = number(doc, "length_m", path, gt=0.0, le=1e3)
-        diameter = number(doc, "diameter_m", path, gt=0.0, le=1e2)
+        length, diameter = (f.read(doc, path) for f in DIMENSIONS)
         return length, diameter, {}
 
     def _check(self, path: str) -> None:

@@ -6,15 +6,17 @@ catalog entry from the class.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass, fields
+from typing import Any
 
-from auvsim_core.hull.base import Hull
+from auvsim_core.hull.base import DIMENSIONS, Hull
 from auvsim_core.hull.drdc import DrdcHull
 from auvsim_core.hull.myring import MyringHull
 from auvsim_core.hull.offsets import OffsetsHull
-from auvsim_core.hull.parameter import Parameter, family_parameters
+from auvsim_core.hull.parameter import family_parameters
 from auvsim_core.hull.series58 import Series58Hull
 from auvsim_core.hull.suboff import SuboffHull
+from auvsim_core.validate import Field, object_schema
 
 HULL_TYPES: dict[str, type[Hull]] = {
     cls.family: cls for cls in (MyringHull, SuboffHull, DrdcHull, Series58Hull, OffsetsHull)
@@ -34,7 +36,7 @@ class Family:
         The family in a few words.
     reference : str
         Where the profile is published.
-    parameters : tuple of Parameter
+    parameters : tuple of Field
         What the family's sub-object may give, with defaults and ranges.
     constraints : tuple of str
         The rules between the values, in words.
@@ -45,7 +47,7 @@ class Family:
     name: str
     title: str
     reference: str
-    parameters: tuple[Parameter, ...]
+    parameters: tuple[Field, ...]
     constraints: tuple[str, ...]
     table_min_points: int | None
 
@@ -78,10 +80,45 @@ class Family:
         Returns
         -------
         dict of str to object
-            The fields above, the parameters as objects.
+            The fields above, the parameters as objects (:meth:`Field.to_dict`).
         """
-        return asdict(self)
+        return {f.name: getattr(self, f.name) for f in fields(self)} | {
+            "parameters": [p.to_dict() for p in self.parameters]
+        }
 
 
 FAMILIES: dict[str, Family] = {name: Family.of(cls) for name, cls in HULL_TYPES.items()}
 """The catalog: every design family's entry by name."""
+
+
+def hull_schema() -> dict[str, Any]:
+    """The JSON Schema of the design's ``hull`` object, from the families' declarations.
+
+    Returns
+    -------
+    dict
+        A closed object: ``family`` (one of the catalog's), ``length_m`` and ``diameter_m``
+        (:data:`~auvsim_core.hull.base.DIMENSIONS`), each family's own parameters as a closed
+        sub-object named for it, and ``offsets`` (the user's table, of the reader's fewest points).
+    """
+    own = {
+        f.name: object_schema(f.parameters, f"{f.title}; {'; '.join(f.constraints)}")
+        for f in FAMILIES.values()
+        if f.parameters
+    }
+    fewest = max(f.table_min_points for f in FAMILIES.values() if f.table_min_points is not None)
+    offsets = {"type": "array", "items": {"type": "number"}, "minItems": fewest}
+    return {
+        "type": "object",
+        "required": ["family"],
+        "properties": {
+            "family": {"type": "string", "enum": list(FAMILIES)},
+            **{d.name: d.schema() for d in DIMENSIONS},
+            **own,
+            "offsets": {"type": "object", "properties": {"x_m": offsets, "r_m": offsets},
+                        "additionalProperties": False,
+                        "description": "the user's table: x [m] increasing, r [m] >= 0"},
+        },
+        "additionalProperties": False,
+        "description": "the hull family and its parameters (GET /catalog/hull-families)",
+    }  # fmt: skip

@@ -45,16 +45,12 @@ class MyringHull(Hull):
     Hasanvand, A., Seif, M. S. (2026). SUT-AUVSIM. Modares Mechanical Engineering 26(12), Table 4.
     """
 
-    nose_length_m: float = parameter(
-        0.2, "m", "virtual nose length a", minimum=0.0, maximum=1e3, exclusive_minimum=True
-    )
-    tail_length_m: float = parameter(
-        0.5, "m", "virtual tail length c", minimum=0.0, maximum=1e3, exclusive_minimum=True
-    )
-    n: float = parameter(2.0, "-", "nose shape exponent", minimum=0.0, maximum=20.0, exclusive_minimum=True)
-    tail_half_angle_deg: float = parameter(25.0, "deg", "tail half-angle θ", minimum=0.0, maximum=89.0)
-    nose_offset_m: float = parameter(0.0, "m", "length cut from the nose tip", minimum=0.0, maximum=1e3)
-    tail_offset_m: float = parameter(0.0, "m", "length cut from the tail tip", minimum=0.0, maximum=1e3)
+    nose_length_m: float = parameter(0.2, "m", "virtual nose length a", gt=0.0, le=1e3)
+    tail_length_m: float = parameter(0.5, "m", "virtual tail length c", gt=0.0, le=1e3)
+    n: float = parameter(2.0, "-", "nose shape exponent", gt=0.0, le=20.0)
+    tail_half_angle_deg: float = parameter(25.0, "deg", "tail half-angle θ", ge=0.0, le=89.0)
+    nose_offset_m: float = parameter(0.0, "m", "length cut from the nose tip", ge=0.0, le=1e3)
+    tail_offset_m: float = parameter(0.0, "m", "length cut from the tail tip", ge=0.0, le=1e3)
     family: str = field(init=False, default="myring")
 
     TITLE: ClassVar[str] = "Myring (elliptic-power nose, cylinder, cubic tail)"

@@ -11,8 +11,7 @@ import numpy as np
 
 from auvsim_core.errors import DesignError
 from auvsim_core.hull.base import FloatArray, Hull
-from auvsim_core.hull.parameter import Parameter
-from auvsim_core.validate import check_number, join, known_keys, number_list, section
+from auvsim_core.validate import Field, check_number, join, known_keys, number_list, section
 
 
 @dataclass(frozen=True)
@@ -47,7 +46,7 @@ class OffsetsHull(Hull):
     TABLE_MIN_POINTS: ClassVar[int] = 3  # the nose, a station and the tail
 
     @classmethod
-    def _sections(cls, declared: Sequence[Parameter]) -> tuple[str, ...]:
+    def _sections(cls, declared: Sequence[Field]) -> tuple[str, ...]:
         """The ``offsets`` table."""
         return ("offsets",)
 

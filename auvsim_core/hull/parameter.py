@@ -1,59 +1,28 @@
 """A hull family's parameter, declared once on the family's dataclass field.
 
-The field's declaration is the one source of the parameter's default, unit, range and meaning: the
-design document is read by it (:meth:`Hull.from_document`) and the catalog serves it
-(``hull/catalog.py``).
+The declaration (a :class:`~auvsim_core.validate.Field`, as a design section's fields and a
+maneuver's settings are declared) is the one source of the parameter's default, unit, range and
+meaning: the design document is read by it (:meth:`Hull.from_document`), the design's JSON Schema is
+made from it and the catalog serves it (``hull/catalog.py``).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields
 from typing import Any
 
-METADATA_KEY = "family_parameter"
-
-
-@dataclass(frozen=True)
-class Parameter:
-    """One family parameter: ``name`` [``unit``], ``default``, allowed ``minimum``..``maximum``.
-
-    Parameters
-    ----------
-    name : str
-        The field's name, as in the design document.
-    unit : str
-        Its unit (``m``, ``deg``, ``-``).
-    default : float
-        The value when the document leaves it out [unit].
-    minimum : float
-        Smallest allowed value [unit].
-    maximum : float
-        Largest allowed value [unit].
-    exclusive_minimum : bool
-        True when ``minimum`` itself is not allowed.
-    description : str
-        What it is, in a few words.
-    """
-
-    name: str
-    unit: str
-    default: float
-    minimum: float
-    maximum: float
-    exclusive_minimum: bool
-    description: str
+from auvsim_core.validate import Field, declare, declared
 
 
 def parameter(
     default: float,
     unit: str,
-    description: str,
+    label: str,
     *,
-    minimum: float,
-    maximum: float,
-    exclusive_minimum: bool = False,
+    gt: float | None = None,
+    ge: float | None = None,
+    le: float | None = None,
 ) -> Any:
-    """A dataclass field that is a family parameter (its declaration as the catalog serves it).
+    """A dataclass field that is a family parameter: a number within its bounds.
 
     Parameters
     ----------
@@ -61,32 +30,20 @@ def parameter(
         The value when the document leaves it out [unit].
     unit : str
         Its unit (``m``, ``deg``, ``-``).
-    description : str
+    label : str
         What it is, in a few words.
-    minimum : float
-        Smallest allowed value [unit].
-    maximum : float
-        Largest allowed value [unit].
-    exclusive_minimum : bool
-        True when ``minimum`` itself is not allowed.
+    gt, ge, le : float or None
+        Its bounds [unit] (as :class:`~auvsim_core.validate.Field`).
 
     Returns
     -------
     dataclasses.Field
-        ``field(default=default)`` carrying the rest in its metadata.
+        ``field(default=default)`` carrying the declaration.
     """
-    spec = {
-        "unit": unit,
-        "default": default,
-        "minimum": minimum,
-        "maximum": maximum,
-        "exclusive_minimum": exclusive_minimum,
-        "description": description,
-    }
-    return field(default=default, metadata={METADATA_KEY: spec})
+    return declare(Field("", "number", unit, label, default, gt=gt, ge=ge, le=le), default)
 
 
-def family_parameters(hull_type: type) -> tuple[Parameter, ...]:
+def family_parameters(hull_type: type) -> tuple[Field, ...]:
     """The family parameters that ``hull_type`` declares, in the order of its fields.
 
     Parameters
@@ -96,9 +53,7 @@ def family_parameters(hull_type: type) -> tuple[Parameter, ...]:
 
     Returns
     -------
-    tuple of Parameter
+    tuple of Field
         One per field declared with :func:`parameter` (none for a family without parameters).
     """
-    return tuple(
-        Parameter(f.name, **f.metadata[METADATA_KEY]) for f in fields(hull_type) if METADATA_KEY in f.metadata
-    )
+    return declared(hull_type)

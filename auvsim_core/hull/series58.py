@@ -130,15 +130,12 @@ class Series58Hull(Hull):
         0.4,
         "-",
         "position of maximum section, fraction of L",
-        minimum=0.0,
-        maximum=1.0,
-        exclusive_minimum=True,
+        gt=0.0,
+        le=1.0,
     )
-    r0: float = parameter(0.5, "-", "nose radius parameter", minimum=0.0, maximum=10.0)
-    r1: float = parameter(0.1, "-", "tail radius parameter", minimum=0.0, maximum=10.0)
-    cp: float = parameter(
-        0.65, "-", "prismatic coefficient", minimum=0.0, maximum=1.0, exclusive_minimum=True
-    )
+    r0: float = parameter(0.5, "-", "nose radius parameter", ge=0.0, le=10.0)
+    r1: float = parameter(0.1, "-", "tail radius parameter", ge=0.0, le=10.0)
+    cp: float = parameter(0.65, "-", "prismatic coefficient", gt=0.0, le=1.0)
     family: str = field(init=False, default="series58")
 
     TITLE: ClassVar[str] = "Series 58 body of revolution"

@@ -22,8 +22,8 @@ import numpy as np
 
 from auvsim_core.control.plan import DEPTH_PD, HEADING_PD, HOLD, SCHEDULE, Channel, ControlPlan
 from auvsim_core.design import Design
-from auvsim_core.maneuvers.setting import Setting, read_setting, setting, settings_of, write_setting
-from auvsim_core.validate import join, known_keys, section
+from auvsim_core.maneuvers.setting import setting, settings_of
+from auvsim_core.validate import REQUIRED, Field, join, read_fields, section
 
 if TYPE_CHECKING:
     from auvsim_core.metrics.common import MetricSet
@@ -83,16 +83,17 @@ class Maneuver(ABC):
         """
         read: dict[str, Any] = {}
         for spec in cls.settings():  # in the order of the fields: a default may depend on those before
-            read[spec.name] = read_setting(doc, spec, path, design, cls._default(spec, read, design))
+            default = cls._default(spec, read, design)
+            read[spec.name] = spec.read(doc, path, default=default, limit=design.fins.max_deflection_deg)
         return cls(**read)
 
     @classmethod
-    def settings(cls) -> tuple[Setting, ...]:
+    def settings(cls) -> tuple[Field, ...]:
         """The settings of this maneuver's document (beside ``type`` and ``gains``).
 
         Returns
         -------
-        tuple of Setting
+        tuple of Field
             One per field, in the order of the fields.
         """
         return settings_of(cls)
@@ -109,10 +110,10 @@ class Maneuver(ABC):
         return tuple(s.name for s in cls.settings())
 
     @classmethod
-    def _default(cls, spec: Setting, read: Mapping[str, Any], design: Design) -> Any:
-        """The value of ``spec`` when the document leaves it out: its field's default (None when
-        required). ``read`` holds the settings read before it."""
-        return None if spec.required else getattr(cls, spec.name)
+    def _default(cls, spec: Field, read: Mapping[str, Any], design: Design) -> Any:
+        """The value of ``spec`` when the document leaves it out: its field's default (:data:`REQUIRED`
+        when required). ``read`` holds the settings read before it."""
+        return REQUIRED if spec.required else getattr(cls, spec.name)
 
     def default_initial_depth_m(self) -> float | None:
         """The scenario's initial depth when its document gives none [m]; None: the scenario's own."""
@@ -171,7 +172,7 @@ class Maneuver(ABC):
         """
         return {
             "type": self.kind,
-            **{s.name: write_setting(s, getattr(self, s.name)) for s in self.settings()},
+            **{s.name: s.write(getattr(self, s.name)) for s in self.settings()},
         }
 
 
@@ -197,17 +198,13 @@ class Gains:
         Limit of the pitch reference [deg].
     """
 
-    heading_kp: float = setting("number", 1.0, "Heading gain", "deg/deg", minimum=0.0, maximum=100.0)
-    heading_kd_s: float = setting("number", 2.0, "Yaw-rate gain", "s", minimum=0.0, maximum=100.0)
-    depth_kp_deg_m: float = setting("number", 15.0, "Depth gain", "deg/m", minimum=0.0, maximum=1000.0)
-    depth_kd_deg_s_m: float = setting(
-        "number", 0.0, "Heave-rate gain", "deg/(m/s)", minimum=0.0, maximum=1000.0
-    )
-    pitch_kp: float = setting("number", 2.0, "Pitch gain", "deg/deg", minimum=0.0, maximum=100.0)
-    pitch_kd_s: float = setting("number", 2.0, "Pitch-rate gain", "s", minimum=0.0, maximum=100.0)
-    max_pitch_deg: float = setting(
-        "number", 20.0, "Pitch reference limit", "deg", minimum=0.0, exclusive_minimum=True, maximum=80.0
-    )
+    heading_kp: float = setting("number", 1.0, "Heading gain", "deg/deg", ge=0.0, le=100.0)
+    heading_kd_s: float = setting("number", 2.0, "Yaw-rate gain", "s", ge=0.0, le=100.0)
+    depth_kp_deg_m: float = setting("number", 15.0, "Depth gain", "deg/m", ge=0.0, le=1000.0)
+    depth_kd_deg_s_m: float = setting("number", 0.0, "Heave-rate gain", "deg/(m/s)", ge=0.0, le=1000.0)
+    pitch_kp: float = setting("number", 2.0, "Pitch gain", "deg/deg", ge=0.0, le=100.0)
+    pitch_kd_s: float = setting("number", 2.0, "Pitch-rate gain", "s", ge=0.0, le=100.0)
+    max_pitch_deg: float = setting("number", 20.0, "Pitch reference limit", "deg", gt=0.0, le=80.0)
 
     def to_dict(self) -> dict[str, float]:
         """The gains as the scenario's ``maneuver.gains`` writes them.
@@ -272,9 +269,7 @@ def parse_gains(doc: Mapping[str, Any], maneuver_path: str = "maneuver") -> Gain
     """
     g = section(doc, "gains", maneuver_path, required=False)
     path = join(maneuver_path, "gains")
-    specs = settings_of(Gains)
-    known_keys(g, tuple(spec.name for spec in specs), path)
-    return Gains(**{spec.name: read_setting(g, spec, path, None, spec.default) for spec in specs})
+    return Gains(**read_fields(g, settings_of(Gains), path))
 
 
 def constant(value: float) -> Channel:

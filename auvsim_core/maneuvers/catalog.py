@@ -20,12 +20,12 @@ from auvsim_core.maneuvers.base import Maneuver
 from auvsim_core.maneuvers.depth_change import DepthChange
 from auvsim_core.maneuvers.helical import Helical
 from auvsim_core.maneuvers.schedule import Schedule
-from auvsim_core.maneuvers.setting import Setting
 from auvsim_core.maneuvers.straight import Straight
 from auvsim_core.maneuvers.turning import Turning
 from auvsim_core.maneuvers.zigzag import Zigzag
 from auvsim_core.metrics import RUN_METRICS, STOP_METRICS
 from auvsim_core.metrics.common import label_of, unit_of
+from auvsim_core.validate import Field
 
 MANEUVERS: dict[str, type[Maneuver]] = {
     m.kind: m for m in (Straight, Turning, DepthChange, Helical, Zigzag, Schedule)
@@ -90,7 +90,7 @@ class ManeuverEntry:
         Where it is defined.
     duration_s : float
         A run long enough to measure it [s].
-    settings : tuple of Setting
+    settings : tuple of Field
         What its ``maneuver`` object may give, with defaults, units and ranges.
     metrics : tuple of str
         Every metric its runs may have (:func:`metric_names`).
@@ -102,7 +102,7 @@ class ManeuverEntry:
     title: str
     reference: str
     duration_s: float
-    settings: tuple[Setting, ...]
+    settings: tuple[Field, ...]
     metrics: tuple[str, ...]
     sensitivity_metrics: tuple[str, ...]
 

@@ -48,7 +48,7 @@ class DepthChange(Maneuver):
     )
     schedule: tuple[tuple[float, float], ...] = setting(
         "table", PAPER_SCHEDULE, "Depth schedule, each depth held from its time on",
-        columns=(TIME_COLUMN, column("depth_m", "number", "Depth", "m", minimum=0.0, maximum=1e4)),
+        columns=(TIME_COLUMN, column("depth_m", "number", "Depth", "m", ge=0.0, le=1e4)),
         max_rows=10_000,
     )  # fmt: skip
     hold_heading: bool = setting("flag", True, "Hold heading")

@@ -38,7 +38,7 @@ class Helical(Maneuver):
     SENSITIVITY_METRICS: ClassVar[tuple[str, ...]] = ("helix_diameter_m", "helix_pitch_m", "descent_rate_m_s")
     rudder_deg: float = setting("angle", 15.0, "Rudder", "deg")
     stern_plane_deg: float = setting("angle", 10.0, "Stern planes", "deg")
-    start_s: float = setting("number", 5.0, "Start", "s", minimum=0.0, maximum=MAX_TIME_S)
+    start_s: float = setting("number", 5.0, "Start", "s", ge=0.0, le=MAX_TIME_S)
 
     def _fins(self, initial_depth_m: float, initial_heading_rad: float) -> tuple[Channel, Channel]:
         # open loop: the initial depth and heading are not held

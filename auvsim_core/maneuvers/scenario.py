@@ -27,8 +27,8 @@ from auvsim_core.dynamics.integrate import METHODS
 from auvsim_core.errors import DesignError
 from auvsim_core.maneuvers.base import Gains, Maneuver, parse_gains
 from auvsim_core.maneuvers.catalog import MANEUVERS
-from auvsim_core.maneuvers.setting import Setting, column, read_setting
-from auvsim_core.validate import choice, join, known_keys, section, text
+from auvsim_core.maneuvers.setting import column
+from auvsim_core.validate import Field, choice, join, known_keys, section, text
 
 KEYS = (
     "name", "description", "design", "design_patch", "maneuver", "speed_m_s", "initial_depth_m",
@@ -142,42 +142,38 @@ class Scenario:
 
 
 _STILL = Current()
-SETTINGS: dict[str, Setting] = {
+SETTINGS: dict[str, Field] = {
     s.name: s
     for s in (
-        Setting("speed_m_s", "number", "Speed through the water, trimmed by the propeller", "m/s", None,
-                default_rule="the design's speed_m_s", minimum=0.0, exclusive_minimum=True,
-                maximum=MAX_SPEED_M_S),
-        Setting("initial_depth_m", "number", "Initial depth, positive down", "m", None,
-                default_rule=f"a depth change's first depth, else {Scenario.initial_depth_m:g} m",
-                minimum=0.0, maximum=1e4),
-        Setting("initial_heading_deg", "number", "Initial heading", "deg", Scenario.initial_heading_deg,
-                minimum=-360.0, maximum=360.0),
-        Setting("duration_s", "number", "Simulated time", "s", Scenario.duration_s,
-                minimum=0.0, exclusive_minimum=True, maximum=1e6),
-        Setting("dt_s", "number", "Control step (RK4's step)", "s", Scenario.dt_s,
-                minimum=0.0, exclusive_minimum=True, maximum=1.0),
-        Setting("output_every", "integer", "Keep every k-th step", "-", Scenario.output_every,
-                minimum=1, maximum=1_000_000),
-        Setting("integrator", "choice", "Integrator", "-", Scenario.integrator, choices=tuple(METHODS)),
-        Setting("rtol", "number", "dopri5's relative tolerance", "-", Scenario.rtol,
-                minimum=1e-13, maximum=1e-2),
-        Setting("cross_flow", "choice", "Cross-flow model", "-", None,
-                default_rule="the design's hydro.cross_flow", choices=CROSS_FLOW_MODELS),
+        Field("speed_m_s", "number", "m/s", "Speed through the water, trimmed by the propeller", None,
+              default_rule="the design's speed_m_s", gt=0.0, le=MAX_SPEED_M_S),
+        Field("initial_depth_m", "number", "m", "Initial depth, positive down", None,
+              default_rule=f"a depth change's first depth, else {Scenario.initial_depth_m:g} m",
+              ge=0.0, le=1e4),
+        Field("initial_heading_deg", "number", "deg", "Initial heading", Scenario.initial_heading_deg,
+              ge=-360.0, le=360.0),
+        Field("duration_s", "number", "s", "Simulated time", Scenario.duration_s, gt=0.0, le=1e6),
+        Field("dt_s", "number", "s", "Control step (RK4's step)", Scenario.dt_s, gt=0.0, le=1.0),
+        Field("output_every", "integer", "-", "Keep every k-th step", Scenario.output_every,
+              ge=1, le=1_000_000),
+        Field("integrator", "choice", "-", "Integrator", Scenario.integrator, choices=tuple(METHODS)),
+        Field("rtol", "number", "-", "dopri5's relative tolerance", Scenario.rtol, ge=1e-13, le=1e-2),
+        Field("cross_flow", "choice", "-", "Cross-flow model", None,
+              default_rule="the design's hydro.cross_flow", choices=CROSS_FLOW_MODELS),
     )
 }  # fmt: skip
 """The scenario's own settings (beside its name, design, maneuver and current): what
 :func:`parse_scenario` reads them by and the scenario's JSON Schema says of them."""
-CURRENT: tuple[Setting, ...] = (
+CURRENT: tuple[Field, ...] = (
     column("speed_m_s", "number", "Current speed", "m/s", default=_STILL.speed_m_s[0],
-           minimum=0.0, maximum=10.0),
+           ge=0.0, le=10.0),
     column("direction_deg", "number", "Towards, from north", "deg", default=_STILL.direction_deg[0],
-           minimum=-360.0, maximum=360.0),
+           ge=-360.0, le=360.0),
 )  # fmt: skip
 """A constant current's settings."""
-PROFILE: tuple[Setting, ...] = (
-    column("depth_m", "number", "Depth", "m", minimum=-1e4, maximum=1e5),
-    column("speed_m_s", "number", "Current speed", "m/s", minimum=0.0, maximum=10.0),
+PROFILE: tuple[Field, ...] = (
+    column("depth_m", "number", "Depth", "m", ge=-1e4, le=1e5),
+    column("speed_m_s", "number", "Current speed", "m/s", ge=0.0, le=10.0),
     CURRENT[1],
 )
 """The settings of a point of a current's depth profile (depths increasing)."""
@@ -187,7 +183,7 @@ MAX_PROFILE_POINTS = 1000
 def _read(doc: Mapping[str, Any], name: str, default: Any = None) -> Any:
     """The scenario's setting ``name`` (:data:`SETTINGS`), ``default`` when its default is a rule."""
     spec = SETTINGS[name]
-    return read_setting(doc, spec, "", None, spec.default if default is None else default)
+    return spec.read(doc, default=spec.default if default is None else default)
 
 
 def merge_patch(target: Any, patch: Any) -> Any:
@@ -328,7 +324,7 @@ def parse_current(doc: Mapping[str, Any], path: str = "current") -> Current:
     known_keys(doc, (*(c.name for c in CURRENT), "profile"), path)
     profile = doc.get("profile")
     if profile is None:
-        speed, direction = (read_setting(doc, c, path, None, c.default) for c in CURRENT)
+        speed, direction = (c.read(doc, path) for c in CURRENT)
         return Current(speed_m_s=(speed,), direction_deg=(direction,))
     field = join(path, "profile")
     if "speed_m_s" in doc or "direction_deg" in doc:
@@ -345,7 +341,7 @@ def parse_current(doc: Mapping[str, Any], path: str = "current") -> Current:
         if not isinstance(point, Mapping):
             raise DesignError(p, point, "an object {depth_m, speed_m_s, direction_deg}")
         known_keys(point, tuple(c.name for c in PROFILE), p)
-        depth, speed, direction = (read_setting(point, c, p, None, c.default) for c in PROFILE)
+        depth, speed, direction = (c.read(point, p) for c in PROFILE)
         depths.append(depth)
         speeds.append(speed)
         directions.append(direction)

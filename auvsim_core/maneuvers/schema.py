@@ -13,71 +13,19 @@ from __future__ import annotations
 from typing import Any
 
 from auvsim_core import library
-from auvsim_core.design import MAX_DEFLECTION_DEG
 from auvsim_core.maneuvers.base import Gains, Maneuver
 from auvsim_core.maneuvers.catalog import MANEUVERS
 from auvsim_core.maneuvers.scenario import CURRENT, MAX_PROFILE_POINTS, PROFILE, SETTINGS
-from auvsim_core.maneuvers.setting import Setting, settings_of
-
-JSON_TYPES = {
-    "angle": "number", "number": "number", "integer": "integer", "flag": "boolean", "choice": "string",
-}  # fmt: skip
+from auvsim_core.maneuvers.setting import settings_of
+from auvsim_core.validate import Field, object_schema
 
 
-def setting_schema(spec: Setting) -> dict[str, Any]:
-    """The JSON Schema of one setting.
-
-    Parameters
-    ----------
-    spec : Setting
-        Its declaration.
-
-    Returns
-    -------
-    dict
-        Its type, range, default, unit (``x-unit``) and description.
-    """
-    words = [spec.label + (f" [{spec.unit}]" if spec.unit != "-" else "")]
-    if spec.kind == "table":
-        row = _object(spec.columns)
-        out: dict[str, Any] = {"type": "array", "items": row, "minItems": 1, "maxItems": spec.max_rows}
-        words.append("one object a row, t_s never decreasing")
-    else:
-        out = {"type": JSON_TYPES[spec.kind]}
-        if spec.unit != "-":
-            out["x-unit"] = spec.unit
-        if spec.kind == "choice":
-            out["enum"] = list(spec.choices)
-        low, high = spec.minimum, spec.maximum
-        if spec.kind == "angle":  # the design's max deflection bounds it, at most MAX_DEFLECTION_DEG
-            low = -MAX_DEFLECTION_DEG if low is None else low
-            high = MAX_DEFLECTION_DEG
-            words.append("within ± the design's fins.max_deflection_deg")
-        if low is not None:
-            out["exclusiveMinimum" if spec.exclusive_minimum else "minimum"] = low
-        if high is not None:
-            out["maximum"] = high
-    if spec.default is not None:
-        out["default"] = spec.default
-    if spec.default_rule:
-        words.append(f"default: {spec.default_rule}")
-    if spec.required:
-        words.append("required")
-    out["description"] = "; ".join(words)
-    return out
-
-
-def _object(specs: tuple[Setting, ...], **extra: Any) -> dict[str, Any]:
-    """A closed object of ``specs`` (any other key refused, as the reader does)."""
-    out: dict[str, Any] = {
-        "type": "object",
-        "properties": {s.name: setting_schema(s) for s in specs} | extra.pop("properties", {}),
-        "additionalProperties": False,
-    }
-    required = [*extra.pop("required", ()), *(s.name for s in specs if s.required)]
-    if required:
-        out["required"] = required
-    return out | extra
+def _object(specs: tuple[Field, ...], **extra: Any) -> dict[str, Any]:
+    """A closed object of ``specs`` (any other key refused, as the reader does), with ``extra``'s
+    further ``properties`` and ``required`` keys and its other keywords (a title, a description)."""
+    out = object_schema(specs, **extra.pop("properties", {}))
+    required = [*extra.pop("required", ()), *out.pop("required", ())]
+    return out | ({"required": required} if required else {}) | extra
 
 
 def component_name(kind: str) -> str:
@@ -141,7 +89,7 @@ def scenario_schemas(design_ref: str, ref: str = "#/components/schemas/") -> dic
         ``CurrentProfilePoint``.
     """
     maneuvers = {component_name(kind): maneuver_schema(cls, ref) for kind, cls in MANEUVERS.items()}
-    own = {name: setting_schema(spec) for name, spec in SETTINGS.items()}
+    own = {name: spec.schema() for name, spec in SETTINGS.items()}
     scenario = {
         "type": "object",
         "title": "Scenario",

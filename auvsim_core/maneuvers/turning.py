@@ -41,7 +41,7 @@ class Turning(Maneuver):
         "tactical_diameter_m", "advance_m", "transfer_m", "steady_turning_diameter_m", "speed_loss_fraction",
     )  # fmt: skip
     rudder_deg: float = setting("angle", 15.0, "Rudder", "deg")
-    start_s: float = setting("number", 5.0, "Start", "s", minimum=0.0, maximum=MAX_TIME_S)
+    start_s: float = setting("number", 5.0, "Start", "s", ge=0.0, le=MAX_TIME_S)
     stern_plane_deg: float = setting("angle", 0.0, "Stern planes", "deg")
     hold_depth: bool = setting("flag", False, "Hold depth (stern-plane autopilot)")
 

@@ -16,8 +16,9 @@ import numpy as np
 from auvsim_core.control.plan import HOLD, ZIGZAG, Channel
 from auvsim_core.design import Design
 from auvsim_core.maneuvers.base import Maneuver, hold_depth, hold_heading
-from auvsim_core.maneuvers.setting import MAX_TIME_S, Setting, setting
+from auvsim_core.maneuvers.setting import MAX_TIME_S, setting
 from auvsim_core.metrics.zigzag import ZIGZAG_METRICS, zigzag_metrics
+from auvsim_core.validate import Field
 
 if TYPE_CHECKING:
     from auvsim_core.metrics.common import MetricSet
@@ -57,17 +58,17 @@ class Zigzag(Maneuver):
     )
     plane: str = setting("choice", "horizontal", "Plane", choices=PLANES)
     deflection_deg: float = setting(
-        "angle", DEFLECTION_DEG, "Deflection", "deg", minimum=0.0, exclusive_minimum=True,
+        "angle", DEFLECTION_DEG, "Deflection", "deg", gt=0.0,
         default_rule=f"{DEFLECTION_DEG:g} deg or the design's fins.max_deflection_deg, the smaller",
     )  # fmt: skip
     switch_deg: float = setting(
-        "number", DEFLECTION_DEG, "Switch at", "deg", minimum=0.0, exclusive_minimum=True, maximum=60.0,
+        "number", DEFLECTION_DEG, "Switch at", "deg", gt=0.0, le=60.0,
         default_rule="the deflection",
     )  # fmt: skip
-    start_s: float = setting("number", 5.0, "Start", "s", minimum=0.0, maximum=MAX_TIME_S)
+    start_s: float = setting("number", 5.0, "Start", "s", ge=0.0, le=MAX_TIME_S)
 
     @classmethod
-    def _default(cls, spec: Setting, read: Mapping[str, Any], design: Design) -> Any:
+    def _default(cls, spec: Field, read: Mapping[str, Any], design: Design) -> Any:
         if spec.name == "deflection_deg":
             return min(cls.deflection_deg, design.fins.max_deflection_deg)
         if spec.name == "switch_deg":

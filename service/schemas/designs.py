@@ -16,50 +16,6 @@ DESIGN_EXAMPLE: dict[str, Any] = library.load("designs", "fig5-myring")
 NAME_PATTERN = "^[^\\u0000-\\u001f\\u007f-\\u009f\\u2028\\u2029]+$"  # no control characters
 
 
-def _parameter(p: dict[str, Any]) -> dict[str, Any]:
-    """A hull family's parameter (GET /catalog/hull-families) as a JSON Schema."""
-    bound = "exclusiveMinimum" if p["exclusive_minimum"] else "minimum"
-    unit = {"x-unit": p["unit"]} if p["unit"] != "-" else {}
-    return {"type": "number", bound: p["minimum"], "maximum": p["maximum"], "default": p["default"],
-            "description": f"{p['description']} [{p['unit']}]", **unit}  # fmt: skip
-
-
-def _length(description: str) -> dict[str, Any]:
-    return {"type": "number", "exclusiveMinimum": 0.0, "x-unit": "m", "description": description}
-
-
-def _hull() -> dict[str, Any]:
-    """``hull``: its family and each family's own parameters, from the core's family registry."""
-    families: list[dict[str, Any]] = api.hull_families()
-    own = {
-        f["name"]: {
-            "type": "object",
-            "properties": {p["name"]: _parameter(p) for p in f["parameters"]},
-            "additionalProperties": False,
-            "description": f"{f['title']}; {'; '.join(f['constraints'])}",
-        }
-        for f in families
-        if f["parameters"]
-    }
-    fewest = max(f["table_min_points"] for f in families if f["table_min_points"] is not None)  # the reader's
-    offsets = {"type": "array", "items": {"type": "number"}, "minItems": fewest}
-    return {
-        "type": "object",
-        "required": ["family"],
-        "properties": {
-            "family": {"type": "string", "enum": [f["name"] for f in families]},
-            "length_m": _length("hull length L [m]"),
-            "diameter_m": _length("diameter D [m]"),
-            **own,
-            "offsets": {"type": "object", "properties": {"x_m": offsets, "r_m": offsets},
-                        "additionalProperties": False,
-                        "description": "the user's table: x [m] increasing, r [m] >= 0"},
-        },
-        "additionalProperties": False,
-        "description": "the hull family and its parameters (GET /catalog/hull-families)",
-    }  # fmt: skip
-
-
 DESIGN_SCHEMA: dict[str, Any] = {
     "type": "object",
     "required": ["hull"],
@@ -71,7 +27,7 @@ DESIGN_SCHEMA: dict[str, Any] = {
             "pattern": NAME_PATTERN,
             "description": "one line of printable text, not blank (default 'unnamed')",
         },
-        "hull": _hull(),
+        "hull": api.hull_schema(),
         **api.design_schemas(),
     },
     "additionalProperties": False,

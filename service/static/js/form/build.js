@@ -106,7 +106,7 @@ function familySelect(families) {
 function familyParams(f) {
   const box = el("div", { class: "family-params grid", "data-family": f.name, hidden: true });
   for (const p of f.parameters) {
-    const node = numberField(`design:hull.${f.name}.${p.name}`, p.description, p.unit, { step: "any" });
+    const node = numberField(`design:hull.${f.name}.${p.name}`, p.label, shownUnit(p.unit), { step: "any" });
     node.querySelector("input").dataset.default = p.default;
     box.append(node);
   }

@@ -16,8 +16,8 @@ export const FIN = [
 // null unit is the declared field's or setting's (GET /catalog/design-fields, /catalog/scenario-settings).
 export const SECTIONS = {
   "#hull-fields": [
-    ["design:hull.length_m", "Length L", "m"],
-    ["design:hull.diameter_m", "Diameter D", "m"],
+    ["design:hull.length_m", "Length L", null],
+    ["design:hull.diameter_m", "Diameter D", null],
     ["design:mass.mass_kg", "Mass (blank: neutrally buoyant)", null],
     ["design:mass.xg_m", "CG ahead of CB, x_G", null],
     ["design:mass.zg_m", "CG below CB, z_G", null],
