@@ -1,12 +1,15 @@
 """The ``auvsim`` console examples of the README and the docs: found, run, compared (or refreshed).
 
 A ```console block holds ``$ command`` lines, each followed by the output it prints (stdout and
-stderr). Examples that need a running server (``make run``, ``auvsim serve``) are not run here; the
-``curl`` ones are run against a real server by tests/test_doc_http_examples.py.
+stderr). A command exits with status 0 unless its comment says otherwise (``$ auvsim serve --host
+0.0.0.0  # exit status 2``): the run must exit with that status. Examples that need a running
+server (``make run``, an ``auvsim serve`` that does not exit) are not run here; the ``curl`` ones
+are run against a real server by tests/test_doc_http_examples.py.
 Numbers compare within a relative 1e-4; a line with a wall time (``… steps in 0.215 s …``) compares
 its words only. A line ``…`` alone stands for any lines the page leaves out (none or more): the lines
 between two such are found in the output in that order, each run of them consecutive, and the first
-and last lines of the output are the page's unless it starts or ends with ``…``.
+and last lines of the output are the page's unless it starts or ends with ``…``. A ``…`` inside a
+line stands for any text there (a random key, an id, a time), the rest compared word by word.
 A ```json block right under a line ``<!-- the file NAME -->`` shows the file NAME that a console
 example of the page writes: its keys are compared in order and its numbers as the page rounds them,
 ``…`` standing for the members an object leaves out (:func:`file_differences`).
@@ -30,7 +33,9 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 FILES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
-RUNNABLE = re.compile(r"^auvsim (?!serve|keys)")
+RUNNABLE = re.compile(r"^auvsim ")
+SERVES = re.compile(r"^auvsim serve\b")  # runs here only when the page says it exits (a refusal)
+STATUS = re.compile(r"\bexit status (\d+)\b")
 TIMED = re.compile(r" steps in [0-9.]+ s")
 NUMBER = re.compile(r"^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$")
 
@@ -42,13 +47,15 @@ class Example:
     command: str
     expected: list[str]
     continued: int = 0  # lines of the command after the first (each line before them ends in ``\``)
+    status: int = 0  # the exit status the page says (``  # exit status N``)
 
 
-def console_examples() -> list[Example]:
-    r"""Every ``$`` command of the ```console blocks, in page order, with the lines printed under it.
-    A command line ending in ``\`` goes on on the next line; ``  # …`` after a command is a comment."""
+def console_examples(files: list[Path] = FILES) -> list[Example]:
+    r"""Every ``$`` command of the ```console blocks of ``files``, in page order, with the lines printed
+    under it. A command line ending in ``\`` goes on on the next line; ``  # …`` after a command is a
+    comment (``exit status N`` in it: the status the command exits with)."""
     found = []
-    for path in FILES:
+    for path in files:
         lines = path.read_text().split("\n")
         inside, current = False, None
         for i, text in enumerate(lines, 1):
@@ -65,7 +72,9 @@ def console_examples() -> list[Example]:
             elif text.startswith("$ "):
                 if current is not None:
                     found.append(current)
-                current = Example(path, i, text[2:].split("  #")[0].strip(), [])
+                command, _, comment = text[2:].partition("  #")
+                status = STATUS.search(comment)
+                current = Example(path, i, command.strip(), [], status=int(status[1]) if status else 0)
             elif current is not None:
                 current.expected.append(text)
     return found
@@ -74,7 +83,11 @@ def console_examples() -> list[Example]:
 def examples() -> list[Example]:
     """The console examples that run the ``auvsim`` CLI (tests/test_doc_http_examples.py runs the
     ``curl`` ones against a server)."""
-    return [e for e in console_examples() if RUNNABLE.match(e.command)]
+    return [
+        e
+        for e in console_examples()
+        if RUNNABLE.match(e.command) and (e.status or not SERVES.match(e.command))
+    ]
 
 
 def run(example: Example, workdir: Path) -> list[str]:
@@ -83,14 +96,17 @@ def run(example: Example, workdir: Path) -> list[str]:
     done = subprocess.run(
         example.command, shell=True, cwd=workdir, env=env, capture_output=True, text=True, timeout=300
     )
-    if done.returncode != 0:
+    if done.returncode != example.status:
         where = f"{example.path.name}:{example.line}: `{example.command}`"
-        raise AssertionError(f"{where} exited {done.returncode}: {done.stderr[-2000:]}")
+        raise AssertionError(f"{where} exited {done.returncode}, not {example.status}: {done.stderr[-2000:]}")
     text = done.stdout + done.stderr
     return [line for line in text.split("\n") if not line.startswith("compiled the simulator in")]
 
 
 def same(expected: str, actual: str) -> bool:
+    if ELISION in expected and expected.strip() != ELISION:  # any text where the page has ``…``
+        parts = (re.escape(" ".join(part.split())) for part in expected.strip().split(ELISION))
+        return re.fullmatch(".*".join(parts), " ".join(actual.split())) is not None
     if TIMED.search(expected):
         expected, actual = TIMED.sub(" steps in", expected), TIMED.sub(" steps in", actual)
     a, b = re.split(r"[\s,]+", expected.strip()), re.split(r"[\s,]+", actual.strip())
@@ -178,8 +194,11 @@ def shown(example: Example, actual: list[str]) -> list[str]:
     """What the page shows of ``actual``: all of it, or for an elided example its rows of the same
     names, with the page's ``…`` between."""
     runs, head, tail = segments(example.expected)
-    if not head and not tail and len(runs) <= 1:
-        return actual
+    if not head and not tail and len(runs) <= 1:  # a line the page elides in kept while it matches
+        page = runs[0] if runs else []
+        return [w if ELISION in w and same(w, g) else g for w, g in zip(page, actual, strict=False)] + actual[
+            len(page) :
+        ]
     starts = locate(runs, actual, head, tail, first_word)
     if starts is None:
         raise SystemExit(f"{example.path.name}:{example.line}: the page's rows are not all in the output")
@@ -231,7 +250,7 @@ class PythonBlock:
     path: Path
     line: int  # 1-based line of the opening fence
     code: str
-    printed: list[str]  # what it prints: the plain ``` block right after it, or its closing # lines
+    printed: list[str]  # what it prints: the plain ``` block after it, or its closing # lines
 
 
 VALUE = re.compile(r"^(?P<expr>[^#=][^#]*?)\s+#\s+(?P<value>[+-]?[0-9][0-9.eE+-]*)\b")
@@ -252,8 +271,9 @@ def python_blocks() -> list[PythonBlock]:
                 j += 1
             code = lines[start:j]
             printed: list[str] = []
-            if j + 1 < len(lines) and lines[j + 1].strip() == "```":  # an output block right after
-                k = j + 2
+            after = next((k for k in range(j + 1, len(lines)) if lines[k].strip()), len(lines))
+            if after < len(lines) and lines[after].strip() == "```":  # an output block next (blank lines ok)
+                k = after + 1
                 while not lines[k].startswith("```"):
                     printed.append(lines[k])
                     k += 1

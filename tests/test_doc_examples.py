@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import logging
 from pathlib import Path
 
 import pytest
 from doc_examples import (
+    ROOT,
     Example,
     check_python,
+    console_examples,
     differences,
     examples,
     file_blocks,
@@ -19,7 +22,11 @@ from doc_examples import (
     shown_json,
 )  # fmt: skip
 
+from service.jobs.cluster import warn_threaded_workers
+
 EXAMPLES = examples()
+BEFORE = {"plot": "simulate", "keys list": "keys create", "keys revoke": "keys create"}
+"""A command that reads what another of its page writes (by its first words): that one, run first."""
 
 
 def test_the_pages_have_examples_to_check() -> None:
@@ -28,9 +35,11 @@ def test_the_pages_have_examples_to_check() -> None:
 
 @pytest.mark.parametrize("example", EXAMPLES, ids=[f"{e.path.name}:{e.line}" for e in EXAMPLES])
 def test_a_console_example_prints_what_the_page_says(example, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
-    # each example runs in a folder of its own; one that reads a file another writes runs that first
-    if "plot" in example.command:
-        run(next(e for e in EXAMPLES if e.path == example.path and "simulate" in e.command), tmp_path)
+    # each example runs in a folder of its own; one that reads what another writes runs that first
+    reads = next((r for r in BEFORE if example.command.startswith(f"auvsim {r}")), None)
+    if reads is not None:
+        writes = f"auvsim {BEFORE[reads]}"
+        run(next(e for e in EXAMPLES if e.path == example.path and e.command.startswith(writes)), tmp_path)
     problems = differences(example, run(example, tmp_path)) + file_differences(example, tmp_path)
     assert not problems, f"{example.path.name}:{example.line}: `{example.command}`\n" + "\n".join(problems)
 
@@ -56,6 +65,38 @@ def test_an_elided_example_compares_the_rows_it_shows(page: list[str], problem: 
         assert found == []
     else:
         assert len(found) == 1 and problem in found[0], found
+
+
+@pytest.mark.parametrize(
+    ("page", "problem"),
+    [
+        (["auvsim_…", "key key_… for team 'alpha': shown once"], None),
+        (["auvsim_…", "key key_… for team 'beta': shown once"], "line 1: expected"),
+        (["auvsim_…"], "1 lines expected, 2 printed"),  # the elision is inside a line, not of lines
+    ],
+)
+def test_an_elision_inside_a_line_stands_for_any_text_there(page: list[str], problem: str | None) -> None:
+    printed = ["auvsim_lE_W1JvwBGpMtsCTb", "key key_57ebc1c54222 for team 'alpha':   shown once"]
+    found = differences(Example(Path("page.md"), 1, "auvsim keys create", page), printed)
+    if problem is None:
+        assert found == []
+    else:
+        assert len(found) == 1 and problem in found[0], found
+    if problem is None:  # refreshed, the page keeps its elided lines
+        assert shown(Example(Path("page.md"), 1, "auvsim keys create", page), printed) == page
+
+
+def test_a_command_states_its_exit_status_in_its_comment(tmp_path: Path) -> None:
+    page = tmp_path / "page.md"
+    page.write_text("```console\n$ auvsim serve --host 0.0.0.0  # exit status 2\nauvsim: error: …\n```\n")
+    found = console_examples([page])
+    assert [(e.command, e.status, e.expected) for e in found] == [
+        ("auvsim serve --host 0.0.0.0", 2, ["auvsim: error: …"])
+    ]
+    with pytest.raises(AssertionError, match="exited 0, not 2"):
+        run(Example(page, 2, "true", [], status=2), tmp_path)
+    refusals = [e for e in EXAMPLES if e.command.startswith("auvsim serve")]
+    assert refusals and all(e.status == 2 for e in refusals)  # a serve that would start is never run
 
 
 def test_an_elided_example_is_refreshed_row_by_row() -> None:
@@ -102,3 +143,11 @@ def test_the_python_examples_of_a_page_run_and_print_what_it_says(page: Path, tm
     blocks = [b for b in python_blocks() if b.path == page]
     problems = check_python(blocks, tmp_path)
     assert not problems, "\n".join(problems)
+
+
+def test_the_dask_pages_threaded_worker_warning_is_the_one_logged(caplog: pytest.LogCaptureFixture) -> None:
+    page = (ROOT / "docs" / "cluster-dask.md").read_text()
+    printed = page.split("```text\n", 1)[1].split("\n```", 1)[0]
+    with caplog.at_level(logging.WARNING, logger="auvsim.cluster"):
+        warn_threaded_workers({"tcp://10.0.0.7:40123": {"nthreads": 4, "name": "tcp://10.0.0.7:40123"}})
+    assert [r.getMessage() for r in caplog.records] == [printed]
