@@ -54,6 +54,7 @@ nav:
   - The job machine: job-machine.md
   - Development: development.md
   - API reference: reference.md
+  - References: bibliography.md
 
 # a link to a heading that does not exist is a warning, so `--strict` fails on it
 validation:
