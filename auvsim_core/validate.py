@@ -355,17 +355,19 @@ class Field:
         """
         given = self.default if default is _SAME else default
         field = join(path, self.name)
-        if self.kind in ("number", "angle"):
-            if self.kind == "angle" and limit is None:
+        bounds = {"gt": self.gt, "ge": self.ge, "lt": self.lt, "le": self.le}
+        if self.kind == "number":
+            value = number(doc, self.name, path, default=given, nullable=self.nullable, **bounds)
+            return None if value is None else float(value)
+        if self.kind == "angle":  # within the design's max deflection, then the declared range
+            if limit is None:
                 raise ValueError(f"the angle {field} is read against a design's max deflection")
-            value = number(doc, self.name, path, default=given, nullable=self.nullable)
-            if value is None:
-                return None
-            if self.kind == "angle" and abs(value) > limit + 1e-9:  # type: ignore[operator]
+            value = float(number(doc, self.name, path, default=given))
+            if abs(value) > limit + 1e-9:
                 raise DesignError(
                     field, value, f"within ±{limit:g} deg (the design's fins.max_deflection_deg)"
                 )
-            return check_number(field, value, gt=self.gt, ge=self.ge, lt=self.lt, le=self.le)
+            return check_number(field, value, **bounds)
         if self.kind == "integer":
             low, high = (None if b is None else int(b) for b in (self.ge, self.le))
             return integer(doc, self.name, path, default=given, ge=low, le=high)

@@ -70,10 +70,10 @@ export function drawHull(sideEl, sectionEl, geometry, design) {
     }
   }
   const cb = geometry.cb_from_nose_m;
-  const xg = design.mass?.xg_m || 0;
+  const xg = design.mass?.xg_m ?? designField("mass.xg_m").default; // the core's, when left out
   const mark = 0.012 * L;
   sideEl.append(svg("circle", { cx: cb, cy: 0, r: mark, class: "cb" }));
-  const cg = svg("circle", { cx: cb - xg, cy: design.mass?.zg_m || 0, r: mark * 0.7, class: "cg" });
+  const cg = svg("circle", { cx: cb - xg, cy: design.mass?.zg_m ?? designField("mass.zg_m").default, r: mark * 0.7, class: "cg" });
   sideEl.append(cg);
   const label = (x, y, text) => {
     const t = svg("text", { x, y, class: "svg-label", "font-size": 0.035 * L });

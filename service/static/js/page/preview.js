@@ -52,7 +52,7 @@ export async function refreshPreview() {
     return;
   }
   try {
-    const stability = await api.post("/stability", design, { query: { speed_m_s: design.speed_m_s || 1 } });
+    const stability = await api.post("/stability", design, { query: { speed_m_s: design.speed_m_s ?? designField("speed_m_s").default } });
     if (mine === generation) {
       state.stability = { answer: stability, designJSON: JSON.stringify(design) };
       refreshStability();
