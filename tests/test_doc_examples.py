@@ -25,23 +25,35 @@ from doc_examples import (
 from service.jobs.cluster import warn_threaded_workers
 
 EXAMPLES = examples()
-BEFORE = {"plot": "simulate", "keys list": "keys create", "keys revoke": "keys create"}
-"""A command that reads what another of its page writes (by its first words): that one, run first."""
+SESSION = "auvsim keys "
+"""Commands of a page that act on one database: run as one test, in page order, in one folder."""
+SINGLE = [e for e in EXAMPLES if not e.command.startswith(SESSION)]
+SESSIONS = sorted({e.path for e in EXAMPLES if e.command.startswith(SESSION)})
 
 
 def test_the_pages_have_examples_to_check() -> None:
     assert len(EXAMPLES) >= 6  # README's first session and the simulation page's quick start
+    assert [p.name for p in SESSIONS] == ["service.md"]  # keys create, list and revoke
 
 
-@pytest.mark.parametrize("example", EXAMPLES, ids=[f"{e.path.name}:{e.line}" for e in EXAMPLES])
+@pytest.mark.parametrize("example", SINGLE, ids=[f"{e.path.name}:{e.line}" for e in SINGLE])
 def test_a_console_example_prints_what_the_page_says(example, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
-    # each example runs in a folder of its own; one that reads what another writes runs that first
-    reads = next((r for r in BEFORE if example.command.startswith(f"auvsim {r}")), None)
-    if reads is not None:
-        writes = f"auvsim {BEFORE[reads]}"
-        run(next(e for e in EXAMPLES if e.path == example.path and e.command.startswith(writes)), tmp_path)
+    # each example runs in a folder of its own; one that reads a file another writes runs that first
+    if "plot" in example.command:
+        run(next(e for e in EXAMPLES if e.path == example.path and "simulate" in e.command), tmp_path)
     problems = differences(example, run(example, tmp_path)) + file_differences(example, tmp_path)
     assert not problems, f"{example.path.name}:{example.line}: `{example.command}`\n" + "\n".join(problems)
+
+
+@pytest.mark.parametrize("page", SESSIONS, ids=[p.name for p in SESSIONS])
+def test_a_pages_keys_session_prints_what_the_page_says(page: Path, tmp_path: Path) -> None:
+    problems = [
+        f"{e.path.name}:{e.line}: `{e.command}`: {problem}"
+        for e in EXAMPLES
+        if e.path == page and e.command.startswith(SESSION)
+        for problem in differences(e, run(e, tmp_path))
+    ]
+    assert not problems, "\n".join(problems)
 
 
 OUTPUT = ["# a table", "a 1.0", "b 2.0", "c 3.0", "d 4.0", "# end", "e 5.0"]
