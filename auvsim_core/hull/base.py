@@ -16,8 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from auvsim_core.errors import DesignError
-from auvsim_core.hull.parameter import family_parameters
-from auvsim_core.validate import REQUIRED, Field, join, known_keys, section
+from auvsim_core.validate import REQUIRED, Field, declared, join, known_keys, read_fields, section
 
 FloatArray = NDArray[np.float64]
 
@@ -84,16 +83,14 @@ class Hull(ABC):
         DesignError
             A value out of its range or a constraint of the family not met, naming the field.
         """
-        declared = family_parameters(cls)
-        known_keys(doc, ("family", "length_m", "diameter_m", *cls._sections(declared)), path)
+        parameters = declared(cls)  # hull/parameter.py
+        known_keys(doc, ("family", *(d.name for d in DIMENSIONS), *cls._sections(parameters)), path)
         length, diameter, values = cls._dimensions(doc, path)
         if length <= diameter:
             raise DesignError(join(path, "length_m"), length, f"> diameter_m ({diameter:g} m)")
-        if declared:
+        if parameters:
             sub = section(doc, cls.family, path, required=False)
-            sub_path = join(path, cls.family)
-            known_keys(sub, [p.name for p in declared], sub_path)
-            values |= {p.name: p.read(sub, sub_path) for p in declared}
+            values |= read_fields(sub, parameters, join(path, cls.family))
         hull = cls(length, diameter, **values)
         hull._check(path)
         return hull

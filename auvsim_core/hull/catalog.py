@@ -13,10 +13,9 @@ from auvsim_core.hull.base import DIMENSIONS, Hull
 from auvsim_core.hull.drdc import DrdcHull
 from auvsim_core.hull.myring import MyringHull
 from auvsim_core.hull.offsets import OffsetsHull
-from auvsim_core.hull.parameter import family_parameters
 from auvsim_core.hull.series58 import Series58Hull
 from auvsim_core.hull.suboff import SuboffHull
-from auvsim_core.validate import Field, object_schema
+from auvsim_core.validate import Field, declared, object_schema
 
 HULL_TYPES: dict[str, type[Hull]] = {
     cls.family: cls for cls in (MyringHull, SuboffHull, DrdcHull, Series58Hull, OffsetsHull)
@@ -69,7 +68,7 @@ class Family:
             hull_type.family,
             hull_type.TITLE,
             hull_type.REFERENCE,
-            family_parameters(hull_type),
+            declared(hull_type),
             hull_type.CONSTRAINTS,
             hull_type.TABLE_MIN_POINTS,
         )

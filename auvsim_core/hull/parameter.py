@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from auvsim_core.validate import Field, declare, declared
+from auvsim_core.validate import Field, declare
 
 
 def parameter(
@@ -41,19 +41,3 @@ def parameter(
         ``field(default=default)`` carrying the declaration.
     """
     return declare(Field("", "number", unit, label, default, gt=gt, ge=ge, le=le), default)
-
-
-def family_parameters(hull_type: type) -> tuple[Field, ...]:
-    """The family parameters that ``hull_type`` declares, in the order of its fields.
-
-    Parameters
-    ----------
-    hull_type : type
-        A hull family's dataclass.
-
-    Returns
-    -------
-    tuple of Field
-        One per field declared with :func:`parameter` (none for a family without parameters).
-    """
-    return declared(hull_type)

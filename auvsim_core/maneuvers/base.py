@@ -22,8 +22,8 @@ import numpy as np
 
 from auvsim_core.control.plan import DEPTH_PD, HEADING_PD, HOLD, SCHEDULE, Channel, ControlPlan
 from auvsim_core.design import Design
-from auvsim_core.maneuvers.setting import setting, settings_of
-from auvsim_core.validate import REQUIRED, Field, join, read_fields, section
+from auvsim_core.maneuvers.setting import setting
+from auvsim_core.validate import REQUIRED, Field, declared, join, read_fields, section
 
 if TYPE_CHECKING:
     from auvsim_core.metrics.common import MetricSet
@@ -96,7 +96,7 @@ class Maneuver(ABC):
         tuple of Field
             One per field, in the order of the fields.
         """
-        return settings_of(cls)
+        return declared(cls)
 
     @classmethod
     def keys(cls) -> tuple[str, ...]:
@@ -269,7 +269,7 @@ def parse_gains(doc: Mapping[str, Any], maneuver_path: str = "maneuver") -> Gain
     """
     g = section(doc, "gains", maneuver_path, required=False)
     path = join(maneuver_path, "gains")
-    return Gains(**read_fields(g, settings_of(Gains), path))
+    return Gains(**read_fields(g, declared(Gains), path))
 
 
 def constant(value: float) -> Channel:

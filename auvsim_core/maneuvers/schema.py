@@ -16,8 +16,7 @@ from auvsim_core import library
 from auvsim_core.maneuvers.base import Gains, Maneuver
 from auvsim_core.maneuvers.catalog import MANEUVERS
 from auvsim_core.maneuvers.scenario import CURRENT, MAX_PROFILE_POINTS, PROFILE, SETTINGS
-from auvsim_core.maneuvers.setting import settings_of
-from auvsim_core.validate import Field, object_schema
+from auvsim_core.validate import Field, declared, object_schema
 
 
 def _object(specs: tuple[Field, ...], **extra: Any) -> dict[str, Any]:
@@ -129,7 +128,7 @@ def scenario_schemas(design_ref: str, ref: str = "#/components/schemas/") -> dic
             "description": "what the fins do: one of the maneuvers of GET /catalog/maneuvers",
         },
         **maneuvers,
-        "Gains": _object(settings_of(Gains), description="autopilot gains (paper §6.2; heading PD)"),
+        "Gains": _object(declared(Gains), description="autopilot gains (paper §6.2; heading PD)"),
         "Current": _object(
             CURRENT,
             properties={"profile": profile},

@@ -18,7 +18,7 @@ from dataclasses import replace
 from typing import Any
 
 from auvsim_core.design import MAX_DEFLECTION_DEG
-from auvsim_core.validate import REQUIRED, Field, declare, declared
+from auvsim_core.validate import REQUIRED, Field, declare
 
 MAX_TIME_S = 1e6
 """The latest time a maneuver may name [s] (an execute time, a row of a timed table)."""
@@ -121,19 +121,3 @@ def _angle_range(spec: Field) -> Field:
 
 TIME_COLUMN = column("t_s", "number", "Time", "s", ge=0.0, le=MAX_TIME_S)
 """A timed table's first column: when the row's values begin [s], never decreasing."""
-
-
-def settings_of(maneuver_type: type) -> tuple[Field, ...]:
-    """The settings that ``maneuver_type`` declares, in the order of its fields.
-
-    Parameters
-    ----------
-    maneuver_type : type
-        A maneuver's dataclass (or the autopilot's gains).
-
-    Returns
-    -------
-    tuple of Field
-        One per field declared with :func:`setting`, named by its field.
-    """
-    return declared(maneuver_type)
