@@ -215,6 +215,29 @@ def test_a_design_that_leaves_sections_out_shows_the_cores_defaults(gui: Page) -
     current = [str(float(c["default"])).removesuffix(".0") for c in settings["current"]]
     integrator = next(s for s in settings["settings"] if s["name"] == "integrator")
     assert filled == [*current, integrator["default"]]
+    # a current's depth profile: its columns, their order and units, are the core's declared ones
+    profile = [
+        {"depth_m": 0.0, "speed_m_s": 0.2, "direction_deg": 90.0},
+        {"depth_m": 10.0, "speed_m_s": 0.1, "direction_deg": 45.0},
+    ]
+    read_back = gui.page.evaluate(
+        """async (profile) => {
+      const { fillScenario, readScenario } = await import("/static/js/form/documents.js");
+      const form = document.querySelector("#design-form");
+      fillScenario(form, { maneuver: { type: "straight" }, current: { profile } });
+      const text = form.querySelector('[data-path="scenario:current.profile"]').value;
+      return { text, current: readScenario(form).current };
+    }""",
+        profile,
+    )
+    assert read_back == {"text": "0 0.2 90\n10 0.1 45", "current": {"profile": profile}}
+    columns = settings["profile"]
+    assert [c["name"] for c in columns] == list(profile[0])
+    shown = gui.page.locator("label", has_text="Profile:").first.inner_text()
+    assert (
+        shown
+        == "Profile: " + "  ".join(f"{c['label'].lower()} [{c['unit']}]" for c in columns) + ", one a line"
+    )
     # the units of the labels are the core's too ("kg/m^3" written kg/m³)
     density = gui.page.locator("label", has_text="Density ρ").first.inner_text()
     assert density == "Density ρ [kg/m³]", density

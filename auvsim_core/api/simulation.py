@@ -138,10 +138,10 @@ def scenario_settings() -> dict[str, list[dict[str, Any]]]:
     Returns
     -------
     dict of str to list of dict
-        ``settings`` (``duration_s``, ``dt_s``, ``integrator``, …) and ``current`` (a constant
-        current's ``speed_m_s`` and ``direction_deg``), each setting's name, kind, label, unit,
-        default (or the rule of one), range and choices, as ``GET /catalog/maneuvers`` gives a
-        maneuver's.
+        ``settings`` (``duration_s``, ``dt_s``, ``integrator``, …), ``current`` (a constant
+        current's ``speed_m_s`` and ``direction_deg``) and ``profile`` (the columns of a point of a
+        current's depth profile), each setting's name, kind, label, unit, default (or the rule of
+        one), range and choices, as ``GET /catalog/maneuvers`` gives a maneuver's.
 
     Examples
     --------
@@ -149,9 +149,13 @@ def scenario_settings() -> dict[str, list[dict[str, Any]]]:
     >>> [(s["name"], s["default"]) for s in found["current"]]
     [('speed_m_s', 0.0), ('direction_deg', 0.0)]
     """
-    from auvsim_core.maneuvers.scenario import CURRENT, SETTINGS
+    from auvsim_core.maneuvers.scenario import CURRENT, PROFILE, SETTINGS
 
-    return {"settings": [s.to_dict() for s in SETTINGS.values()], "current": [c.to_dict() for c in CURRENT]}
+    return {
+        "settings": [s.to_dict() for s in SETTINGS.values()],
+        "current": [c.to_dict() for c in CURRENT],
+        "profile": [c.to_dict() for c in PROFILE],
+    }
 
 
 def scenario_schemas(design_ref: str, ref: str = "#/components/schemas/") -> dict[str, dict[str, Any]]:

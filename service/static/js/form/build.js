@@ -54,7 +54,7 @@ export function buildForm(root, families, switches) {
     ]),
     numberField("scenario:current.speed_m_s", "Speed", declaredUnit("scenario:current.speed_m_s")),
     numberField("scenario:current.direction_deg", "Towards (from north)", declaredUnit("scenario:current.direction_deg")),
-    textField("scenario:current.profile", "Profile: depth [m]  speed [m/s]  towards [deg], one a line", {
+    textField("scenario:current.profile", `Profile: ${columnsText(catalog.scenarioSettings.profile)}, one a line`, {
       rows: 3,
       placeholder: "0 0.2 90\n10 0.1 45",
     }),
@@ -76,11 +76,15 @@ function settingField(type, s) {
   if (s.kind === "flag") return checkField(path, s.label);
   if (s.kind === "choice") return selectField(path, s.label, s.choices);
   if (s.kind === "table") {
-    const columns = s.columns.map((c) => `${c.label.toLowerCase()} [${c.unit}]`).join("  ");
-    return specField(path, `${s.label}: ${columns}, one row a line`, "table", { columns: s.columns.map((c) => c.name) });
+    return specField(path, `${s.label}: ${columnsText(s.columns)}, one row a line`, "table", { columns: s.columns.map((c) => c.name) });
   }
   const unit = s.unit === "-" ? "–" : s.unit;
   return numberField(path, s.label, unit, { placeholder: s.default_rule ? `default: ${s.default_rule}` : undefined });
+}
+
+// A table's columns (declared settings) for its label: "time [s]  depth [m]".
+function columnsText(columns) {
+  return columns.map((c) => `${c.label.toLowerCase()} [${shownUnit(c.unit)}]`).join("  ");
 }
 
 // A row's unit left null: the design field's, or the scenario setting's (a choice's: its choices).

@@ -51,6 +51,11 @@ function parseTable(text, columns) {
   return rows;
 }
 
+// The keys of a point of a current's depth profile, in order (GET /catalog/scenario-settings).
+function profileColumns() {
+  return catalog.scenarioSettings.profile.map((c) => c.name);
+}
+
 function formatTable(rows, columns) {
   return (rows || []).map((r) => columns.map((c) => r[c] ?? "").join(" ")).join("\n");
 }
@@ -152,7 +157,7 @@ export function readScenario(root) {
   }
   const current =
     val(root, "scenario:current.mode") === "profile"
-      ? { profile: parseTable(val(root, "scenario:current.profile"), ["depth_m", "speed_m_s", "direction_deg"]) }
+      ? { profile: parseTable(val(root, "scenario:current.profile"), profileColumns()) }
       : given({ speed_m_s: num(root, "scenario:current.speed_m_s"), direction_deg: num(root, "scenario:current.direction_deg") });
   const doc = { maneuver, current };
   for (const key of ["duration_s", "dt_s", "output_every", "initial_depth_m", "initial_heading_deg"]) {
@@ -212,7 +217,7 @@ export function fillScenario(root, doc) {
   set(root, "scenario:current.mode", c.profile ? "profile" : "constant");
   set(root, "scenario:current.speed_m_s", c.speed_m_s ?? scenarioSetting("current.speed_m_s").default);
   set(root, "scenario:current.direction_deg", c.direction_deg ?? scenarioSetting("current.direction_deg").default);
-  set(root, "scenario:current.profile", c.profile ? formatTable(c.profile, ["depth_m", "speed_m_s", "direction_deg"]) : "");
+  set(root, "scenario:current.profile", c.profile ? formatTable(c.profile, profileColumns()) : "");
   for (const key of ["duration_s", "dt_s", "output_every", "initial_depth_m", "initial_heading_deg"]) {
     set(root, `scenario:${key}`, doc[key] ?? catalog.scenario[key] ?? "");
   }
