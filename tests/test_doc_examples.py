@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import logging
 from pathlib import Path
 
 import pytest
 from doc_examples import (
+    ROOT,
     Example,
     check_python,
+    console_examples,
     differences,
     examples,
     file_blocks,
@@ -19,20 +22,38 @@ from doc_examples import (
     shown_json,
 )  # fmt: skip
 
+from service.jobs.cluster import warn_threaded_workers
+
 EXAMPLES = examples()
+SESSION = "auvsim keys "
+"""Commands of a page that act on one database: run as one test, in page order, in one folder."""
+SINGLE = [e for e in EXAMPLES if not e.command.startswith(SESSION)]
+SESSIONS = sorted({e.path for e in EXAMPLES if e.command.startswith(SESSION)})
 
 
 def test_the_pages_have_examples_to_check() -> None:
     assert len(EXAMPLES) >= 6  # README's first session and the simulation page's quick start
+    assert [p.name for p in SESSIONS] == ["service.md"]  # keys create, list and revoke
 
 
-@pytest.mark.parametrize("example", EXAMPLES, ids=[f"{e.path.name}:{e.line}" for e in EXAMPLES])
+@pytest.mark.parametrize("example", SINGLE, ids=[f"{e.path.name}:{e.line}" for e in SINGLE])
 def test_a_console_example_prints_what_the_page_says(example, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
     # each example runs in a folder of its own; one that reads a file another writes runs that first
     if "plot" in example.command:
         run(next(e for e in EXAMPLES if e.path == example.path and "simulate" in e.command), tmp_path)
     problems = differences(example, run(example, tmp_path)) + file_differences(example, tmp_path)
     assert not problems, f"{example.path.name}:{example.line}: `{example.command}`\n" + "\n".join(problems)
+
+
+@pytest.mark.parametrize("page", SESSIONS, ids=[p.name for p in SESSIONS])
+def test_a_pages_keys_session_prints_what_the_page_says(page: Path, tmp_path: Path) -> None:
+    problems = [
+        f"{e.path.name}:{e.line}: `{e.command}`: {problem}"
+        for e in EXAMPLES
+        if e.path == page and e.command.startswith(SESSION)
+        for problem in differences(e, run(e, tmp_path))
+    ]
+    assert not problems, "\n".join(problems)
 
 
 OUTPUT = ["# a table", "a 1.0", "b 2.0", "c 3.0", "d 4.0", "# end", "e 5.0"]
@@ -56,6 +77,38 @@ def test_an_elided_example_compares_the_rows_it_shows(page: list[str], problem: 
         assert found == []
     else:
         assert len(found) == 1 and problem in found[0], found
+
+
+@pytest.mark.parametrize(
+    ("page", "problem"),
+    [
+        (["auvsim_…", "key key_… for team 'alpha': shown once"], None),
+        (["auvsim_…", "key key_… for team 'beta': shown once"], "line 1: expected"),
+        (["auvsim_…"], "1 lines expected, 2 printed"),  # the elision is inside a line, not of lines
+    ],
+)
+def test_an_elision_inside_a_line_stands_for_any_text_there(page: list[str], problem: str | None) -> None:
+    printed = ["auvsim_lE_W1JvwBGpMtsCTb", "key key_57ebc1c54222 for team 'alpha':   shown once"]
+    found = differences(Example(Path("page.md"), 1, "auvsim keys create", page), printed)
+    if problem is None:
+        assert found == []
+    else:
+        assert len(found) == 1 and problem in found[0], found
+    if problem is None:  # refreshed, the page keeps its elided lines
+        assert shown(Example(Path("page.md"), 1, "auvsim keys create", page), printed) == page
+
+
+def test_a_command_states_its_exit_status_in_its_comment(tmp_path: Path) -> None:
+    page = tmp_path / "page.md"
+    page.write_text("```console\n$ auvsim serve --host 0.0.0.0  # exit status 2\nauvsim: error: …\n```\n")
+    found = console_examples([page])
+    assert [(e.command, e.status, e.expected) for e in found] == [
+        ("auvsim serve --host 0.0.0.0", 2, ["auvsim: error: …"])
+    ]
+    with pytest.raises(AssertionError, match="exited 0, not 2"):
+        run(Example(page, 2, "true", [], status=2), tmp_path)
+    refusals = [e for e in EXAMPLES if e.command.startswith("auvsim serve")]
+    assert refusals and all(e.status == 2 for e in refusals)  # a serve that would start is never run
 
 
 def test_an_elided_example_is_refreshed_row_by_row() -> None:
@@ -102,3 +155,11 @@ def test_the_python_examples_of_a_page_run_and_print_what_it_says(page: Path, tm
     blocks = [b for b in python_blocks() if b.path == page]
     problems = check_python(blocks, tmp_path)
     assert not problems, "\n".join(problems)
+
+
+def test_the_dask_pages_threaded_worker_warning_is_the_one_logged(caplog: pytest.LogCaptureFixture) -> None:
+    page = (ROOT / "docs" / "cluster-dask.md").read_text()
+    printed = page.split("```text\n", 1)[1].split("\n```", 1)[0]
+    with caplog.at_level(logging.WARNING, logger="auvsim.cluster"):
+        warn_threaded_workers({"tcp://10.0.0.7:40123": {"nthreads": 4, "name": "tcp://10.0.0.7:40123"}})
+    assert [r.getMessage() for r in caplog.records] == [printed]

@@ -178,7 +178,10 @@ def test_a_design_that_leaves_sections_out_shows_the_cores_defaults(gui: Page) -
     shown = gui.page.evaluate(FILLED, bare)
     fields = shown["fields"]
     for f in api.design_fields():
-        if f["path"].startswith(("fins.rudder.", "fins.stern_plane.")) or f["path"] == "propeller.diameter_m":
+        if (
+            f["path"].startswith(("hull.", "fins.rudder.", "fins.stern_plane."))
+            or f["path"] == "propeller.diameter_m"
+        ):
             continue  # given, or the shipped design's pair
         if f["kind"] == "numbers":
             got = [fields.get(f"design:{f['path']}[{i}]") for i in range(f["length"])]
@@ -212,11 +215,40 @@ def test_a_design_that_leaves_sections_out_shows_the_cores_defaults(gui: Page) -
     current = [str(float(c["default"])).removesuffix(".0") for c in settings["current"]]
     integrator = next(s for s in settings["settings"] if s["name"] == "integrator")
     assert filled == [*current, integrator["default"]]
+    # a current's depth profile: its columns, their order and units, are the core's declared ones
+    profile = [
+        {"depth_m": 0.0, "speed_m_s": 0.2, "direction_deg": 90.0},
+        {"depth_m": 10.0, "speed_m_s": 0.1, "direction_deg": 45.0},
+    ]
+    read_back = gui.page.evaluate(
+        """async (profile) => {
+      const { fillScenario, readScenario } = await import("/static/js/form/documents.js");
+      const form = document.querySelector("#design-form");
+      fillScenario(form, { maneuver: { type: "straight" }, current: { profile } });
+      const text = form.querySelector('[data-path="scenario:current.profile"]').value;
+      return { text, current: readScenario(form).current };
+    }""",
+        profile,
+    )
+    assert read_back == {"text": "0 0.2 90\n10 0.1 45", "current": {"profile": profile}}
+    columns = settings["profile"]
+    assert [c["name"] for c in columns] == list(profile[0])
+    shown = gui.page.locator("label", has_text="Profile:").first.inner_text()
+    assert (
+        shown
+        == "Profile: " + "  ".join(f"{c['label'].lower()} [{c['unit']}]" for c in columns) + ", one a line"
+    )
     # the units of the labels are the core's too ("kg/m^3" written kg/m³)
     density = gui.page.locator("label", has_text="Density ρ").first.inner_text()
     assert density == "Density ρ [kg/m³]", density
     step = gui.page.locator("label", has_text="Time step").first.inner_text()
     assert step == "Time step [s]", step  # the scenario setting dt_s's unit
+    # the hull's length and diameter are declared fields too: their units are the declarations'
+    declared = {f["path"]: f["unit"] for f in api.design_fields()}
+    for label in ("Length L", "Diameter D"):
+        shown_label = gui.page.locator("#hull-fields label", has_text=label).first.inner_text()
+        path = "hull.length_m" if label == "Length L" else "hull.diameter_m"
+        assert shown_label == f"{label} [{declared[path]}]" == f"{label} [m]", shown_label
     assert not gui.page_errors, gui.page_errors
 
 
