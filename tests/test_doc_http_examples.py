@@ -292,6 +292,18 @@ def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Server]:
         yield srv
 
 
+def test_the_service_page_shows_what_make_run_prints(server: Server) -> None:
+    """docs/service.md's banner is what ``auvsim serve --demo`` (``make run``) prints, on the same
+    settings (two workers, no keys), its data folder elided."""
+    page = (ROOT / "docs" / "service.md").read_text()
+    shown = page.split("It prints:\n\n```\n", 1)[1].split("```", 1)[0].splitlines()
+    printed = server.log().replace(f"127.0.0.1:{server.port}", "127.0.0.1:8000").splitlines()[: len(shown)]
+    assert len(printed) == len(shown) and all(same(w, g) for w, g in zip(shown, printed, strict=True)), (
+        shown,
+        printed,
+    )
+
+
 def test_the_pages_have_http_examples() -> None:
     assert sum(is_run(e) for e in EXAMPLES) >= 30, [e.command for e in EXAMPLES]
 
