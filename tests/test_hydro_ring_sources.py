@@ -14,28 +14,39 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from scipy.special import ellipe, ellipk
 
 from auvsim_core import library
 from auvsim_core.design import parse_design
 from auvsim_core.hydro.added_mass import lamb_coefficients
-from auvsim_core.hydro.ring_sources import axial_added_mass, panel_added_mass, ring_velocity
+from auvsim_core.hydro.ring_sources import axial_added_mass, elliptic_ke, panel_added_mass, ring_influence
 
 REFERENCE = json.loads((Path(__file__).parent / "data" / "bem_reference.json").read_text())["hulls"]
 RHO = 1026.0
 
 
+def test_the_agm_gives_the_complete_elliptic_integrals() -> None:
+    # scipy's K(m), E(m) (Cephes), up to m near 1 where a band's own ring is log-singular
+    m = np.array([0.0, 1e-6, 0.3, 0.9, 1.0 - 1e-6, 1.0 - 1e-12])
+    k, e = elliptic_ke(m)
+    np.testing.assert_allclose(k, ellipk(m), rtol=1e-13)
+    np.testing.assert_allclose(e, ellipe(m), rtol=1e-13)
+
+
 def test_the_ring_integrals_are_the_azimuthal_quadrature() -> None:
-    # (1/4π) ∫ (P − Q)/|P − Q|³ a dθ by the trapezoidal rule, exact to rounding for a smooth periodic
-    # integrand, at a few points off the ring
+    # (1/4π) ∫ (P − Q)/|P − Q|³ a dθ and −(1/4π) ∫ a dθ/|P − Q| by the trapezoidal rule, exact to
+    # rounding for a smooth periodic integrand, at a few points off the ring
     for x, r, xs, a in ((0.3, 0.7, -0.2, 0.5), (0.0, 0.1, 0.05, 0.4), (1.2, 0.02, 1.0, 0.03)):
         theta = np.linspace(0.0, 2.0 * math.pi, 20_001)[:-1]
         qy, qz = a * np.cos(theta), a * np.sin(theta)
-        d3 = ((x - xs) ** 2 + (r - qy) ** 2 + qz**2) ** 1.5
-        ux = np.mean((x - xs) / d3) * a / 2.0
-        ur = np.mean((r - qy) / d3) * a / 2.0
-        got = ring_velocity(np.array(x), np.array(r), np.array(xs), np.array(a))
+        d = np.sqrt((x - xs) ** 2 + (r - qy) ** 2 + qz**2)
+        ux = np.mean((x - xs) / d**3) * a / 2.0
+        ur = np.mean((r - qy) / d**3) * a / 2.0
+        phi = -np.mean(1.0 / d) * a / 2.0
+        got = ring_influence(np.array(x), np.array(r), np.array(xs), np.array(a))
         assert float(got[0]) == pytest.approx(ux, rel=1e-9)
         assert float(got[1]) == pytest.approx(ur, rel=1e-9)
+        assert float(got[2]) == pytest.approx(phi, rel=1e-9)
 
 
 def _spheroid(length_to_diameter: float, n: int) -> float:
@@ -54,12 +65,14 @@ def test_a_spheroid_gets_lambs_axial_added_mass(length_to_diameter: float) -> No
     assert 2.0 * fine - coarse == pytest.approx(exact, rel=2e-3)
 
 
-def test_a_shipped_hull_gets_the_3d_panel_methods_axial_added_mass() -> None:
-    entry = REFERENCE["fig5-myring"]
+@pytest.mark.parametrize("name", sorted(REFERENCE))
+def test_the_shipped_hulls_get_the_3d_panel_methods_axial_added_mass(name: str) -> None:
+    entry = REFERENCE[name]
     design = parse_design(library.load("designs", entry["design"]))
     hull = design.hull
     if entry.get("hull_length_m") is not None:
         hull = dataclasses.replace(hull, length_m=entry["hull_length_m"])
     extrapolated, _, _ = axial_added_mass(hull, design.fluid.density_kg_m3)
-    # BEM's own convergence is 0.3 % (docs/bem.md); the equivalent spheroid is 20 % under it
+    # BEM's own convergence is 0.3 % (docs/bem.md); the default mesh (20, 40 bands) is within 0.6 %
+    # of it on these six hulls, the equivalent spheroid 11–23 % under it
     assert extrapolated == pytest.approx(-entry["bem"]["Xudot"], rel=0.01)

@@ -7,23 +7,25 @@ carrying a source density σ_j [m/s] constant over it. A source sheet gives the 
 σ/2 + (1/4π) PV∫ σ (P − Q)·n_P / |P − Q|³ dS (Hess & Smith 1966). The boundary condition
 ∂φ/∂n = U n_x at each band's midpoint gives σ.
 
-The θ integral of a band's ring at (x', a), at a point (x, r), Δx = x − x', R±² = Δx² + (r ± a)²,
-m = 4 r a / R₊², with the complete elliptic integrals K(m), E(m) (derived here from
-∫₀^{2π} dθ / |P − Q| = 4 K(m) / R₊; ``tests/test_hydro_ring_sources.py`` holds them to the θ
-quadrature):
+The θ integrals of a band's ring at (x', a), at a point (x, r), Δx = x − x', R±² = Δx² + (r ± a)²,
+m = 4 r a / R₊², with the complete elliptic integrals K(m), E(m) (from ∫₀^{2π} dθ / |P − Q| =
+4 K(m) / R₊; ``tests/test_hydro_ring_sources.py`` holds them to the θ quadrature):
 
+    ∫ dθ / |P − Q| = 4 K(m) / R₊,
     ∫ (x − x') / |P − Q|³ dθ = 4 Δx E(m) / (R₊ R₋²),
     ∫ (r − a cos θ) / |P − Q|³ dθ = 2 / (r R₊) · [K(m) + (r² − a² − Δx²) E(m) / R₋²].
 
-The added mass follows from the far field (Taylor 1928): with the dipole d = ∫ σ x dS of the sources
-(their sum is zero on a closed body), m11 = ρ d − ρ∇, ∇ the volume the polyline encloses. No
-potential is evaluated, so no log-singular integral but the bands' own.
+The added mass is the fluid's kinetic energy, m11 = −ρ ∮ φ ∂φ/∂n dS = −ρ ∮ φ n_x dS (n out of the
+body; Newman 1977, §4.13), with φ at the bands' midpoints. (The sources' far-field dipole, Taylor's
+m11 = ρ ∫ σ x dS − ρ∇ (Taylor 1928), needs their sum to vanish as it does on the closed body; the
+bands' sum does not, to first order in their length, and the dipole then depends on the origin
+of x: from the nose it was 2–8 % off on the six hulls of ``bench/axial_added_mass.py`` at 80 bands,
+the energy 0.5–0.7 %.)
 
-Constant-strength bands collocated at their midpoints converge to first order here: the error of
-m11 halves when the bands double (``python bench/axial_added_mass.py`` prints both meshes), as
-the normal velocity a panel's neighbours induce peaks at the kinks between bands, where the
-midpoint does not see it. The value returned is Richardson's extrapolation of the two meshes,
-2 m(2n) − m(n) (Richardson 1911), which removes that first-order term.
+Constant-strength conical bands collocated at their midpoints converge to first order: the error
+of m11 nearly halves when the bands double (the bench prints the meshes). The value returned is
+Richardson's extrapolation of the two meshes, 2 m(2n) − m(n) (Richardson 1911), which removes that
+first-order term.
 """
 
 from __future__ import annotations
@@ -31,22 +33,55 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.special import ellipe, ellipk
 
 from auvsim_core.hull.base import FloatArray, Hull
 from auvsim_core.hydro.bem import meridian
 
-GAUSS_POINTS = 8  # Gauss–Legendre points along a band for the other bands' influence
-SELF_POINTS = 24  # and on each half of a band for its own (log-singular at the midpoint)
-N_AXIAL = 320  # the finer mesh's bands along the meridian (the coarser has half)
+GAUSS_POINTS = 4  # Gauss–Legendre points along a band for the other bands' influence
+SELF_POINTS = 12  # and on each half of a band for its own (log-singular at the midpoint)
+N_AXIAL = 40  # the finer mesh's bands along the meridian (the coarser has half)
+_GAUSS = np.polynomial.legendre.leggauss(GAUSS_POINTS)
+_SELF = np.polynomial.legendre.leggauss(SELF_POINTS)
 
 
-def ring_velocity(
+def elliptic_ke(m: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """Complete elliptic integrals K(m) and E(m) of the parameter m (0 ≤ m < 1) by the AGM.
+
+    a₀ = 1, b₀ = √(1 − m), c₀ = √m; aₙ₊₁ = (aₙ + bₙ)/2, bₙ₊₁ = √(aₙ bₙ), cₙ₊₁ = (aₙ − bₙ)/2;
+    K = π / (2 a_N), E = K (1 − Σ 2ⁿ⁻¹ cₙ²) (Abramowitz & Stegun 1964, 17.6.1–17.6.4). The
+    arithmetic–geometric mean converges quadratically: a handful of steps to rounding.
+
+    Parameters
+    ----------
+    m : float array
+        The parameter m = k² [-].
+
+    Returns
+    -------
+    tuple of float arrays
+        K(m), E(m) [-].
+
+    References
+    ----------
+    Abramowitz, M., Stegun, I. A. (1964). Handbook of Mathematical Functions, §17.6.
+    """
+    a, b, c = np.ones_like(m), np.sqrt(1.0 - m), np.sqrt(m)
+    total, weight = 0.5 * c * c, 0.5
+    while np.max(c) > 1e-15:
+        a, b, c = 0.5 * (a + b), np.sqrt(a * b), 0.5 * (a - b)
+        weight *= 2.0
+        total += weight * c * c
+    k = 0.5 * math.pi / a
+    return k, k * (1.0 - total)
+
+
+def ring_influence(
     x: FloatArray, r: FloatArray, xs: FloatArray, a: FloatArray
-) -> tuple[FloatArray, FloatArray]:
-    """Velocity (u_x, u_r) at (x, r) of a ring of sources of unit density per unit area, at (x', a).
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Velocity (u_x, u_r) and potential φ at (x, r) of a ring of unit source density at (x', a).
 
-    (1/4π) ∫₀^{2π} (P − Q) / |P − Q|³ a dθ, per unit length of the meridian (module doc).
+    (1/4π) ∫₀^{2π} (P − Q) / |P − Q|³ a dθ and −(1/4π) ∫₀^{2π} a dθ / |P − Q|, per unit length of the
+    meridian (module doc).
 
     Parameters
     ----------
@@ -58,7 +93,7 @@ def ring_velocity(
     Returns
     -------
     tuple of float arrays
-        u_x and u_r [m/s per (m/s of source density)]; u_r is 0 on the axis (r = 0).
+        u_x, u_r [m/s per (m/s of source density)] (u_r is 0 on the axis, r = 0) and φ [m²/s per (m/s)].
 
     References
     ----------
@@ -68,14 +103,13 @@ def ring_velocity(
     dx = x - xs
     rp2 = dx * dx + (r + a) ** 2
     rm2 = dx * dx + (r - a) ** 2
-    m = 4.0 * r * a / rp2
-    k, e = ellipk(m), ellipe(m)
+    k, e = elliptic_ke(4.0 * r * a / rp2)
     rp = np.sqrt(rp2)
     ux = a * dx * e / (math.pi * rp * rm2)
     on_axis = r <= 0.0
     safe_r = np.where(on_axis, 1.0, r)
     ur = a * (k + (r * r - a * a - dx * dx) / rm2 * e) / (2.0 * math.pi * safe_r * rp)
-    return ux, np.where(on_axis, 0.0, ur)
+    return ux, np.where(on_axis, 0.0, ur), -a * k / (math.pi * rp)
 
 
 def panel_added_mass(x_m: FloatArray, r_m: FloatArray, rho: float) -> float:
@@ -100,8 +134,7 @@ def panel_added_mass(x_m: FloatArray, r_m: FloatArray, rho: float) -> float:
     Hess, J. L., Smith, A. M. O. (1966). Calculation of potential flow about arbitrary bodies.
     Progress in Aeronautical Sciences 8, 1–138.
 
-    Taylor, G. I. (1928). The energy of a body moving in an infinite fluid, with an application to
-    airships. Proc. R. Soc. Lond. A 120, 13–21.
+    Newman, J. N. (1977). Marine Hydrodynamics. MIT Press, §4.13.
     """
     x0, r0, x1, r1 = x_m[:-1], r_m[:-1], x_m[1:], r_m[1:]
     ds = np.hypot(x1 - x0, r1 - r0)
@@ -110,27 +143,26 @@ def panel_added_mass(x_m: FloatArray, r_m: FloatArray, rho: float) -> float:
     nx, nr = -(r1 - r0) / ds, (x1 - x0) / ds  # outward: the meridian runs nose → tail above the axis
     cx, cr = 0.5 * (x0 + x1), 0.5 * (r0 + r1)
     # the other bands: Gauss–Legendre along each, every midpoint at once
-    g, w = np.polynomial.legendre.leggauss(GAUSS_POINTS)
+    g, w = _GAUSS
     t = 0.5 * (g + 1.0)
     xs = x0[:, None] + t[None, :] * (x1 - x0)[:, None]  # (band, point)
     a = r0[:, None] + t[None, :] * (r1 - r0)[:, None]
-    ux, ur = ring_velocity(cx[:, None, None], cr[:, None, None], xs[None], a[None])
+    ux, ur, phi = ring_influence(cx[:, None, None], cr[:, None, None], xs[None], a[None])
     weights = 0.5 * w[None, :] * ds[:, None]
-    influence = np.einsum("ijk,jk->ij", ux * nx[:, None, None] + ur * nr[:, None, None], weights)
+    normal = np.einsum("ijk,jk->ij", ux * nx[:, None, None] + ur * nr[:, None, None], weights)
+    potential = np.einsum("ijk,jk->ij", phi, weights)
     # each band's own: its two halves (the singularity at their common end), and the sheet's jump σ/2
-    gs, ws = np.polynomial.legendre.leggauss(SELF_POINTS)
-    own = np.zeros_like(ds)
-    for lo in (0.0, 0.5):
-        ts = lo + 0.25 * (gs + 1.0)
-        xh = x0[:, None] + ts[None, :] * (x1 - x0)[:, None]
-        ah = r0[:, None] + ts[None, :] * (r1 - r0)[:, None]
-        uxh, urh = ring_velocity(cx[:, None], cr[:, None], xh, ah)
-        own += np.sum((uxh * nx[:, None] + urh * nr[:, None]) * 0.25 * ws[None, :] * ds[:, None], axis=1)
-    np.fill_diagonal(influence, 0.5 + own)
-    sigma = np.linalg.solve(influence, nx)  # ∂φ/∂n = U n_x, U = 1 m/s
+    gs, ws = _SELF
+    ts = np.concatenate((0.25 * (gs + 1.0), 0.5 + 0.25 * (gs + 1.0)))
+    wh = 0.25 * np.concatenate((ws, ws))[None, :] * ds[:, None]
+    xh = x0[:, None] + ts[None, :] * (x1 - x0)[:, None]
+    ah = r0[:, None] + ts[None, :] * (r1 - r0)[:, None]
+    uxh, urh, phih = ring_influence(cx[:, None], cr[:, None], xh, ah)
+    np.fill_diagonal(normal, 0.5 + np.sum((uxh * nx[:, None] + urh * nr[:, None]) * wh, axis=1))
+    np.fill_diagonal(potential, np.sum(phih * wh, axis=1))
+    sigma = np.linalg.solve(normal, nx)  # ∂φ/∂n = U n_x, U = 1 m/s
     area = 2.0 * math.pi * cr * ds
-    volume = float(np.sum(math.pi * (r0 * r0 + r0 * r1 + r1 * r1) / 3.0 * (x1 - x0)))
-    return float(rho * np.sum(sigma * cx * area) - rho * volume)  # Taylor (1928): ρ d − ρ∇
+    return float(-rho * np.sum((potential @ sigma) * nx * area))  # −ρ ∮ φ n_x dS (Newman 1977, §4.13)
 
 
 def axial_added_mass(hull: Hull, rho: float, n_axial: int = N_AXIAL) -> tuple[float, float, float]:
