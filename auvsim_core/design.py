@@ -32,6 +32,7 @@ from auvsim_core.validate import (
 
 METHODS = ("seed", "prestero")
 ADDED_MASS_MODELS = ("spheroid", "strip", "bem")
+AXIAL_ADDED_MASS_MODELS = ("ring_sources", "spheroid")
 BODY_LIFT_MODELS = ("slender", "hoerner")
 FIN_LIFT_POINTS = ("quarter_chord", "fin_position")
 CROSS_FLOW_MODELS = ("integrated", "split")
@@ -66,6 +67,7 @@ class Switch:
 SWITCHES = (
     Switch("preset", "Preset", PRESETS),
     Switch("added_mass", "Added-mass model", ADDED_MASS_MODELS),
+    Switch("axial_added_mass", "Axial added mass", AXIAL_ADDED_MASS_MODELS),
     Switch("body_lift", "Body lift", BODY_LIFT_MODELS),
     Switch("fin_lift_point", "Fin lift point", FIN_LIFT_POINTS),
     Switch("cross_flow", "Cross-flow drag", CROSS_FLOW_MODELS),
@@ -99,6 +101,10 @@ class HydroOptions:
         method's own reading: 1 for seed (Eq. 27 at the geometric AR), 2 for prestero (Prestero 2001)
     added_mass : str — ``spheroid`` (strip theory with Lamb's end correction of the equivalent
         spheroid, same length and volume), ``strip`` (paper Eq. 18–20) or ``bem`` (capytaine)
+    axial_added_mass : str — Xudot: ``ring_sources`` (an axisymmetric panel method on the hull's
+        meridian, Hess & Smith 1966) or ``spheroid`` (Lamb's k1 of an equivalent spheroid, read as
+        ``added_mass`` reads it: same length and volume with ``spheroid``, the method's with
+        ``strip``); with ``added_mass: bem`` the 3-D panel method gives Xudot itself
     body_lift : str — ``slender`` (slender-body lift up to the separation station, Hopkins 1951)
         or ``hoerner`` (c_ydβ = 0.003 L/D per degree, the paper's and Prestero's)
     fin_lift_point : str — ``quarter_chord`` (quarter chord of the mean aerodynamic chord) or
@@ -125,6 +131,7 @@ class HydroOptions:
 
     fin_aspect_ratio_factor: float = 2.0
     added_mass: str = "spheroid"
+    axial_added_mass: str = "ring_sources"
     body_lift: str = "slender"
     fin_lift_point: str = "quarter_chord"
     cross_flow: str = "integrated"
@@ -140,6 +147,7 @@ class HydroOptions:
         return {
             "fin_aspect_ratio_factor": self.fin_aspect_ratio_factor,
             "added_mass": self.added_mass,
+            "axial_added_mass": self.axial_added_mass,
             "body_lift": self.body_lift,
             "fin_lift_point": self.fin_lift_point,
             "cross_flow": self.cross_flow,
@@ -156,6 +164,7 @@ class HydroOptions:
 PAPER_PRESET = HydroOptions(
     fin_aspect_ratio_factor=1.0,  # seed's; prestero's is 2 (_hydro)
     added_mass="strip",
+    axial_added_mass="spheroid",
     body_lift="hoerner",
     fin_lift_point="fin_position",
     cross_flow="split",
@@ -553,6 +562,9 @@ def _hydro(doc: Mapping[str, Any], method: str) -> HydroOptions:
             doc, p
         ),
         added_mass=choice(doc, "added_mass", ADDED_MASS_MODELS, p, default=base.added_mass),
+        axial_added_mass=choice(
+            doc, "axial_added_mass", AXIAL_ADDED_MASS_MODELS, p, default=base.axial_added_mass
+        ),
         body_lift=choice(doc, "body_lift", BODY_LIFT_MODELS, p, default=base.body_lift),
         fin_lift_point=choice(doc, "fin_lift_point", FIN_LIFT_POINTS, p, default=base.fin_lift_point),
         cross_flow=choice(doc, "cross_flow", CROSS_FLOW_MODELS, p, default=base.cross_flow),

@@ -67,8 +67,9 @@ def main() -> None:
     args = parser.parse_args()
     hulls = reference_hulls()
     print(
-        f"| hull | BEM [kg] | spheroid(L, V) | spheroid(L, D) | k1(L/D) rho V | spheroid(D, V) "
-        f"| ring sources ({N_AXIAL // 2}, {N_AXIAL} bands) | ring sources, extrapolated | time [ms] |"
+        "| hull | BEM [kg] | spheroid(L, V) (before) | spheroid(L, D) (Prestero) | k1(L/D) ρ∇ (paper) "
+        f"| spheroid(D, V) | ring sources ({N_AXIAL // 2}, {N_AXIAL} bands) "
+        "| ring sources, extrapolated (default) | time [ms] |"
     )
     print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
     for name, hull, rho, bem in hulls:

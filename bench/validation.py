@@ -7,7 +7,8 @@
 
 "before" is the model as it was before this round (:data:`BEFORE`: Hopkins' slender-body lift,
 c_d 1.1 with η = 1, no fin–hull interference, no roll damping of the fins, the fins' added mass in
-the Munk couple, no propeller torque); "after" the defaults in force. The data sets:
+the Munk couple, no propeller torque, the equivalent spheroid's Xudot); "after" the defaults in force.
+The data sets:
 
 - DARPA SUBOFF bare hull (AFF-1), captive model (Roddy 1990), at model scale: L 4.356 m, D 0.508 m,
   primes on L_BP = 4.261 m, moments about 2.013 m from the nose (the model's moments about its CB are
@@ -40,6 +41,7 @@ BEFORE = {
     "fin_roll_damping": "none",
     "fin_coupling": "added_mass",
     "propeller_torque": "none",
+    "axial_added_mass": "spheroid",
 }
 """The ``hydro`` keys that give the model before this change (the defaults of main at a268fe2)."""
 
@@ -265,13 +267,16 @@ C'_h > 0 is stable.
 {table(suboff, "measured")}
 What stays off, and why:
 
-- The linear terms do not move in this change: the body lift is still Hopkins' slender-body reading
+- The lift terms do not move in this change: the body lift is still Hopkins' slender-body reading
   (`hydro.body_lift: slender`). Its separation station, x₀/L = 0.378 + 0.527 x₁/L, was correlated on
   missile bodies; on SUBOFF it falls where the radius is still about 0.9 R_max, so nearly the whole
   base-area lift survives: Y'v and Y'r come out about 3× measured, N'r 1.6×. A hull-lift method
   developed on submarine bodies (Jones et al. 2002, DSTO-TR-1329, compares several) is the remedy;
   none is implemented, because no readable copy of one's formulas was at hand, and no constant was
-  fitted to SUBOFF (it is the validation set).
+  fitted to SUBOFF (it is the validation set). N'v and Y'r move by a few per cent through the
+  added-mass couple only (Nuv = Yvdot − Xudot, Yur = Xudot; Fossen 2011, §6.3): the ring sources'
+  Xudot is 25 % larger than the equivalent spheroid's on this hull
+  ([physics.md](physics.md#axial-added-mass)).
 - What was looked for, and what could be read (the project's search over stored public pages,
   documentation, code and issue threads, 2026-12-24). Methods: DSTO-TR-1329 (four stored copies:
   the title page, abstract and executive summary only, not the three methods it compares nor their
@@ -357,7 +362,8 @@ Applied Ocean Research 32, 443–453. — de Barros, E. A., Pascoal, A., de Sá,
 method for predicting AUV derivatives. — Dempsey, E. M. (1977). Static stability characteristics of a
 systematic series of stern control surfaces on a body of revolution. DTNSRDC 77-0085. — Fernández
 Ibarz, J., Lamas, A., López Peña, F. (2003). Study of the dynamic stability of an underwater vehicle.
-8th International Conference on the Stability of Ships and Ocean Vehicles, Madrid. — Goldstein, S.
+8th International Conference on the Stability of Ships and Ocean Vehicles, Madrid. — Fossen, T. I.
+(2011). Handbook of Marine Craft Hydrodynamics and Motion Control. Wiley, §6.3. — Goldstein, S.
 (ed.) (1938). Modern Developments in Fluid Dynamics (Wieselsberger's finite cylinders). — Jones,
 D. A., Clarke, D. B., Brayshaw, I. B., Barillon, J. L., Anderson, B. (2002). The calculation of
 hydrodynamic coefficients for underwater vehicles.

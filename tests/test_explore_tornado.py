@@ -64,9 +64,9 @@ def test_a_sensitivity_study_tabulates_its_runs() -> None:
     # the fins aft: their yaw damping grows as x², the rudder's moment as x and the fins' weathercock
     # moment N_v as x; with the fins' lift on the hull (NACA 1307: ×1.8 at incidence, ×1.3 for a
     # deflection) the balance tips and the turn tightens as the rudder moves aft (> 0.3 before; −0.270
-    # with the cross flow's c_d 1.1, −0.255 with Allen & Perkins' η c_d). A regression pin of this
-    # model, regenerated on purpose: the sign is the balance's, not a law.
-    assert bar.delta is not None and bar.sensitivity == pytest.approx(-0.255, abs=0.005)
+    # with the cross flow's c_d 1.1, −0.255 with Allen & Perkins' η c_d, −0.262 with the ring sources'
+    # Xudot). A regression pin of this model, regenerated on purpose: the sign is the balance's, not a law.
+    assert bar.delta is not None and bar.sensitivity == pytest.approx(-0.262, abs=0.005)
     rows = result.rows()
     position = "design.fins.rudder.position_from_nose_m"
     assert [r["parameter"] for r in rows] == ["base", position, position, "speed_m_s", "speed_m_s"]

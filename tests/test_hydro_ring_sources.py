@@ -76,3 +76,12 @@ def test_the_shipped_hulls_get_the_3d_panel_methods_axial_added_mass(name: str) 
     # BEM's own convergence is 0.3 % (docs/bem.md); the default mesh (20, 40 bands) is within 0.6 %
     # of it on these six hulls, the equivalent spheroid 11–23 % under it
     assert extrapolated == pytest.approx(-entry["bem"]["Xudot"], rel=0.01)
+
+
+def test_a_join_that_meets_a_station_to_rounding_adds_no_band() -> None:
+    # hull.joins_m() beside a cosine station 4e-16 m away (a drdc hull at L 6 m, D 1.2 m) made a band
+    # with no direction: its normal was 0/0 and m11 NaN
+    theta = np.linspace(0.0, math.pi, 41)
+    x, r = 0.5 * (1.0 - np.cos(theta)), 0.0625 * np.sin(theta)
+    x_dup, r_dup = np.insert(x, 20, x[20] + 4e-16), np.insert(r, 20, r[20])
+    assert panel_added_mass(x_dup, r_dup, RHO) == pytest.approx(panel_added_mass(x, r, RHO), rel=1e-12)

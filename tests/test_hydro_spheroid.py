@@ -17,14 +17,16 @@ from auvsim_core.hydro.derivatives import estimate_derivatives
 RHO = 1026.0
 
 
-def spheroid_design(length_to_diameter: float, method: str = "seed", added_mass: str = "strip") -> Design:
+def spheroid_design(
+    length_to_diameter: float, method: str = "seed", added_mass: str = "strip", axial: str = "spheroid"
+) -> Design:
     base = load_design("fig5-myring")
     diameter = 0.2
     return dataclasses.replace(
         base,
         hull=ProlateSpheroid(length_to_diameter * diameter, diameter),
         method=method,
-        hydro=HydroOptions(added_mass=added_mass),
+        hydro=HydroOptions(added_mass=added_mass, axial_added_mass=axial),
         document={},
     )
 
@@ -106,3 +108,15 @@ def test_end_corrected_added_mass_of_a_spheroid_is_lambs(ratio: float, method: s
     moment = kprime * mass * (a * a + b * b) / 5.0
     assert -body["Nrdot"] == pytest.approx(moment, rel=1e-3)
     assert -body["Mqdot"] == pytest.approx(moment, rel=1e-3)
+
+
+@pytest.mark.parametrize("ratio", [2.0, 4.0, 7.0, 12.0])
+def test_the_ring_sources_give_a_spheroid_lambs_axial_added_mass(ratio: float) -> None:
+    # hydro.axial_added_mass = ring_sources (the default): the axisymmetric panel method on the
+    # spheroid's meridian, against Lamb's (1932, §373) k1 ρ∇; the default mesh (20, 40 bands
+    # extrapolated) is within 0.2 % of it at these ratios
+    design = spheroid_design(ratio, added_mass="spheroid", axial="ring_sources")
+    body = estimate_derivatives(design).components["body"]
+    a, b = 0.5 * design.hull.length_m, 0.5 * design.hull.diameter_m
+    mass = RHO * 4.0 / 3.0 * math.pi * a * b * b
+    assert -body["Xudot"] == pytest.approx(lamb_coefficients(ratio)[0] * mass, rel=5e-3)

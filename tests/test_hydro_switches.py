@@ -57,6 +57,7 @@ def test_every_output_states_the_switches() -> None:
     assert out["hydro"] == {
         "fin_aspect_ratio_factor": 2.0,
         "added_mass": "spheroid",
+        "axial_added_mass": "ring_sources",
         "body_lift": "slender",
         "fin_lift_point": "quarter_chord",
         "cross_flow": "integrated",
@@ -68,6 +69,23 @@ def test_every_output_states_the_switches() -> None:
         "propeller_torque": "kq",
         "preset": None,
     }
+
+
+# Xudot of the defaults before the ring sources (main at 23b5bf0): the equivalent spheroid's, which
+# hydro.axial_added_mass = spheroid keeps
+SPHEROID_XUDOT = {"fig5-myring": -1.1412939771932005, "remus100": -1.3790570199461953}
+
+
+@pytest.mark.parametrize("name", sorted(SPHEROID_XUDOT))
+def test_the_axial_switch_keeps_the_spheroids_xudot(name: str) -> None:
+    spheroid = _estimate(name, hydro={"axial_added_mass": "spheroid"})
+    assert spheroid.values["Xudot"] == pytest.approx(SPHEROID_XUDOT[name], rel=1e-12)
+    # the default's ring sources: the 3-D panel method's (tests/data/bem_reference.json) within 1 %,
+    # 12–25 % more than the spheroid's (docs/physics.md, Axial added mass)
+    reference = json.loads((Path(__file__).parent / "data" / "bem_reference.json").read_text())
+    rings = _estimate(name)
+    assert rings.values["Xudot"] == pytest.approx(reference["hulls"][name]["bem"]["Xudot"], rel=0.01)
+    assert rings.assumptions["hydro"]["axial_added_mass"] == "ring_sources"
 
 
 def test_the_reflection_plane_doubles_the_effective_aspect_ratio() -> None:

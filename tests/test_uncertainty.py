@@ -206,14 +206,17 @@ def test_leave_one_out_coverage_is_computed() -> None:
     loo = leave_one_out()
     # hull lift: σ fitted on Pirajuba's Y_uv (ln 0.71) holds 2 of SUBOFF's 4 rows (Nv' 0.75, Nr'
     # 1.65; not Yv' 2.75 nor Yr' 3.04); SUBOFF's σ holds Pirajuba's; the added mass 5 of 6 lateral
-    # rows (SUBOFF's Mqdot 1.038 falls out) and 3 of 3 axial; one-vehicle families are not checked
+    # rows (SUBOFF's Mqdot 1.038 falls out) and 2 of 3 axial (the ring sources / BEM: SUBOFF's 1.0052
+    # falls out of exp(±1.645 σ) fitted on 1.0031 and 1.0019); one-vehicle families are not checked
     hull = {c["vehicle"]: c for c in loo["families"]["hull_lift"]["checks"]}
     assert hull["SUBOFF AFF-1"]["sigma"] == pytest.approx(abs(math.log(0.71)))
     assert (hull["SUBOFF AFF-1"]["held"], hull["SUBOFF AFF-1"]["rows"]) == (2, 4)
     assert (hull["Pirajuba"]["held"], hull["Pirajuba"]["rows"]) == (1, 1)
     assert "one vehicle" in loo["families"]["fins"]["not_checked"]
-    assert (loo["held"], loo["rows"]) == (11, 14)
-    assert loo["coverage"] == pytest.approx(11 / 14)
+    axial = {c["vehicle"]: c["held"] for c in loo["families"]["added_mass_axial"]["checks"]}
+    assert axial == {"fig5-myring": 1, "suboff-auv": 0, "remus100": 1}
+    assert (loo["held"], loo["rows"]) == (10, 14)
+    assert loo["coverage"] == pytest.approx(10 / 14)
 
 
 @pytest.mark.parametrize(

@@ -104,7 +104,7 @@ def simulate(
     >>> len(result.trajectory), result.stop_reason
     (3001, None)
     >>> print(f"advance {result.metrics['advance_m']:.2f} m")
-    advance 7.96 m
+    advance 8.02 m
     """
     from auvsim_core.simulation.measure import measure
 

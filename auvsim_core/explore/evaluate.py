@@ -222,8 +222,8 @@ def evaluate_points(
     ...     "axes": [{"path": "maneuver.rudder_deg", "values": [10, 15, 20]}]}, "sweep")
     >>> for r in evaluate_points(study, study.points()):
     ...     print(r.index, r.status, r.error or round(r.metrics["tactical_diameter_m"], 2))
-    0 ok 19.97
-    1 ok 13.78
+    0 ok 20.15
+    1 ok 13.89
     2 failed maneuver.rudder_deg = 20.0: must be within ±15 deg (the design's fins.max_deflection_deg)
     """
     results: list[PointResult] = []

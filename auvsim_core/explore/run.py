@@ -51,7 +51,7 @@ def run_study(
     ...     "axes": [{"path": "maneuver.rudder_deg", "values": [10, 15]}]}, "sweep")
     >>> result = run_study(study, workers=1)
     >>> [round(row["tactical_diameter_m"], 2) for row in result.rows()]
-    [19.97, 13.78]
+    [20.15, 13.89]
     """
     began = time.perf_counter()
     spec = study.spec

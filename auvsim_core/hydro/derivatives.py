@@ -22,7 +22,7 @@ from auvsim_core.errors import DesignError
 from auvsim_core.fins.sections import Section, fin_section
 from auvsim_core.hull.geometry import Geometry, hull_geometry
 from auvsim_core.hydro import added_mass as am
-from auvsim_core.hydro import damping, lift
+from auvsim_core.hydro import damping, lift, ring_sources
 from auvsim_core.hydro.factors import NOMINAL, InputFactors
 from auvsim_core.hydro.interference import interference_factors
 from auvsim_core.hydro.nondimensional import nondimensional, scaling_text
@@ -42,10 +42,11 @@ MIRRORED = (("Yrdot", "Nvdot"), ("Zqdot", "Mwdot"))
 
 COMPONENTS = ("body", "rudders", "stern_planes")
 
-MODEL_VERSION = 2
+MODEL_VERSION = 3
 """The version of the estimation model: bumped by every change that moves a computed derivative, so
 that a table stored for a design version is recomputed (service ``DesignDerivatives``). 2: the hull's
-cross-flow drag of Allen & Perkins (``hydro.cross_flow_drag``)."""
+cross-flow drag of Allen & Perkins (``hydro.cross_flow_drag``). 3: Xudot by ring sources
+(``hydro.axial_added_mass``)."""
 
 SIGN_CONVENTION = (
     "SNAME 1950, dimensional SI; body axes at the CB, x forward, y starboard, z down; "
@@ -419,12 +420,13 @@ def fin_pairs(design: Design, cb_from_nose_m: float) -> dict[str, FinPair]:
 
 
 def body_added_mass(design: Design, strips: HullStrips, geo: Geometry) -> dict[str, float]:
-    """The hull's added mass by ``hydro.added_mass``: strip, end-corrected strip, or 3-D BEM.
+    """The hull's added mass by ``hydro.added_mass`` (strip, end-corrected strip, or 3-D BEM), Xudot by
+    ``hydro.axial_added_mass`` (ring sources or the equivalent spheroid; the 3-D BEM's own with ``bem``).
 
     Parameters
     ----------
     design : Design
-        The design (fluid, method, ``hydro.added_mass``).
+        The design (fluid, method, ``hydro.added_mass``, ``hydro.axial_added_mass``).
     strips : HullStrips
         The hull's stations about the CB.
     geo : Geometry
@@ -441,6 +443,9 @@ def body_added_mass(design: Design, strips: HullStrips, geo: Geometry) -> dict[s
     26(12), 935–947, Eq. 18–20.
 
     Lamb, H. (1932). Hydrodynamics, §373.
+
+    Hess, J. L., Smith, A. M. O. (1966). Calculation of potential flow about arbitrary bodies.
+    Progress in Aeronautical Sciences 8, 1–138.
     """
     rho, model = design.fluid.density_kg_m3, design.hydro.added_mass
     if model == "bem":
@@ -448,9 +453,11 @@ def body_added_mass(design: Design, strips: HullStrips, geo: Geometry) -> dict[s
 
         return am.parts_from_matrix(bem_added_mass(design.hull, geo.cb_from_nose_m, rho).matrix)
     corrected = geo if model == "spheroid" else None
-    return am.body_added_mass(strips, rho, corrected) | {
-        "Xudot": am.axial_added_mass(geo, rho, design.method, model)
-    }
+    if design.hydro.axial_added_mass == "ring_sources":
+        xudot = -ring_sources.axial_added_mass(design.hull, rho)[0]
+    else:
+        xudot = am.axial_added_mass(geo, rho, design.method, model)
+    return am.body_added_mass(strips, rho, corrected) | {"Xudot": xudot}
 
 
 def body_lift(design: Design, strips: HullStrips, geo: Geometry) -> tuple[dict[str, float], dict[str, float]]:

@@ -138,7 +138,7 @@ def panel_added_mass(x_m: FloatArray, r_m: FloatArray, rho: float) -> float:
     """
     x0, r0, x1, r1 = x_m[:-1], r_m[:-1], x_m[1:], r_m[1:]
     ds = np.hypot(x1 - x0, r1 - r0)
-    band = ds > 0.0
+    band = ds > 1e-9 * (x_m.max() - x_m.min())  # no band from a join that meets a station to rounding
     x0, r0, x1, r1, ds = x0[band], r0[band], x1[band], r1[band], ds[band]
     nx, nr = -(r1 - r0) / ds, (x1 - x0) / ds  # outward: the meridian runs nose → tail above the axis
     cx, cr = 0.5 * (x0 + x1), 0.5 * (r0 + r1)

@@ -60,6 +60,7 @@ class ValidationRow:
 
 _VALIDATION = "docs/validation.md (bench/validation.py), after / measured"
 _BEM = "docs/bem.md's reference BEM (tests/data/bem_reference.json), default end-corrected strip / BEM"
+_BEM_AXIAL = "docs/bem.md's reference BEM (tests/data/bem_reference.json), default ring sources / BEM"
 
 VALIDATION_ROWS: tuple[ValidationRow, ...] = (
     # the bare hull's linear terms, captive model: Roddy (1990), DTRC/SHD-1298-08, Table 4
@@ -80,9 +81,9 @@ VALIDATION_ROWS: tuple[ValidationRow, ...] = (
     ValidationRow("added_mass_lateral", "suboff-auv", "Mqdot", 1.0380, _BEM),
     ValidationRow("added_mass_lateral", "remus100", "Yvdot", 1.0033, _BEM),
     ValidationRow("added_mass_lateral", "remus100", "Mqdot", 1.0177, _BEM),
-    ValidationRow("added_mass_axial", "fig5-myring", "Xudot", 0.8027, _BEM),
-    ValidationRow("added_mass_axial", "suboff-auv", "Xudot", 0.8041, _BEM),
-    ValidationRow("added_mass_axial", "remus100", "Xudot", 0.8910, _BEM),
+    ValidationRow("added_mass_axial", "fig5-myring", "Xudot", 1.0031, _BEM_AXIAL),
+    ValidationRow("added_mass_axial", "suboff-auv", "Xudot", 1.0052, _BEM_AXIAL),
+    ValidationRow("added_mass_axial", "remus100", "Xudot", 1.0019, _BEM_AXIAL),
 )
 """The rows each family's σ is derived from (REMUS 100's table is left out: Prestero's own
 estimates, not measurements)."""
@@ -177,7 +178,7 @@ def leave_one_out(rows: Sequence[ValidationRow] = VALIDATION_ROWS) -> dict[str, 
     --------
     >>> loo = leave_one_out()
     >>> loo["held"], loo["rows"], loo["families"]["cross_flow"]["not_checked"]
-    (11, 14, 'one vehicle (Pirajuba): no other vehicle to fit on')
+    (10, 14, 'one vehicle (Pirajuba): no other vehicle to fit on')
     """
     out: dict[str, Any] = {}
     held_all = total = 0
