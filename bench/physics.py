@@ -3,7 +3,8 @@
 - fin lift slopes: the free-fin reading (paper Eq. 27 at the geometric AR) against the hull-mounted
   fin (effective AR = 2 AR, Hoerner & Borst 1985) for every design;
 - added mass: strip theory against the end-corrected default (equivalent spheroid, same L and ∇),
-  and against the BEM reference of ``tests/data/bem_reference.json`` where it has the design;
+  both with the spheroid's Xudot, and the default (its Xudot by ring sources), against the BEM
+  reference of ``tests/data/bem_reference.json`` where it has the design;
 - body lift: the DARPA SUBOFF bare hull at model scale (L 4.356 m, D 0.508 m) by the slender-body
   default and by Hoerner's constant, against Roddy's (1990) captive-model values;
 - cross flow: the hull's yaw moment at the steady state of the shipped 15° turn, integrated along
@@ -55,9 +56,13 @@ def added_mass() -> dict[str, dict[str, dict[str, float]]]:
     out = {}
     for name in library.names("designs"):
         rows = {}
-        for model in ("strip", "spheroid"):
-            body = api.derivatives(_design(name, added_mass=model)).components["body"]
-            rows[model] = {t: body[t] for t in TERMS}
+        for label, model, axial in (
+            ("strip", "strip", "spheroid"),
+            ("spheroid", "spheroid", "spheroid"),
+            ("default", "spheroid", "ring_sources"),
+        ):
+            body = api.derivatives(_design(name, added_mass=model, axial_added_mass=axial)).components["body"]
+            rows[label] = {t: body[t] for t in TERMS}
         if name in bem:
             rows["bem"] = {t: bem[name]["bem"][t] for t in TERMS}
         out[name] = rows

@@ -321,8 +321,9 @@ was not at hand to model them with the project's fin model. Both are open.
 
 ## Pirajuba, identified from sea trials (whole vehicle)
 
-Cardenas et al., as the paper's Table 6 quotes them ([pirajuba.md](pirajuba.md): the hull shape is
-assumed, Y_R is mapped to Yur · U at 1 m/s). The design `pirajuba` with its fins, the defaults:
+Cardenas et al., as [the paper](index.md#the-paper)'s Table 6 quotes them
+([pirajuba.md](pirajuba.md): the hull shape is assumed, Y_R is mapped to Yur · U at 1 m/s). The
+design `pirajuba` with its fins, the defaults:
 
 {table(piraj, "identified")}
 What moved, and what stays off: the fins' lift on the hull (NACA Report 1307's interference,

@@ -71,7 +71,7 @@ VALIDATION_ROWS: tuple[ValidationRow, ...] = (
     # Pirajuba, identified from sea trials (Cardenas et al., the paper's Table 6): the sway
     # derivative is the hull's lift with the fins'; the rotary terms are the fins' share mostly
     ValidationRow("hull_lift", "Pirajuba", "Y_uv", 0.71, _VALIDATION),
-    ValidationRow("fins", "Pirajuba", "Y_R", 1.35, _VALIDATION),
+    ValidationRow("fins", "Pirajuba", "Y_R", 1.33, _VALIDATION),
     ValidationRow("fins", "Pirajuba", "N_ur", 1.39, _VALIDATION),
     ValidationRow("cross_flow", "Pirajuba", "Y_vv", 1.29, _VALIDATION),
     # the hull's added mass against the 3-D BEM (potential flow, capytaine; a model, not a measurement)
