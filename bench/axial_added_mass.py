@@ -16,6 +16,10 @@ the energy by Newman 1977, §4.13; ``hydro.axial_added_mass = ring_sources``, th
 n/2 and n bands along the meridian and Richardson's extrapolation of the two; the first table at the
 default n (``ring_sources.N_AXIAL``), the second at finer meshes: the largest error on the six hulls
 and the median wall time of one hull's extrapolated value (both meshes, meridians included).
+
+The third table: the shipped designs that the reference file does not hold, against the 3-D BEM
+solved here on its default mesh (``bem.bem_added_mass``, 80 x 64 panels: m11 within 0.26 % of Lamb's
+on a spheroid, docs/bem.md; needs ``pip install .[bem]``).
 """
 
 from __future__ import annotations
@@ -33,6 +37,7 @@ from auvsim_core.design import parse_design
 from auvsim_core.hull.base import Hull
 from auvsim_core.hull.geometry import hull_geometry
 from auvsim_core.hydro.added_mass import end_corrections, lamb_coefficients
+from auvsim_core.hydro.bem import bem_added_mass
 from auvsim_core.hydro.ring_sources import N_AXIAL, axial_added_mass
 
 REFERENCE = Path(__file__).resolve().parents[1] / "tests" / "data" / "bem_reference.json"
@@ -48,6 +53,19 @@ def reference_hulls() -> list[tuple[str, Hull, float, float]]:
         if entry.get("hull_length_m") is not None:
             hull = dataclasses.replace(hull, length_m=entry["hull_length_m"])
         out.append((name, hull, design.fluid.density_kg_m3, -entry["bem"]["Xudot"]))
+    return out
+
+
+def other_designs() -> list[tuple[str, Hull, float, float]]:
+    """(name, hull, ρ [kg/m³], the BEM's m11, default mesh [kg]) of the shipped designs not in the file."""
+    held = {entry["design"] for entry in json.loads(REFERENCE.read_text())["hulls"].values()}
+    out = []
+    for name in library.names("designs"):
+        if name in held:
+            continue
+        design = parse_design(library.load("designs", name))
+        rho, cb = design.fluid.density_kg_m3, hull_geometry(design.hull).cb_from_nose_m
+        out.append((name, design.hull, rho, float(bem_added_mass(design.hull, cb, rho).matrix[0, 0])))
     return out
 
 
@@ -99,6 +117,15 @@ def main() -> None:
         worst = [max((r[0][i] / bem - 1.0 for r, bem in rows), key=abs) for i in (1, 2, 0)]
         ms = statistics.median(r[1] for r, _ in rows)
         print(f"| {n // 2}, {n} | {worst[0]:+.2%} | {worst[1]:+.2%} | {worst[2]:+.2%} | {ms:.1f} |")
+    print()
+    print("| design | BEM, 80 x 64 [kg] | spheroid(L, V) (before) | ring sources, extrapolated (default) |")
+    print("|---|---:|---:|---:|")
+    for name, hull, rho, bem in other_designs():
+        geo = hull_geometry(hull)
+        spheroid = end_corrections(geo)["k1"] * rho * geo.volume_m3
+        rings = axial_added_mass(hull, rho)[0]
+        cells = f"{spheroid:.4g} ({spheroid / bem - 1.0:+.0%}) | {rings:.4g} ({rings / bem - 1.0:+.2%})"
+        print(f"| {name} | {bem:.4g} | {cells} |")
 
 
 if __name__ == "__main__":
