@@ -116,7 +116,7 @@ def test_derivatives_are_computed_once_per_version(client: httpx.Client, server:
     url = f"/designs/{created['id']}/derivatives"
     first = client.get(url)
     assert first.status_code == 200
-    assert first.headers["etag"] == '"v1-m2-json"'
+    assert first.headers["etag"] == '"v1-m3-json"'
     again = client.get(url)
     assert again.content == first.content
     txt = client.get(url, params={"format": "txt"})
@@ -130,7 +130,7 @@ def test_derivatives_are_computed_once_per_version(client: httpx.Client, server:
     doc["fins"]["rudder"]["area_m2"] = 0.0168  # twice the rudder: |Yuudr| grows
     client.put(f"/designs/{created['id']}", json=doc, headers={"If-Match": created["etag"]})
     second = client.get(url)
-    assert second.headers["etag"] == '"v2-m2-json"'
+    assert second.headers["etag"] == '"v2-m3-json"'
     assert second.content != first.content
     stored = server.sql(
         "SELECT d.version FROM design_derivatives AS d JOIN design AS g ON g.pk = d.design_pk "
