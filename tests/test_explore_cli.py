@@ -26,7 +26,8 @@ def test_sweep_writes_the_csv_and_prints_the_summary(
     rows = list(csv.DictReader(out.open()))
     assert len(rows) == 9
     assert list(rows[0])[:3] == ["index", "design.fins.rudder.area_m2", "maneuver.rudder_deg"]
-    assert float(rows[4]["tactical_diameter_m"]) == pytest.approx(19.976895, rel=1e-6)  # 0.0084 m², 10 deg
+    # 0.0084 m², 10 deg: the model's figure (19.976895 with the spheroid's Xudot, model version 2)
+    assert float(rows[4]["tactical_diameter_m"]) == pytest.approx(20.149688, rel=1e-6)
 
 
 def test_sweep_to_stdout_keeps_the_metrics_asked_and_json_has_the_points(
@@ -60,7 +61,7 @@ def test_sensitivity_prints_the_tornado_table(capsys: pytest.CaptureFixture[str]
     assert main(["sensitivity", "turning-sensitivity", "--top", "2", "-q"]) == 0
     out = capsys.readouterr().out
     assert out.startswith("# one at a time, each parameter x (1 - 5 %) and x (1 + 5 %)")
-    assert "tactical_diameter_m [m], base 13.7785" in out
+    assert "tactical_diameter_m [m], base 13.8923" in out  # 13.7785 with the spheroid's Xudot (model 2)
     assert "(5 smaller not shown)" in out
 
 
