@@ -1,4 +1,5 @@
-"""Time to compute geometry + derivatives of one design: median of many runs per shipped demo design.
+"""Time to compute geometry + derivatives of one design: median of many runs per shipped demo design,
+each as for a new hull (the ring sources' per-hull cache emptied before each run).
 
 python bench/derivatives.py [--repeat N] [--json] [--save]
 
@@ -16,6 +17,7 @@ import record
 from auvsim_core import library
 from auvsim_core.design import parse_design
 from auvsim_core.hull import hull_geometry
+from auvsim_core.hydro import ring_sources
 from auvsim_core.hydro.derivatives import estimate_derivatives
 
 
@@ -30,6 +32,7 @@ def bench(repeat: int) -> dict[str, dict[str, float]]:
             estimate_derivatives(design)  # warm-up
             times = []
             for _ in range(repeat):
+                ring_sources.per_unit_density.cache_clear()
                 t0 = time.perf_counter()
                 estimate_derivatives(design, geometry=hull_geometry(design.hull))
                 times.append(time.perf_counter() - t0)

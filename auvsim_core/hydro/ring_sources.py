@@ -30,6 +30,7 @@ first-order term.
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -187,6 +188,14 @@ def axial_added_mass(hull: Hull, rho: float, n_axial: int = N_AXIAL) -> tuple[fl
     Richardson, L. F. (1911). The approximate arithmetical solution by finite differences of physical
     problems involving differential equations. Phil. Trans. R. Soc. Lond. A 210, 307–357.
     """
-    coarse = panel_added_mass(*meridian(hull, n_axial // 2), rho)
-    fine = panel_added_mass(*meridian(hull, n_axial), rho)
+    extrapolated, coarse, fine = per_unit_density(hull, n_axial)
+    return rho * extrapolated, rho * coarse, rho * fine
+
+
+@functools.lru_cache(maxsize=256)
+def per_unit_density(hull: Hull, n_axial: int) -> tuple[float, float, float]:
+    """:func:`axial_added_mass` at ρ = 1 kg/m³ (m11 is linear in ρ), kept per hull: a study that varies
+    anything but the hull estimates many designs of one hull (``cache_clear`` empties it)."""
+    coarse = panel_added_mass(*meridian(hull, n_axial // 2), 1.0)
+    fine = panel_added_mass(*meridian(hull, n_axial), 1.0)
     return 2.0 * fine - coarse, coarse, fine
