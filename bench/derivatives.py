@@ -1,5 +1,6 @@
 """Time to compute geometry + derivatives of one design: median of many runs per shipped demo design,
-each as for a new hull (the ring sources' per-hull cache emptied before each run).
+each as for a new hull (the ring sources' per-hull cache emptied before each run); the last line adds
+the median for a hull already estimated, as a study that varies anything but the hull estimates.
 
 python bench/derivatives.py [--repeat N] [--json] [--save]
 
@@ -21,8 +22,9 @@ from auvsim_core.hydro import ring_sources
 from auvsim_core.hydro.derivatives import estimate_derivatives
 
 
-def bench(repeat: int) -> dict[str, dict[str, float]]:
-    """Per design and method: median, min and max wall time [ms] of hull_geometry + estimate_derivatives."""
+def bench(repeat: int, new_hull: bool = True) -> dict[str, dict[str, float]]:
+    """Per design and method: median, min and max wall time [ms] of hull_geometry + estimate_derivatives,
+    each run as for a new hull (``new_hull``) or for a hull already estimated."""
     out: dict[str, dict[str, float]] = {}
     for name in library.names("designs"):
         for method in ("seed", "prestero"):
@@ -32,7 +34,8 @@ def bench(repeat: int) -> dict[str, dict[str, float]]:
             estimate_derivatives(design)  # warm-up
             times = []
             for _ in range(repeat):
-                ring_sources.per_unit_density.cache_clear()
+                if new_hull:
+                    ring_sources.per_unit_density.cache_clear()
                 t0 = time.perf_counter()
                 estimate_derivatives(design, geometry=hull_geometry(design.hull))
                 times.append(time.perf_counter() - t0)
@@ -52,9 +55,11 @@ def main() -> None:
     args = parser.parse_args()
     results = bench(args.repeat)
     overall = statistics.median(r["median_ms"] for r in results.values())
+    known = statistics.median(r["median_ms"] for r in bench(args.repeat, new_hull=False).values())
     figures = {
         "repeat": args.repeat,
         "median_of_medians_ms": round(overall, 4),
+        "median_of_medians_known_hull_ms": round(known, 4),
         "designs": {k: {m: round(v, 4) for m, v in r.items() if m != "runs"} for k, r in results.items()},
     }
     if record.emit(args, figures):
@@ -63,7 +68,7 @@ def main() -> None:
     print(f"# {'design/method':<26} {'median':>8} {'min':>8} {'max':>8}")
     for key, r in results.items():
         print(f"{key:<28} {r['median_ms']:>8.3f} {r['min_ms']:>8.3f} {r['max_ms']:>8.3f}")
-    print(f"median of medians: {overall:.3f} ms")
+    print(f"median of medians: {overall:.3f} ms; of a hull already estimated (ring sources kept): {known:.3f} ms")
 
 
 if __name__ == "__main__":
