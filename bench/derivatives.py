@@ -68,7 +68,8 @@ def main() -> None:
     print(f"# {'design/method':<26} {'median':>8} {'min':>8} {'max':>8}")
     for key, r in results.items():
         print(f"{key:<28} {r['median_ms']:>8.3f} {r['min_ms']:>8.3f} {r['max_ms']:>8.3f}")
-    print(f"median of medians: {overall:.3f} ms;", f"a hull already estimated (ring sources kept): {known:.3f} ms")
+    kept = f"a hull already estimated (ring sources kept): {known:.3f} ms"
+    print(f"median of medians: {overall:.3f} ms; {kept}")
 
 
 if __name__ == "__main__":
