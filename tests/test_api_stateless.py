@@ -11,6 +11,7 @@ from conftest import design_doc, load_design
 from fastapi.testclient import TestClient
 
 from auvsim_core import api
+from auvsim_core.hull.geometry import UNITS
 from service.app import create_app
 from service.settings import Settings
 
@@ -39,6 +40,9 @@ def test_geometry_is_the_cores_report_and_nothing_is_stored(client: TestClient) 
     assert body["wetted_area_m2"] == pytest.approx(expected["wetted_area_m2"], rel=1e-12)
     assert body["cb_from_nose_m"] == pytest.approx(expected["cb_from_nose_m"], rel=1e-12)
     assert len(body["profile"]["x_m"]) == 51
+    # each number's unit, as hull/geometry.py declares it (what the GUI's geometry table shows)
+    assert body["units"] == expected["units"] == UNITS
+    assert (body["units"]["volume_m3"], body["units"]["length_to_diameter"]) == ("m^3", "-")
     assert "design_id" not in body
     assert client.get("/designs").json()["items"] == []
 

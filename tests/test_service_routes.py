@@ -25,6 +25,7 @@ from fastapi.testclient import TestClient
 from sqlmodel import select
 
 from auvsim_core import api
+from auvsim_core.simulation.trajectory import COLUMNS
 from service.app import create_app
 from service.auth import create_key, revoke_key
 from service.deps import Services
@@ -100,6 +101,9 @@ def test_health_version_and_catalog(client: TestClient) -> None:
     assert "NACA0012" in [s["name"] for s in client.get("/catalog/fin-sections").json()]
     assert client.get("/catalog/hydro-switches").json() == api.hydro_switches()
     assert client.get("/catalog/maneuvers").json() == api.maneuvers()
+    columns = client.get("/catalog/trajectory-columns").json()  # the trajectory's own declaration
+    assert [(c["name"], c["unit"], c["description"]) for c in columns] == list(COLUMNS)
+    assert next(c for c in columns if c["name"] == "r_deg_s")["unit"] == "deg/s"
     for kind in ("designs", "scenarios"):  # the shipped documents, as the core reads them
         shipped = client.get(f"/catalog/{kind}").json()
         assert [d["name"] for d in shipped] == api.library.names(kind)

@@ -42,6 +42,7 @@ from auvsim_core.api.trajectories import (
     load_trajectory,
     plot_trajectory,
     read_trajectory_text,
+    trajectory_columns,
     trajectory_npz,
     trajectory_text,
 )
@@ -156,6 +157,7 @@ __all__ = [
     "summarize",
     "table_model_version",
     "tornado",
+    "trajectory_columns",
     "trajectory_npz",
     "trajectory_text",
     "uncertainty_text",

@@ -6,7 +6,7 @@ from typing import Any
 
 from auvsim_core.design import Design, parse_design
 from auvsim_core.hull import FAMILIES, hull_geometry
-from auvsim_core.hull.geometry import Geometry, profile_points
+from auvsim_core.hull.geometry import UNITS, Geometry, profile_points
 
 
 def load_design(doc: Any) -> Design:
@@ -73,9 +73,11 @@ def geometry_report(design: Design, n_profile_points: int = 201) -> dict[str, An
     Returns
     -------
     dict
-        ``Geometry.to_dict()`` and ``profile`` (the points x, r [m]).
+        ``Geometry.to_dict()``, ``units`` (each of its numbers' unit, ``m^3``, ``-``:
+        :data:`~auvsim_core.hull.geometry.UNITS`) and ``profile`` (the points x, r [m]).
     """
     report = hull_geometry(design.hull).to_dict()
+    report["units"] = dict(UNITS)
     report["profile"] = profile_points(design.hull, n_profile_points)
     return report
 

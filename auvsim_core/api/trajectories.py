@@ -2,7 +2,26 @@
 
 from __future__ import annotations
 
-from auvsim_core.simulation.trajectory import Trajectory  # numpy only
+from typing import Any
+
+from auvsim_core.simulation.trajectory import COLUMNS, Trajectory  # numpy only
+
+
+def trajectory_columns() -> list[dict[str, Any]]:
+    """Every column of a simulated run's trajectory (``GET /catalog/trajectory-columns``), as
+    :data:`~auvsim_core.simulation.trajectory.COLUMNS` declares it.
+
+    Returns
+    -------
+    list of dict
+        Each column's ``name``, ``unit`` and ``description``, in the trajectory's order.
+
+    Examples
+    --------
+    >>> [(c["name"], c["unit"]) for c in trajectory_columns()][:3]
+    [('t_s', 's'), ('x_m', 'm'), ('y_m', 'm')]
+    """
+    return [{"name": name, "unit": unit, "description": text} for name, unit, text in COLUMNS]
 
 
 def read_trajectory_text(text: str) -> Trajectory:

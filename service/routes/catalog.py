@@ -1,7 +1,7 @@
 """``/catalog``: what a design can be made of (hull families with their parameters, fin sections,
-the ``hydro`` switches), the maneuvers a scenario can run, and the designs and scenarios shipped
-with the core, from the core's own registries: a client (the GUI) builds its forms and defaults
-from them and copies none."""
+the ``hydro`` switches), the maneuvers a scenario can run, the columns of a run's trajectory, and
+the designs and scenarios shipped with the core, from the core's own registries: a client (the GUI)
+builds its forms, defaults and axis labels from them and copies none."""
 
 from __future__ import annotations
 
@@ -52,6 +52,13 @@ def list_scenario_settings(team: TeamDep) -> dict[str, list[dict[str, Any]]]:
     """The scenario's own settings (time, step, integrator, start, …) and a constant current's: each
     one's kind, label, unit, default or the rule of one, range and choices."""
     return api.scenario_settings()
+
+
+@router.get("/trajectory-columns")
+def list_trajectory_columns(team: TeamDep) -> list[dict[str, Any]]:
+    """Every column of a run's trajectory (its files, its plot data, a study's fan): name, unit,
+    description."""
+    return api.trajectory_columns()
 
 
 @router.get("/export-targets")

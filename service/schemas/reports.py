@@ -34,6 +34,7 @@ class GeometryReport(BaseModel):
     block_coefficient: float
     length_to_diameter: float
     parameters: dict[str, float] = Field(description="the family's shape parameters, units in the names")
+    units: dict[str, str] = Field(description="the unit of each number above (m, m^2, m^3; - for none)")
     profile: HullProfile
 
 

@@ -3,17 +3,22 @@
 // Every panel takes one or more runs, so that the comparison overlays them on the same axes.
 
 import uPlot from "../vendor/uplot/uPlot.esm.js";
+import { axisLabel, columnUnit } from "./form/catalog.js";
 
 export const COLORS = ["#1f5fa8", "#c8421b", "#2a8a3e", "#8a3fb0", "#b08a00", "#127f8a", "#555"];
 export const DASH = [[], [6, 4], [2, 3], [10, 3, 2, 3]];
 
-// Each panel: title, y-axis label, series [key, label]; a second axis where the units differ.
+// Each panel: title, y-axis title, series [key, label]; a second axis where the units differ. An
+// axis's unit is its series' (GET /catalog/trajectory-columns): ``axisLabel``.
 export const PANELS = [
-  { id: "depth", title: "Depth and pitch", y: "depth [m]", series: [["z_m", "depth z"]], y2: "pitch θ [deg]", series2: [["theta_deg", "pitch θ"]], invert: true },
-  { id: "speed", title: "Axial velocity and speed", y: "[m/s]", series: [["u_m_s", "axial u"], ["speed_water_m_s", "speed U"]] },
-  { id: "angles", title: "Drift angle and effective fin angles", y: "[deg]", series: [["drift_deg", "drift β"], ["rudder_eff_deg", "rudder, effective"], ["stern_eff_deg", "stern planes, effective"]] },
-  { id: "rates", title: "Yaw and pitch rate", y: "[deg/s]", series: [["r_deg_s", "yaw rate r"], ["q_deg_s", "pitch rate q"]] },
+  { id: "depth", title: "Depth and pitch", y: "depth", series: [["z_m", "depth z"]], y2: "pitch θ", series2: [["theta_deg", "pitch θ"]], invert: true },
+  { id: "speed", title: "Axial velocity and speed", y: "", series: [["u_m_s", "axial u"], ["speed_water_m_s", "speed U"]] },
+  { id: "angles", title: "Drift angle and effective fin angles", y: "", series: [["drift_deg", "drift β"], ["rudder_eff_deg", "rudder, effective"], ["stern_eff_deg", "stern planes, effective"]] },
+  { id: "rates", title: "Yaw and pitch rate", y: "", series: [["r_deg_s", "yaw rate r"], ["q_deg_s", "pitch rate q"]] },
 ];
+
+// The title of a panel's axis ``y`` or ``y2``, its series' unit in brackets.
+const panelAxis = (panel, axis) => axisLabel(panel[axis], ...panel[axis === "y" ? "series" : "series2"].map(([k]) => k));
 
 export function width(el) {
   return Math.max(260, Math.floor(el.clientWidth || el.parentElement?.clientWidth || 480) - 4);
@@ -33,7 +38,7 @@ export function drawTimeSeries(container, runs, charts = []) {
     box.append(cap);
     container.append(box);
     const tables = [];
-    const series = [{ label: "t [s]" }];
+    const series = [{ label: axisLabel("t", "t_s") }];
     const all = [...panel.series.map((s) => [...s, "y"]), ...(panel.series2 || []).map((s) => [...s, "y2"])];
     runs.forEach((run, ri) => {
       const s = run.data.series;
@@ -56,12 +61,12 @@ export function drawTimeSeries(container, runs, charts = []) {
     const points = data[0].length;
     box.dataset.points = String(points);
     const axes = [
-      { label: "time [s]", stroke: "#333", grid: { stroke: "#e3e6ea" } },
-      { label: panel.y, scale: "y", stroke: "#333", grid: { stroke: "#e3e6ea" }, size: 56 },
+      { label: axisLabel("time", "t_s"), stroke: "#333", grid: { stroke: "#e3e6ea" } },
+      { label: panelAxis(panel, "y"), scale: "y", stroke: "#333", grid: { stroke: "#e3e6ea" }, size: 56 },
     ];
     const scales = { x: { time: false }, y: { dir: panel.invert ? -1 : 1 } };
     if (panel.series2) {
-      axes.push({ label: panel.y2, scale: "y2", side: 1, stroke: "#555", grid: { show: false }, size: 56 });
+      axes.push({ label: panelAxis(panel, "y2"), scale: "y2", side: 1, stroke: "#555", grid: { show: false }, size: 56 });
       scales.y2 = {};
     }
     const chart = new uPlot(
@@ -98,7 +103,7 @@ export function drawPlan(canvas, runs, fans = []) {
   y1 = cy + (Hh - m.t - m.b) / (2 * s);
   const X = (x) => m.l + (x - x0) * s;
   const Y = (y) => Hh - m.b - (y - y0) * s;
-  axesBox(ctx, m, W, Hh, [x0, x1], [y0, y1], X, Y, "east y [m]", "north x [m]");
+  axesBox(ctx, m, W, Hh, [x0, x1], [y0, y1], X, Y, axisLabel("east y", "y_m"), axisLabel("north x", "x_m"));
   paths.forEach((p, i) => {
     ctx.strokeStyle = COLORS[i % COLORS.length];
     ctx.lineWidth = 1.8;
@@ -335,14 +340,15 @@ export class PathView3D {
       }
     }
     ctx.fillStyle = "#555";
-    const axisLabel = (p, text) => {
+    const mark = (p, text) => {
       const [x, y] = project(p);
       ctx.fillText(text, x, y);
     };
-    axisLabel([hi[0], lo[1], lo[2]], `east ${hi[0].toFixed(1)} m`);
-    axisLabel([lo[0], hi[1], lo[2]], `north ${hi[1].toFixed(1)} m`);
-    axisLabel([lo[0], lo[1], hi[2]], `depth ${(-hi[2]).toFixed(1)} m`);
-    if (hi[2] - lo[2] > 0.08 * size) axisLabel([lo[0], lo[1], lo[2]], `depth ${(-lo[2]).toFixed(1)} m`);
+    const [east, north, depth] = ["y_m", "x_m", "z_m"].map(columnUnit);
+    mark([hi[0], lo[1], lo[2]], `east ${hi[0].toFixed(1)} ${east}`);
+    mark([lo[0], hi[1], lo[2]], `north ${hi[1].toFixed(1)} ${north}`);
+    mark([lo[0], lo[1], hi[2]], `depth ${(-hi[2]).toFixed(1)} ${depth}`);
+    if (hi[2] - lo[2] > 0.08 * size) mark([lo[0], lo[1], lo[2]], `depth ${(-lo[2]).toFixed(1)} ${depth}`);
     pts.forEach((p, i) => {
       const xy = p.map(project);
       ctx.strokeStyle = COLORS[i % COLORS.length];

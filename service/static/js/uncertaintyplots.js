@@ -4,19 +4,24 @@
 
 import uPlot from "../vendor/uplot/uPlot.esm.js";
 import { el, fmt } from "./dom.js";
+import { axisLabel } from "./form/catalog.js";
 import { COLORS, PANELS, width } from "./plots.js";
 
 // The fan's panels, a series of the result's ``fan`` each (those it has, in its order), titled as
 // the run's views title them (the plan view's two axes, the depth, the yaw rate); x and y are
-// banded apart (not a joint region). A series the page does not know is titled by its key.
+// banded apart (not a joint region). A series the page does not know is titled by its key. An axis's
+// unit is its series' (GET /catalog/trajectory-columns).
 const label = (key) => PANELS.flatMap((p) => [...p.series, ...(p.series2 || [])]).find(([k]) => k === key)?.[1];
 const TITLES = {
-  x_m: { title: "Plan view: north x", y: "north x [m]" },
-  y_m: { title: "Plan view: east y", y: "east y [m]" },
-  z_m: { title: `Depth (${label("z_m")})`, y: "depth [m]", invert: true },
-  r_deg_s: { title: `Yaw rate (${label("r_deg_s")})`, y: "[deg/s]" },
+  x_m: { title: "Plan view: north x", y: "north x" },
+  y_m: { title: "Plan view: east y", y: "east y" },
+  z_m: { title: `Depth (${label("z_m")})`, y: "depth", invert: true },
+  r_deg_s: { title: `Yaw rate (${label("r_deg_s")})`, y: "" },
 };
-const fanPanels = (fan) => Object.keys(fan).filter((k) => fan[k]?.p50).map((key) => ({ key, title: key, y: key, ...TITLES[key] }));
+const fanPanels = (fan) =>
+  Object.keys(fan)
+    .filter((k) => fan[k]?.p50)
+    .map((key) => ({ key, title: key, ...TITLES[key], y: axisLabel(TITLES[key]?.y ?? key, key) }));
 
 // A colour at a given opacity (the band's fill).
 const alpha = (hex, a) => `rgba(${[1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16)).join(",")},${a})`;
@@ -33,7 +38,7 @@ export function drawFan(container, fans, charts = []) {
   for (const panel of fanPanels(shown[0].fan)) {
     const box = el("figure", { class: "chart", "data-fan": panel.key }, el("figcaption", { text: `${panel.title}: median and 5–95 % band` }));
     container.append(box);
-    const series = [{ label: "t [s]" }];
+    const series = [{ label: axisLabel("t", "t_s") }];
     const bands = [];
     const tables = [];
     const names = [];
@@ -58,7 +63,7 @@ export function drawFan(container, fans, charts = []) {
         series,
         bands,
         axes: [
-          { label: "time [s]", stroke: "#333", grid: { stroke: "#e3e6ea" } },
+          { label: axisLabel("time", "t_s"), stroke: "#333", grid: { stroke: "#e3e6ea" } },
           { label: panel.y, stroke: "#333", grid: { stroke: "#e3e6ea" }, size: 56 },
         ],
         scales: { x: { time: false }, y: { dir: panel.invert ? -1 : 1 } },

@@ -1,20 +1,34 @@
 // The core's catalogs, read once at start: the hull families, the fin sections, the hydro switches,
-// the design's declared fields (their defaults), the scenario's and the current's settings, the maneuvers (their settings, defaults and
-// durations), and the shipped design and scenario the form starts from (GET /catalog/…). The GUI
-// keeps no copy of them.
+// the design's declared fields (their defaults), the scenario's and the current's settings, the
+// maneuvers (their settings, defaults and durations), a run's trajectory columns (their units, for
+// the plots' axes), and the shipped design and scenario the form starts from (GET /catalog/…). The
+// GUI keeps no copy of them.
 
 export const DEMO_DESIGN = "fig5-myring"; // the paper's Fig. 5 inputs
 export const DEMO_SCENARIO = "turning"; // and its turning maneuver (section 6.1)
 
-export const catalog = { families: [], sections: [], switches: [], designFields: [], scenarioSettings: null, maneuvers: [], design: null, scenario: null };
+export const catalog = { families: [], sections: [], switches: [], designFields: [], scenarioSettings: null, maneuvers: [], columns: [], design: null, scenario: null };
 
 export async function loadCatalog(api) {
-  const [families, sections, switches, designFields, scenarioSettings, maneuvers, designs, scenarios] = await Promise.all(
-    ["hull-families", "fin-sections", "hydro-switches", "design-fields", "scenario-settings", "maneuvers", "designs", "scenarios"].map((what) => api.get(`/catalog/${what}`)),
+  const [families, sections, switches, designFields, scenarioSettings, maneuvers, columns, designs, scenarios] = await Promise.all(
+    ["hull-families", "fin-sections", "hydro-switches", "design-fields", "scenario-settings", "maneuvers", "trajectory-columns", "designs", "scenarios"].map((what) =>
+      api.get(`/catalog/${what}`),
+    ),
   );
   const named = (list, name) => list.find((d) => d.name === name)?.document ?? null;
-  Object.assign(catalog, { families, sections, switches, designFields, scenarioSettings, maneuvers, design: named(designs, DEMO_DESIGN), scenario: named(scenarios, DEMO_SCENARIO) });
+  Object.assign(catalog, { families, sections, switches, designFields, scenarioSettings, maneuvers, columns, design: named(designs, DEMO_DESIGN), scenario: named(scenarios, DEMO_SCENARIO) });
   return catalog;
+}
+
+// The unit of a trajectory column ("r_deg_s": deg/s, as written for a label), GET /catalog/trajectory-columns.
+export function columnUnit(name) {
+  return shownUnit(catalog.columns.find((c) => c.name === name).unit);
+}
+
+// An axis title: ``text`` and the unit of the trajectory columns ``names`` that it shows ("depth [m]").
+export function axisLabel(text, ...names) {
+  const units = [...new Set(names.map(columnUnit))].join(", ");
+  return text ? `${text} [${units}]` : `[${units}]`;
 }
 
 // The declared field of the design at a dotted path ("fins.max_rate_deg_s"), or undefined.

@@ -4,7 +4,7 @@
 
 import { ApiError, api, explain } from "../api.js";
 import { $, banner, el, fmt } from "../dom.js";
-import { designField } from "../form/catalog.js";
+import { designField, designUnit, shownUnit } from "../form/catalog.js";
 import { clearErrors } from "../form/errors.js";
 import { drawHull } from "../hull.js";
 import { refreshDerivatives } from "./derivatives.js";
@@ -72,17 +72,20 @@ function rows(table, entries) {
   );
 }
 
+// Each row [title, key of the geometry]; its unit is the one the answer gives (``units``). The
+// neutral-buoyancy mass ρ∇ is the mass of a design that leaves it out: in mass.mass_kg's unit.
 function geometryTable(g, design) {
   const rho = design.fluid?.density_kg_m3 ?? designField("fluid.density_kg_m3").default; // the core's, when left out
+  const row = (title, key) => [title, g[key], shownUnit(g.units[key])];
   rows($("#geometry-table"), [
-    ["Volume ∇", g.volume_m3, "m³"],
-    ["Wetted area", g.wetted_area_m2, "m²"],
-    ["CB from nose", g.cb_from_nose_m, "m"],
-    ["L/D", g.length_to_diameter, "–"],
-    ["Neutral-buoyancy mass ρ∇", rho * g.volume_m3, "kg"],
-    ["Prismatic coefficient", g.prismatic_coefficient, "–"],
-    ["Block coefficient", g.block_coefficient, "–"],
-    ["Frontal area", g.frontal_area_m2, "m²"],
+    row("Volume ∇", "volume_m3"),
+    row("Wetted area", "wetted_area_m2"),
+    row("CB from nose", "cb_from_nose_m"),
+    row("L/D", "length_to_diameter"),
+    ["Neutral-buoyancy mass ρ∇", rho * g.volume_m3, designUnit("design:mass.mass_kg")],
+    row("Prismatic coefficient", "prismatic_coefficient"),
+    row("Block coefficient", "block_coefficient"),
+    row("Frontal area", "frontal_area_m2"),
   ]);
 }
 
@@ -100,8 +103,8 @@ export function refreshStability() {
     const share = stableShareFor(designJSON, plane);
     t.append(
       el("tr", { class: p.stable ? "ok" : "bad" }, el("th", { scope: "row", text: title }), el("td", { colspan: 2, text: p.verdict }, share ? el("span", { class: "stable-share", "data-plane": plane, text: ` (uncertainty: ${share})` }) : null)),
-      el("tr", {}, el("th", { scope: "row", text: "eigenvalues" }), el("td", { text: uniq.join(", ") }), el("td", { class: "unit", text: "1/s" })),
+      el("tr", {}, el("th", { scope: "row", text: "eigenvalues" }), el("td", { text: uniq.join(", ") }), el("td", { class: "unit", text: p.eigenvalue_unit })),
     );
   }
-  t.append(el("tr", {}, el("td", { colspan: 3, class: "note", text: `at ${fmt(s.speed_m_s)} m/s; ${s.vertical.reason}` })));
+  t.append(el("tr", {}, el("td", { colspan: 3, class: "note", text: `at ${fmt(s.speed_m_s)} ${designUnit("design:speed_m_s")}; ${s.vertical.reason}` })));
 }
