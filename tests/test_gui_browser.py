@@ -86,6 +86,14 @@ def test_the_paper_turning_maneuver_runs_and_its_panels_draw(gui: Page) -> None:
     assert per_length.locator("td.unit").inner_text() == turning["metric_units"]["tactical_diameter_L"]
     assert "hull lengths" in per_length.inner_text()
     gui.page.wait_for_function("document.querySelectorAll('#charts .chart[data-points]').length === 4")
+    # each axis in its series' unit, as the core declares the trajectory's columns (not a JS copy)
+    unit = {c["name"]: c["unit"] for c in api.trajectory_columns()}
+    t = f"time [{unit['t_s']}]"
+    assert gui.page.get_attribute('#charts [data-panel="depth"]', "data-axes") == (
+        f"{t} | depth [{unit['z_m']}] | pitch θ [{unit['theta_deg']}]"
+    )
+    assert gui.page.get_attribute('#charts [data-panel="rates"]', "data-axes") == f"{t} | [{unit['r_deg_s']}]"
+    assert gui.page.get_attribute("#plan", "data-axes") == f"east y [{unit['y_m']}] | north x [{unit['x_m']}]"
     for panel in gui.page.locator("#charts .chart").all():
         assert int(panel.get_attribute("data-points")) > 100
         assert panel.locator("canvas").count() >= 1
@@ -125,6 +133,54 @@ def test_series58_shows_its_own_parameters_with_their_defaults(gui: Page) -> Non
     gui.page.wait_for_function(
         "[...document.querySelectorAll('#geometry-table tr')].some(r => r.textContent.includes('Prismatic'))"
     )
+    # the units are the geometry answer's (hull/geometry.py's m^3, m^2, -) and mass.mass_kg's (kg)
+    units = gui.page.eval_on_selector_all(
+        "#geometry-table tr",
+        "(rows) => Object.fromEntries(rows.map((r) => [r.cells[0].textContent, r.cells[2].textContent]))",
+    )
+    assert units["Volume ∇"] == "m³" and units["Frontal area"] == "m²" and units["CB from nose"] == "m"
+    assert units["L/D"] == "–" and units["Neutral-buoyancy mass ρ∇"] == "kg"
+    assert not gui.page_errors, gui.page_errors
+
+
+def test_a_familys_own_table_is_built_from_its_declared_field(gui: Page) -> None:
+    """The offsets table is the family's declared field (GET /catalog/hull-families' ``table``): its
+    input's label, placeholder and columns are the catalog's, and it reads and fills the document's
+    one list per column; typed, the preview's geometry is the table's."""
+    table = next(f for f in api.hull_families() if f["name"] == "offsets")["table"]
+    assert (table["kind"], table["layout"], [c["name"] for c in table["columns"]]) == (
+        "table",
+        "columns",
+        ["x_m", "r_m"],
+    )
+    gui.field("design:hull.family").select_option("offsets")
+    node = gui.field(f"design:hull.{table['name']}")
+    assert node.is_visible()
+    columns = "  ".join(f"{c['label'].lower()} [{c['unit']}]" for c in table["columns"])
+    label = gui.page.locator(f'label[for="{node.get_attribute("id")}"]').text_content()
+    assert label == f"{table['label']}: {columns}, one row a line (paste from a spreadsheet)", label
+    example = table["example"]
+    rows = "\n".join(f"{x:g} {r:g}" for x, r in zip(example["x_m"], example["r_m"], strict=True))
+    assert node.get_attribute("placeholder") == rows
+    # a design with such a table fills the input, and the input reads back to the same table
+    fig5 = library.load("designs", "fig5-myring")
+    shown = gui.page.evaluate(FILLED, fig5 | {"hull": {"family": "offsets", "offsets": example}})
+    assert shown["fields"]["design:hull.offsets"] == rows
+    assert shown["read"]["hull"] == {"family": "offsets", "offsets": example}  # L and D: the table's
+    # typed (a header row skipped), the preview is the table's hull: L/D = 1.6 / (2 * 0.08)
+    gui.fill("design:hull.length_m", "")
+    gui.fill("design:hull.diameter_m", "")
+    gui.fill("design:hull.offsets", "x r\n0 0\n0.2 0.08\n1.4 0.08\n1.6 0")
+    try:
+        gui.page.wait_for_function(
+            "[...document.querySelectorAll('#geometry-table tr')].some(r => r.cells[0].textContent === 'L/D'"
+            " && Math.abs(Number(r.cells[1].textContent) - 10) < 1e-9)"
+        )
+    except Exception as exc:
+        shown = gui.page.inner_text("#geometry-table"), gui.page.inner_text("#geometry-error")
+        raise AssertionError(
+            f"no geometry of the table: {shown}; {gui.page.inner_text('#form-error')}"
+        ) from exc
     assert not gui.page_errors, gui.page_errors
 
 

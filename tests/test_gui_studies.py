@@ -30,7 +30,7 @@ import pytest
 from api_support import Server
 from browser_support import Page, gui_server, launched_browser, screenshot  # noqa: F401 (fixtures)
 
-from auvsim_core import library
+from auvsim_core import api, library
 
 pytestmark = pytest.mark.server  # starts a real `auvsim serve` process and a browser
 
@@ -409,6 +409,13 @@ def run_with_uncertainty(gui: Page, server: Server) -> None:
         assert series[1:] == [fan[key]["p95"], fan[key]["p50"], fan[key]["p05"]], key
     bands = gui.page.evaluate("window.auvsim.uncCharts.map((c) => c.bands.map((b) => b.series))")
     assert bands == [[[1, 3]]] * 4
+    # each axis in its series' unit, as the core declares the trajectory's columns (not a JS copy)
+    unit = {c["name"]: c["unit"] for c in api.trajectory_columns()}
+    axes = [gui.page.get_attribute(f'#unc-fan [data-fan="{key}"]', "data-axes") for key in ("y_m", "r_deg_s")]
+    assert axes == [
+        f"time [{unit['t_s']}] | east y [{unit['y_m']}]",
+        f"time [{unit['t_s']}] | [{unit['r_deg_s']}]",
+    ]
     assert fan["y_m"]["p95"][-1] > fan["y_m"]["p05"][-1]  # a band, not a line: the turn's spread
 
     # the share stable per plane, in the section and beside the verdicts of "Design & run"

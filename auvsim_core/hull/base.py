@@ -58,6 +58,10 @@ class Hull(ABC):
     TABLE_MIN_POINTS: ClassVar[int | None] = None
     """The fewest points of the family's table of offsets (None: it has no table)."""
 
+    TABLE: ClassVar[Field | None] = None
+    """The family's own table (``hull.<its name>``), a :class:`~auvsim_core.validate.Field` of kind
+    ``table`` whose rows the document writes as one list per column (None: it has no table)."""
+
     @classmethod
     def from_document(cls, doc: Mapping[str, Any], path: str) -> Self:
         """The hull of the design's ``hull`` object (its ``family`` already read).

@@ -41,6 +41,10 @@ class Family:
         The rules between the values, in words.
     table_min_points : int or None
         The fewest points of its table of offsets (``hull.offsets``); None when it has none.
+    table : Field or None
+        Its own table (``hull.<table.name>``, kind ``table``: its columns with their units), which
+        the document writes as one list per column (``layout`` ``columns`` in the catalog); None
+        when it has none.
     """
 
     name: str
@@ -49,6 +53,7 @@ class Family:
     parameters: tuple[Field, ...]
     constraints: tuple[str, ...]
     table_min_points: int | None
+    table: Field | None
 
     @classmethod
     def of(cls, hull_type: type[Hull]) -> Family:
@@ -71,6 +76,7 @@ class Family:
             declared(hull_type),
             hull_type.CONSTRAINTS,
             hull_type.TABLE_MIN_POINTS,
+            hull_type.TABLE,
         )
 
     def to_dict(self) -> dict[str, object]:
@@ -79,10 +85,13 @@ class Family:
         Returns
         -------
         dict of str to object
-            The fields above, the parameters as objects (:meth:`Field.to_dict`).
+            The fields above, the parameters and the table as objects (:meth:`Field.to_dict`), the
+            table's ``layout`` ``columns`` (one list per column).
         """
+        table = None if self.table is None else self.table.to_dict() | {"layout": "columns"}
         return {f.name: getattr(self, f.name) for f in fields(self)} | {
-            "parameters": [p.to_dict() for p in self.parameters]
+            "parameters": [p.to_dict() for p in self.parameters],
+            "table": table,
         }
 
 
@@ -98,15 +107,19 @@ def hull_schema() -> dict[str, Any]:
     dict
         A closed object: ``family`` (one of the catalog's), ``length_m`` and ``diameter_m``
         (:data:`~auvsim_core.hull.base.DIMENSIONS`), each family's own parameters as a closed
-        sub-object named for it, and ``offsets`` (the user's table, of the reader's fewest points).
+        sub-object named for it, and each family's own table (``offsets``: one list per column, of the
+        reader's fewest points).
     """
     own = {
         f.name: object_schema(f.parameters, f"{f.title}; {'; '.join(f.constraints)}")
         for f in FAMILIES.values()
         if f.parameters
     }
-    fewest = max(f.table_min_points for f in FAMILIES.values() if f.table_min_points is not None)
-    offsets = {"type": "array", "items": {"type": "number"}, "minItems": fewest}
+    tables = {
+        f.table.name: _columns_schema(f.table, f.table_min_points or 1)
+        for f in FAMILIES.values()
+        if f.table is not None
+    }
     return {
         "type": "object",
         "required": ["family"],
@@ -114,10 +127,36 @@ def hull_schema() -> dict[str, Any]:
             "family": {"type": "string", "enum": list(FAMILIES)},
             **{d.name: d.schema() for d in DIMENSIONS},
             **own,
-            "offsets": {"type": "object", "properties": {"x_m": offsets, "r_m": offsets},
-                        "additionalProperties": False,
-                        "description": "the user's table: x [m] increasing, r [m] >= 0"},
+            **tables,
         },
         "additionalProperties": False,
         "description": "the hull family and its parameters (GET /catalog/hull-families)",
     }  # fmt: skip
+
+
+def _columns_schema(table: Field, fewest: int) -> dict[str, Any]:
+    """The JSON Schema of a family's table as the document writes it: one list per column.
+
+    Parameters
+    ----------
+    table : Field
+        The table (kind ``table``), its columns' declarations.
+    fewest : int
+        The fewest rows the reader takes.
+
+    Returns
+    -------
+    dict
+        A closed object of one array per column, each item the column's schema.
+    """
+    columns = {
+        c.name: {"type": "array", "items": c.schema(), "minItems": fewest, "maxItems": table.max_rows}
+        for c in table.columns
+    }
+    return {
+        "type": "object",
+        "properties": columns,
+        "required": list(columns),
+        "additionalProperties": False,
+        "description": f"{table.label}: {table.rule}",
+    }

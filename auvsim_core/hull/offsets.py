@@ -11,7 +11,7 @@ import numpy as np
 
 from auvsim_core.errors import DesignError
 from auvsim_core.hull.base import FloatArray, Hull
-from auvsim_core.validate import Field, check_number, join, known_keys, number_list, section
+from auvsim_core.validate import REQUIRED, Field, check_number, join, known_keys, number_list, section
 
 
 @dataclass(frozen=True)
@@ -44,6 +44,18 @@ class OffsetsHull(Hull):
         "r_m >= 0, max(2 r_m) = diameter_m within 1 %",
     )
     TABLE_MIN_POINTS: ClassVar[int] = 3  # the nose, a station and the tail
+    # the table as the catalog serves it and the schema is made from (its columns, units, bounds);
+    # :meth:`_dimensions` reads it, not Field.read: one list per column, x from 0 strictly increasing
+    TABLE: ClassVar[Field] = Field(
+        "offsets", "table", "-", "Offsets", REQUIRED,
+        columns=(
+            Field("x_m", "number", "m", "x from the nose tip", REQUIRED, ge=0.0),
+            Field("r_m", "number", "m", "radius r", REQUIRED, ge=0.0),
+        ),
+        max_rows=10_000,
+        rule="one list per column; x_m strictly increasing from 0 to length_m",
+        example={"x_m": [0.0, 0.1, 0.3, 1.3, 1.6], "r_m": [0.0, 0.06, 0.094, 0.094, 0.0]},
+    )  # fmt: skip
 
     @classmethod
     def _sections(cls, declared: Sequence[Field]) -> tuple[str, ...]:
@@ -52,11 +64,13 @@ class OffsetsHull(Hull):
 
     @classmethod
     def _dimensions(cls, doc: Mapping[str, Any], path: str) -> tuple[float, float, dict[str, Any]]:
-        """L and D of the ``offsets`` table, and the table; ``length_m``, ``diameter_m`` agree within 1 %."""
+        """L and D of the ``offsets`` table (:attr:`TABLE`'s columns), and the table; ``length_m``,
+        ``diameter_m`` agree within 1 %."""
         sub = section(doc, "offsets", path)
         sub_path = join(path, "offsets")
-        known_keys(sub, ("x_m", "r_m"), sub_path)
-        xs = number_list(sub, "x_m", sub_path, min_length=cls.TABLE_MIN_POINTS)
+        known_keys(sub, [c.name for c in cls.TABLE.columns], sub_path)
+        fewest, most = cls.TABLE_MIN_POINTS, cls.TABLE.max_rows
+        xs = number_list(sub, "x_m", sub_path, min_length=fewest, max_length=most)
         if xs[0] != 0.0:
             raise DesignError(join(sub_path, "x_m[0]"), xs[0], "0 (x is measured from the nose tip)")
         for i in range(1, len(xs)):
@@ -64,13 +78,13 @@ class OffsetsHull(Hull):
                 raise DesignError(
                     f"{sub_path}.x_m[{i}]", xs[i], f"> x_m[{i - 1}] = {xs[i - 1]:g} (strictly increasing)"
                 )
-        rs = number_list(sub, "r_m", sub_path, min_length=cls.TABLE_MIN_POINTS)
+        rs = number_list(sub, "r_m", sub_path, min_length=fewest, max_length=most)
         if len(xs) != len(rs):
             raise DesignError(
                 join(sub_path, "r_m"), f"<{len(rs)} items>", f"as long as x_m ({len(xs)} items)"
             )
         for i, r in enumerate(rs):
-            check_number(f"{sub_path}.r_m[{i}]", r, ge=0.0)
+            check_number(f"{sub_path}.r_m[{i}]", r, ge=cls.TABLE.columns[1].ge)
         length = xs[-1]
         diameter = 2.0 * max(rs)
         if diameter <= 0.0:

@@ -69,6 +69,7 @@ export function drawTimeSeries(container, runs, charts = []) {
       axes.push({ label: panelAxis(panel, "y2"), scale: "y2", side: 1, stroke: "#555", grid: { show: false }, size: 56 });
       scales.y2 = {};
     }
+    box.dataset.axes = axes.map((a) => a.label).join(" | "); // uPlot draws them on its canvas
     const chart = new uPlot(
       { width: width(box), height: 230, series, axes, scales, legend: { live: true }, cursor: { drag: { x: true, y: false } } },
       data,
@@ -103,7 +104,9 @@ export function drawPlan(canvas, runs, fans = []) {
   y1 = cy + (Hh - m.t - m.b) / (2 * s);
   const X = (x) => m.l + (x - x0) * s;
   const Y = (y) => Hh - m.b - (y - y0) * s;
-  axesBox(ctx, m, W, Hh, [x0, x1], [y0, y1], X, Y, axisLabel("east y", "y_m"), axisLabel("north x", "x_m"));
+  const titles = [axisLabel("east y", "y_m"), axisLabel("north x", "x_m")];
+  axesBox(ctx, m, W, Hh, [x0, x1], [y0, y1], X, Y, ...titles);
+  canvas.dataset.axes = titles.join(" | ");
   paths.forEach((p, i) => {
     ctx.strokeStyle = COLORS[i % COLORS.length];
     ctx.lineWidth = 1.8;

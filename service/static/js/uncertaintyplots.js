@@ -56,16 +56,18 @@ export function drawFan(container, fans, charts = []) {
     });
     const data = tables.length === 1 ? tables[0] : uPlot.join(tables);
     box.dataset.series = names.join(" ");
+    const axes = [
+      { label: axisLabel("time", "t_s"), stroke: "#333", grid: { stroke: "#e3e6ea" } },
+      { label: panel.y, stroke: "#333", grid: { stroke: "#e3e6ea" }, size: 56 },
+    ];
+    box.dataset.axes = axes.map((a) => a.label).join(" | "); // uPlot draws them on its canvas
     const chart = new uPlot(
       {
         width: width(box),
         height: 220,
         series,
         bands,
-        axes: [
-          { label: axisLabel("time", "t_s"), stroke: "#333", grid: { stroke: "#e3e6ea" } },
-          { label: panel.y, stroke: "#333", grid: { stroke: "#e3e6ea" }, size: 56 },
-        ],
+        axes,
         scales: { x: { time: false }, y: { dir: panel.invert ? -1 : 1 } },
         legend: { live: true },
         cursor: { drag: { x: true, y: false } },

@@ -5,6 +5,7 @@
 
 import { el } from "../dom.js";
 import { catalog, designField, designUnit, scenarioSetting, settingPath, shownUnit } from "./catalog.js";
+import { tableText } from "./documents.js";
 import { checkField, errorParagraph, inputId, numberField, selectField, specField, textField } from "./fields.js";
 import { FIN, SECTIONS } from "./spec.js";
 
@@ -75,11 +76,19 @@ function settingField(type, s) {
   const path = settingPath(type, s);
   if (s.kind === "flag") return checkField(path, s.label);
   if (s.kind === "choice") return selectField(path, s.label, s.choices);
-  if (s.kind === "table") {
-    return specField(path, `${s.label}: ${columnsText(s.columns)}, one row a line`, "table", { columns: s.columns.map((c) => c.name) });
-  }
+  if (s.kind === "table") return tableField(path, s);
   const unit = s.unit === "-" ? "–" : s.unit;
   return numberField(path, s.label, unit, { placeholder: s.default_rule ? `default: ${s.default_rule}` : undefined });
+}
+
+// The input of a declared table (a maneuver's setting, a hull family's own table): one row a line,
+// its columns' labels and units in its label, its example (if any) as the placeholder.
+function tableField(path, table, hint) {
+  const node = specField(path, `${table.label}: ${columnsText(table.columns)}, one row a line${hint ? ` (${hint})` : ""}`, "table", {
+    columns: table.columns.map((c) => c.name),
+  });
+  if (table.example) node.querySelector("textarea").placeholder = tableText(table.example, table);
+  return node;
 }
 
 // A table's columns (declared settings) for its label: "time [s]  depth [m]".
@@ -114,15 +123,8 @@ function familyParams(f) {
     node.querySelector("input").dataset.default = p.default;
     box.append(node);
   }
-  if (f.name === "offsets") {
-    box.append(
-      textField("design:hull.offsets", "Offsets: x [m]  r [m], one station a line (paste from a spreadsheet)", {
-        rows: 6,
-        placeholder: "0 0\n0.1 0.06\n0.3 0.094\n1.3 0.094\n1.6 0",
-      }),
-    );
-  }
-  if (!f.parameters.length && f.name !== "offsets") {
+  if (f.table) box.append(tableField(`design:hull.${f.table.name}`, f.table, "paste from a spreadsheet"));
+  if (!f.parameters.length && !f.table) {
     box.append(el("p", { class: "note", text: "No shape parameters: the standard body scaled to L and D." }));
   }
   box.append(el("p", { class: "note", text: f.constraints.join("; ") }));

@@ -60,6 +60,22 @@ function formatTable(rows, columns) {
   return (rows || []).map((r) => columns.map((c) => r[c] ?? "").join(" ")).join("\n");
 }
 
+// A table's text (one row a line) as the document writes the table (a declared field of kind
+// "table", GET /catalog/…): a list of row objects, or one list per column when its ``layout`` is
+// "columns" (a hull family's own table).
+function tableValue(text, table) {
+  const names = table.columns.map((c) => c.name);
+  const rows = parseTable(text, names);
+  return table.layout === "columns" ? Object.fromEntries(names.map((n) => [n, rows.map((r) => r[n])])) : rows;
+}
+
+// A table's value, as the document writes it, as its text (one row a line).
+export function tableText(value, table) {
+  const names = table.columns.map((c) => c.name);
+  const rows = table.layout === "columns" ? (value[names[0]] || []).map((_, i) => Object.fromEntries(names.map((n) => [n, value[n][i]]))) : value;
+  return formatTable(rows, names);
+}
+
 function parseOverride(text) {
   const t = text.trim();
   if (!t) return {};
@@ -80,7 +96,8 @@ function parseOverride(text) {
 
 export function readDesign(root, families) {
   const family = val(root, "design:hull.family");
-  const hull = { family, length_m: num(root, "design:hull.length_m"), diameter_m: num(root, "design:hull.diameter_m") };
+  // a blank length or diameter left out: a family whose table gives them takes the table's
+  const hull = given({ family, length_m: num(root, "design:hull.length_m"), diameter_m: num(root, "design:hull.diameter_m") });
   const fam = families.find((f) => f.name === family);
   if (fam?.parameters.length) {
     hull[family] = {};
@@ -89,10 +106,7 @@ export function readDesign(root, families) {
       if (v !== null) hull[family][p.name] = v;
     }
   }
-  if (family === "offsets") {
-    const rows = parseTable(val(root, "design:hull.offsets"), ["x_m", "r_m"]);
-    hull.offsets = { x_m: rows.map((r) => r.x_m), r_m: rows.map((r) => r.r_m) };
-  }
+  if (fam?.table) hull[fam.table.name] = tableValue(val(root, `design:hull.${fam.table.name}`), fam.table);
   const inertia = ["ixx", "iyy", "izz"].map((k) => num(root, `design:mass.inertia_kg_m2.${k}`));
   const fins = given({
     section: root.querySelector('[data-path="design:fins.section"]:checked')?.value,
@@ -148,7 +162,7 @@ export function readScenario(root) {
   for (const s of maneuverEntry(kind)?.settings ?? []) {
     const path = settingPath(kind, s);
     if (s.kind === "flag") maneuver[s.name] = input(root, path).checked;
-    else if (s.kind === "table") maneuver[s.name] = parseTable(val(root, path), s.columns.map((c) => c.name));
+    else if (s.kind === "table") maneuver[s.name] = tableValue(val(root, path), s);
     else if (s.kind === "choice") maneuver[s.name] = val(root, path);
     else {
       const v = num(root, path);
@@ -179,7 +193,7 @@ export function fillDesign(root, doc, families) {
   for (const f of families) {
     for (const p of f.parameters) set(root, `design:hull.${f.name}.${p.name}`, (h[f.name] || {})[p.name] ?? p.default);
   }
-  if (h.offsets) set(root, "design:hull.offsets", h.offsets.x_m.map((x, i) => `${x} ${h.offsets.r_m[i]}`).join("\n"));
+  for (const { table } of families) if (table) set(root, `design:hull.${table.name}`, h[table.name] ? tableText(h[table.name], table) : "");
   // every declared field (GET /catalog/design-fields) from the document, else the core's default; a
   // pair of fins the design has not got shows the shipped design's, for when it is ticked
   const fins = doc.fins || {};
@@ -209,7 +223,7 @@ export function fillScenario(root, doc) {
       // the document's value, else the catalog's default (a required table: its example; a default
       // that depends on the design: blank)
       const value = (entry.type === m.type ? m[s.name] : undefined) ?? s.default ?? s.example;
-      if (s.kind === "table") set(root, settingPath(entry.type, s), value ? formatTable(value, s.columns.map((c) => c.name)) : "");
+      if (s.kind === "table") set(root, settingPath(entry.type, s), value ? tableText(value, s) : "");
       else set(root, settingPath(entry.type, s), value);
     }
   }
