@@ -86,6 +86,13 @@ def test_the_paper_turning_maneuver_runs_and_its_panels_draw(gui: Page) -> None:
     assert per_length.locator("td.unit").inner_text() == turning["metric_units"]["tactical_diameter_L"]
     assert "hull lengths" in per_length.inner_text()
     gui.page.wait_for_function("document.querySelectorAll('#charts .chart[data-points]').length === 4")
+    # the line of the run's inputs writes each value in its declared unit
+    unit = {f["path"]: f["unit"] for f in api.design_fields()}
+    step = {s["name"]: s["unit"] for s in api.scenario_settings()["settings"]}
+    summary = gui.page.inner_text("#result-summary li")
+    hull = f"myring hull 1.6 {unit['hull.length_m']} × 0.188 {unit['hull.diameter_m']}"
+    assert f"{hull}, 37 {unit['mass.mass_kg']}" in summary, summary
+    assert f"; 1 {unit['speed_m_s']}, 250 {step['duration_s']} at dt 0.01 {step['dt_s']};" in summary, summary
     # each axis in its series' unit, as the core declares the trajectory's columns (not a JS copy)
     unit = {c["name"]: c["unit"] for c in api.trajectory_columns()}
     t = f"time [{unit['t_s']}]"

@@ -1,7 +1,7 @@
 // The live side view and cross-section of the hull with its C-type fins (SVG), drawn from the
 // profile of POST /geometry and the fin planforms of the design document.
 
-import { designField } from "./form/catalog.js";
+import { designField, shownUnit } from "./form/catalog.js";
 
 const NS = "http://www.w3.org/2000/svg";
 
@@ -81,7 +81,8 @@ export function drawHull(sideEl, sectionEl, geometry, design) {
     sideEl.append(t);
   };
   label(cb + mark * 1.5, -mark * 1.5, "CB");
-  label(0, H + pad * 0.6, `L = ${L.toFixed(3)} m, D = ${geometry.diameter_m.toFixed(3)} m`);
+  const unit = (key) => shownUnit(geometry.units[key]); // the geometry answer's
+  label(0, H + pad * 0.6, `L = ${L.toFixed(3)} ${unit("length_m")}, D = ${geometry.diameter_m.toFixed(3)} ${unit("diameter_m")}`);
 
   // cross-section seen from aft: hull circle, rudders up and down, stern planes to the sides
   const S = R + span;

@@ -77,8 +77,7 @@ function settingField(type, s) {
   if (s.kind === "flag") return checkField(path, s.label);
   if (s.kind === "choice") return selectField(path, s.label, s.choices);
   if (s.kind === "table") return tableField(path, s);
-  const unit = s.unit === "-" ? "–" : s.unit;
-  return numberField(path, s.label, unit, { placeholder: s.default_rule ? `default: ${s.default_rule}` : undefined });
+  return numberField(path, s.label, shownUnit(s.unit), { placeholder: s.default_rule ? `default: ${s.default_rule}` : undefined });
 }
 
 // The input of a declared table (a maneuver's setting, a hull family's own table): one row a line,

@@ -4,6 +4,7 @@
 
 import { api, download } from "../api.js";
 import { $, banner, el, fmt, headRow } from "../dom.js";
+import { designUnit } from "../form/catalog.js";
 import { onShown } from "./tabs.js";
 import { designOrError, report, state } from "./state.js";
 
@@ -38,7 +39,7 @@ function derivativeTable(d) {
     body.append(el("tr", { class: given ? "given" : "" }, ...cells));
   }
   table.append(body);
-  $("#deriv-note").textContent = `${d.design}: method ${d.method}, at ${fmt(d.speed_m_s)} m/s. ${d.sign_convention}`;
+  $("#deriv-note").textContent = `${d.design}: method ${d.method}, at ${fmt(d.speed_m_s)} ${designUnit("design:speed_m_s")}. ${d.sign_convention}`;
 }
 for (const id of ["#show-components", "#show-prime"]) $(id).addEventListener("change", () => state.derivatives && derivativeTable(state.derivatives));
 for (const format of ["txt", "csv"]) {

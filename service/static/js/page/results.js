@@ -3,7 +3,7 @@
 // side by side, and a single job's trajectory to download.
 
 import { api, download, explain } from "../api.js";
-import { catalog, designField, scenarioSetting } from "../form/catalog.js";
+import { catalog, designField, designUnit, scenarioSetting, shownUnit } from "../form/catalog.js";
 import { $, banner, el, fmt, headRow } from "../dom.js";
 import { PathView3D, drawPlan, drawTimeSeries } from "../plots.js";
 import { state } from "./state.js";
@@ -77,11 +77,16 @@ function describe(sc) {
     .join(", ");
   const d = sc.design || {};
   const c = sc.current || {};
-  // what the document leaves out is the core's default (GET /catalog/design-fields, /catalog/scenario-settings)
+  // what the document leaves out is the core's default, each unit the declared one (GET
+  // /catalog/design-fields, /catalog/scenario-settings)
+  const de = (path) => designUnit(`design:${path}`);
+  const su = (name) => shownUnit(scenarioSetting(name).unit);
   const current = c.profile
     ? `current profile of ${c.profile.length} points`
-    : `current ${c.speed_m_s ?? scenarioSetting("current.speed_m_s").default} m/s towards ${c.direction_deg ?? scenarioSetting("current.direction_deg").default}°`;
-  return `${type} (${settings}); ${d.hull?.family} hull ${d.hull?.length_m} m × ${d.hull?.diameter_m} m, ${d.mass?.mass_kg ?? "neutral"} kg, method ${d.method || designField("method").default}; ${sc.speed_m_s ?? d.speed_m_s ?? designField("speed_m_s").default} m/s, ${sc.duration_s} s at dt ${sc.dt_s} s; ${current}`;
+    : `current ${c.speed_m_s ?? scenarioSetting("current.speed_m_s").default} ${su("current.speed_m_s")} towards ${c.direction_deg ?? scenarioSetting("current.direction_deg").default} ${su("current.direction_deg")}`;
+  const hull = `${d.hull?.family} hull ${d.hull?.length_m} ${de("hull.length_m")} × ${d.hull?.diameter_m} ${de("hull.diameter_m")}`;
+  const speed = `${sc.speed_m_s ?? d.speed_m_s ?? designField("speed_m_s").default} ${de("speed_m_s")}`;
+  return `${type} (${settings}); ${hull}, ${d.mass?.mass_kg ?? "neutral"} ${de("mass.mass_kg")}, method ${d.method || designField("method").default}; ${speed}, ${sc.duration_s} ${su("duration_s")} at dt ${sc.dt_s} ${su("dt_s")}; ${current}`;
 }
 
 // A metric's label and unit as the core gives them (GET /catalog/maneuvers: each maneuver's

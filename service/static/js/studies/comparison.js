@@ -2,6 +2,7 @@
 
 import { api } from "../api.js";
 import { $ } from "../dom.js";
+import { scenarioSetting, shownUnit } from "../form/catalog.js";
 import { FAMILIES, learnMetrics, page, state } from "./state.js";
 import { title } from "./status.js";
 
@@ -22,7 +23,7 @@ export async function showComparison(s, open) {
   state.comparison = { id: s.id, summary: s, runs, heading };
   $("#comparison-title").textContent = title(s);
   const failed = Object.entries(table.errors || {}).map(([label, why]) => `${label}: ${why}`);
-  $("#comparison-note").textContent = `${table.designs.join(", ")} through ${doc.scenario.maneuver?.type || "the"} maneuver, ${doc.scenario.duration_s} s.${failed.length ? ` Failed — ${failed.join("; ")}` : ""}`;
+  $("#comparison-note").textContent = `${table.designs.join(", ")} through ${doc.scenario.maneuver?.type || "the"} maneuver, ${doc.scenario.duration_s} ${shownUnit(scenarioSetting("duration_s").unit)}.${failed.length ? ` Failed — ${failed.join("; ")}` : ""}`;
   $("#cmp-show").disabled = !runs.length;
   if (open && runs.length) page.showRuns(runs, heading, s.id);
 }
