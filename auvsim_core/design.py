@@ -311,18 +311,21 @@ PROPELLER = (
 )  # fmt: skip
 ASPECT_RATIO_FACTOR = Field(
     "fin_aspect_ratio_factor", "number", "-", "effective / geometric aspect ratio of a hull-mounted fin",
-    2.0, ge=0.5, le=2.0, rule="under the paper preset, 1 for seed and 2 for prestero",
+    None, ge=0.5, le=2.0,
+    default_rule="2 (the reflection plane); under the paper preset, 1 for seed and 2 for prestero",
 )  # fmt: skip
-"""``hydro.fin_aspect_ratio_factor`` (:class:`HydroOptions`); its default is the preset's."""
+"""``hydro.fin_aspect_ratio_factor`` (:class:`HydroOptions`); its default is the preset's (the reader
+reads it with that default: ``_hydro``)."""
 
 
 DECLARED = {
     "": (METHOD, SPEED), "hull": DIMENSIONS, "mass": MASS, "mass.inertia_kg_m2": INERTIA, "fins": FINS,
     **{f"fins.{pair}": PLANFORM for pair in PAIRS}, "propeller": PROPELLER, "fluid": FLUID,
+    "hydro": (ASPECT_RATIO_FACTOR,),
 }  # fmt: skip
 """The declared fields of the design document by their section's dotted path (the ``hull``'s own
-length and diameter; its families' parameters are the hull catalog's and ``hydro`` its switches',
-:data:`SWITCHES`)."""
+length and diameter, ``hydro``'s one number; its families' parameters are the hull catalog's and
+``hydro``'s choices its switches', :data:`SWITCHES`)."""
 
 
 def design_fields() -> list[dict[str, Any]]:

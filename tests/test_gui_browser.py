@@ -306,6 +306,12 @@ def test_a_design_that_leaves_sections_out_shows_the_cores_defaults(gui: Page) -
     assert density == "Density ρ [kg/m³]", density
     step = gui.page.locator("label", has_text="Time step").first.inner_text()
     assert step == "Time step [s]", step  # the scenario setting dt_s's unit
+    # hydro's one number: its unit ("-", written –) and the rule of its default are its declaration's
+    factor = next(f for f in api.design_fields() if f["path"] == "hydro.fin_aspect_ratio_factor")
+    node = gui.field("design:hydro.fin_aspect_ratio_factor")
+    assert node.get_attribute("placeholder") == f"default: {factor['default_rule']}"
+    label = gui.page.locator(f'label[for="{node.get_attribute("id")}"]').inner_text()
+    assert (label, factor["unit"]) == ("Fin AR factor (blank: default) [–]", "-")
     # the hull's length and diameter are declared fields too: their units are the declarations'
     declared = {f["path"]: f["unit"] for f in api.design_fields()}
     for label in ("Length L", "Diameter D"):

@@ -124,8 +124,8 @@ def test_every_declared_design_field_is_in_the_design_schema_with_its_unit_and_b
     design = schemas["DesignCreate"]
     declared = api.design_fields()
     # method and speed, the hull's length and diameter, 3 mass, 3 inertia, 3 fins, 2 x 5 planform,
-    # 6 propeller, 3 fluid
-    assert len(declared) == 32
+    # 6 propeller, 3 fluid, hydro's fin aspect-ratio factor
+    assert len(declared) == 33
     for field in declared:
         schema = _at(schemas, field["path"])
         typed = next((s for s in schema.get("anyOf", [schema]) if s.get("type") != "null"), schema)

@@ -14,7 +14,10 @@ export function buildForm(root, families, switches) {
   q("#hydro-fields").append(
     selectField("design:method", "Method", designField("method").choices),
     ...switches.map((s) => selectField(`design:hydro.${s.key}`, s.label, [{ value: "", label: `default (${s.default ?? "none"})` }, ...s.choices])),
-    numberField("design:hydro.fin_aspect_ratio_factor", "Fin AR factor (blank: default)", "–", { step: 0.1 }),
+    numberField("design:hydro.fin_aspect_ratio_factor", "Fin AR factor (blank: default)", designUnit("design:hydro.fin_aspect_ratio_factor"), {
+      step: 0.1,
+      placeholder: `default: ${designField("hydro.fin_aspect_ratio_factor").default_rule}`,
+    }),
   );
   q("#override-fields").append(
     textField("design:derivatives_override", "Imported derivatives: JSON {\"Yvv\": -1310} or one “Name value” a line", {

@@ -207,7 +207,6 @@ export function fillDesign(root, doc, families) {
   }
   const hydro = doc.hydro || {};
   for (const { key } of catalog.switches) set(root, `design:hydro.${key}`, hydro[key] ?? "");
-  set(root, "design:hydro.fin_aspect_ratio_factor", hydro.fin_aspect_ratio_factor);
   const override = doc.derivatives_override || {};
   const imported = Object.keys(override).length > 0;
   root.querySelector("#hydro-imported").checked = imported;
