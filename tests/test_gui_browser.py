@@ -261,6 +261,11 @@ def test_a_design_that_leaves_sections_out_shows_the_cores_defaults(gui: Page) -
     assert (read.mass, read.fins, read.propeller, read.fluid, read.speed_m_s) == (
         given.mass, given.fins, given.propeller, given.fluid, given.speed_m_s,
     )  # fmt: skip
+    # a whole design reads back as the same design: every declared field by the catalog, none by name
+    fig5_doc = fig5 | {"hydro": {"preset": "paper", "fin_aspect_ratio_factor": 1.5}}
+    whole = gui.page.evaluate(FILLED, fig5_doc)["read"]
+    assert api.load_design(whole) == api.load_design(fig5_doc)
+    assert whole["hydro"] == fig5_doc["hydro"] and whole["propeller"]["kt"] == fig5["propeller"]["kt"]
     # and the two functions' source holds no literal fallback (`?? 15`, `|| "NACA0012"`)
     source = (FORM_JS / "documents.js").read_text()
     for name in ("fillDesign", "readDesign"):

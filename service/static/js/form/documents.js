@@ -1,7 +1,6 @@
 // The form read into a design and a scenario document, and filled from them.
 
 import { catalog, maneuverEntry, scenarioSetting, settingPath } from "./catalog.js";
-import { FIN } from "./spec.js";
 
 // The input that holds ``path`` ("design:hull.length_m").
 export function input(root, path) {
@@ -94,10 +93,42 @@ function parseOverride(text) {
   return out;
 }
 
+// The value of a declared design field's input (its inputs, for a list of numbers; the checked one,
+// for radios), or null when blank or when the form has no input for it.
+function declaredValue(root, f) {
+  const path = `design:${f.path}`;
+  if (f.kind === "numbers") {
+    const values = Array.from({ length: f.length }, (_, i) => num(root, `${path}[${i}]`));
+    return values.every((v) => v === null) ? null : values;
+  }
+  if (f.kind !== "choice") return num(root, path);
+  const node = input(root, path);
+  if (node?.type === "radio") return root.querySelector(`[data-path="${CSS.escape(path)}"]:checked`)?.value ?? null;
+  return node?.value || null;
+}
+
+// Every declared field of the design (GET /catalog/design-fields) that the form has an input for,
+// at its dotted path in the document; a blank one left out, for the core to fill.
+function readDeclared(root) {
+  const doc = {};
+  for (const f of catalog.designFields) {
+    const value = declaredValue(root, f);
+    if (value === null) continue;
+    const keys = f.path.split(".");
+    const holder = keys.slice(0, -1).reduce((node, key) => (node[key] ||= {}), doc);
+    holder[keys.at(-1)] = value;
+  }
+  return doc;
+}
+
 export function readDesign(root, families) {
+  const doc = readDeclared(root);
+  const name = val(root, "design:name");
+  if (name) doc.name = name;
+  // the family and its own parameters and table (GET /catalog/hull-families); a blank length or
+  // diameter is left out: a family whose table gives them takes the table's
   const family = val(root, "design:hull.family");
-  // a blank length or diameter left out: a family whose table gives them takes the table's
-  const hull = given({ family, length_m: num(root, "design:hull.length_m"), diameter_m: num(root, "design:hull.diameter_m") });
+  const hull = { family, ...doc.hull };
   const fam = families.find((f) => f.name === family);
   if (fam?.parameters.length) {
     hull[family] = {};
@@ -107,51 +138,18 @@ export function readDesign(root, families) {
     }
   }
   if (fam?.table) hull[fam.table.name] = tableValue(val(root, `design:hull.${fam.table.name}`), fam.table);
-  const inertia = ["ixx", "iyy", "izz"].map((k) => num(root, `design:mass.inertia_kg_m2.${k}`));
-  const fins = given({
-    section: root.querySelector('[data-path="design:fins.section"]:checked')?.value,
-    max_deflection_deg: num(root, "design:fins.max_deflection_deg"),
-    max_rate_deg_s: num(root, "design:fins.max_rate_deg_s"),
-  });
-  for (const key of ["rudder", "stern_plane"]) {
-    fins[key] = input(root, `design:fins.${key}.present`).checked
-      ? given(Object.fromEntries(FIN.map(([name]) => [name, num(root, `design:fins.${key}.${name}`)])))
-      : null;
-  }
-  const hydro = {};
+  doc.hull = hull;
+  // a pair of fins not fitted is null (its inputs show the shipped pair, for when it is ticked)
+  doc.fins ||= {};
+  for (const key of ["rudder", "stern_plane"]) doc.fins[key] = input(root, `design:fins.${key}.present`).checked ? doc.fins[key] || {} : null;
+  const hydro = { ...doc.hydro };
   for (const { key } of catalog.switches) {
     const v = val(root, `design:hydro.${key}`);
     if (v) hydro[key] = v;
   }
-  const far = num(root, "design:hydro.fin_aspect_ratio_factor");
-  if (far !== null) hydro.fin_aspect_ratio_factor = far;
-  const imported = root.querySelector("#hydro-imported").checked;
-  const doc = given({
-    name: val(root, "design:name"),
-    hull,
-    mass: given({
-      mass_kg: num(root, "design:mass.mass_kg"),
-      xg_m: num(root, "design:mass.xg_m"),
-      zg_m: num(root, "design:mass.zg_m"),
-      inertia_kg_m2: inertia.every((v) => v === null) ? null : { ixx: inertia[0], iyy: inertia[1], izz: inertia[2] },
-    }),
-    fins,
-    propeller: given({
-      diameter_m: num(root, "design:propeller.diameter_m"),
-      kt: [0, 1, 2].map((i) => num(root, `design:propeller.kt[${i}]`)),
-      wake_fraction: num(root, "design:propeller.wake_fraction"),
-      thrust_deduction: num(root, "design:propeller.thrust_deduction"),
-    }),
-    fluid: given({
-      density_kg_m3: num(root, "design:fluid.density_kg_m3"),
-      gravity_m_s2: num(root, "design:fluid.gravity_m_s2"),
-      kinematic_viscosity_m2_s: num(root, "design:fluid.kinematic_viscosity_m2_s"),
-    }),
-    method: val(root, "design:method"),
-    speed_m_s: num(root, "design:speed_m_s"),
-    derivatives_override: imported ? parseOverride(val(root, "design:derivatives_override")) : {},
-  });
   if (Object.keys(hydro).length) doc.hydro = hydro;
+  const imported = root.querySelector("#hydro-imported").checked;
+  doc.derivatives_override = imported ? parseOverride(val(root, "design:derivatives_override")) : {};
   if (root.dataset.description) doc.description = root.dataset.description;
   return doc;
 }
@@ -174,12 +172,12 @@ export function readScenario(root) {
       ? { profile: parseTable(val(root, "scenario:current.profile"), profileColumns()) }
       : given({ speed_m_s: num(root, "scenario:current.speed_m_s"), direction_deg: num(root, "scenario:current.direction_deg") });
   const doc = { maneuver, current };
-  for (const key of ["duration_s", "dt_s", "output_every", "initial_depth_m", "initial_heading_deg"]) {
-    const v = num(root, `scenario:${key}`);
-    if (v !== null) doc[key] = v;
+  // each of the scenario's own settings (GET /catalog/scenario-settings) that the form has an input for
+  for (const s of catalog.scenarioSettings.settings) {
+    const path = `scenario:${s.name}`;
+    const v = s.kind === "choice" ? val(root, path) || null : num(root, path);
+    if (v !== null) doc[s.name] = v;
   }
-  const integrator = val(root, "scenario:integrator");
-  if (integrator) doc.integrator = integrator;
   return doc;
 }
 
@@ -231,8 +229,6 @@ export function fillScenario(root, doc) {
   set(root, "scenario:current.speed_m_s", c.speed_m_s ?? scenarioSetting("current.speed_m_s").default);
   set(root, "scenario:current.direction_deg", c.direction_deg ?? scenarioSetting("current.direction_deg").default);
   set(root, "scenario:current.profile", c.profile ? formatTable(c.profile, profileColumns()) : "");
-  for (const key of ["duration_s", "dt_s", "output_every", "initial_depth_m", "initial_heading_deg"]) {
-    set(root, `scenario:${key}`, doc[key] ?? catalog.scenario[key] ?? "");
-  }
-  set(root, "scenario:integrator", doc.integrator ?? scenarioSetting("integrator").default);
+  // the scenario's own settings: the document's, else the shipped scenario's, else the core's default
+  for (const s of catalog.scenarioSettings.settings) set(root, `scenario:${s.name}`, doc[s.name] ?? catalog.scenario[s.name] ?? s.default);
 }
