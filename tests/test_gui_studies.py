@@ -109,6 +109,11 @@ def test_a_3x3_sweep_built_in_the_page_draws_its_lines_map_and_table(
     for cls, value in ((".axis-start", 5), (".axis-stop", 15), (".axis-num", 3)):
         second.locator(cls).fill(str(value))
     assert gui.page.inner_text("#sweep-count") == "9 points (3 × 3)"
+    modes = gui.page.eval_on_selector_all("#sweep-mode option", "(os) => os.map((o) => [o.value, o.text])")
+    with server.client() as client:  # the menu is the core's modes, its default chosen
+        served = client.get("/catalog/sweep-modes").json()
+    assert modes == [[m["name"], f"{m['name']}: {m['description']}"] for m in served]
+    assert gui.page.input_value("#sweep-mode") == served[0]["name"] == "grid"
     status = run_to_end(gui, "sweep")
     assert "succeeded: 9 points" in status, status
     ident = study_id(gui, "sweep")
@@ -187,6 +192,9 @@ def test_a_sensitivity_tornado_ranks_its_bars_as_the_api_does(gui: Page, server:
     assert order == [b["parameter"] for b in entry["bars"]]
     first = ranked.first.locator("td")
     assert float(first.nth(3).inner_text()) == pytest.approx(entry["bars"][0]["delta"], rel=1e-4)
+    head = gui.page.locator("#tornado-table thead th").all_inner_texts()
+    assert head[-1] == "S [–]" and out["tornado"]["sensitivity_unit"] == "-"  # the core's unit of S
+    assert out["tornado"]["sensitivity_definition"] in gui.page.inner_text("#tornado-note")
     screenshot(gui.page, "tornado-page")
 
 

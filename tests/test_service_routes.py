@@ -25,6 +25,7 @@ from fastapi.testclient import TestClient
 from sqlmodel import select
 
 from auvsim_core import api
+from auvsim_core.explore.sampling import MODES
 from auvsim_core.simulation.trajectory import COLUMNS
 from service.app import create_app
 from service.auth import create_key, revoke_key
@@ -104,6 +105,10 @@ def test_health_version_and_catalog(client: TestClient) -> None:
     columns = client.get("/catalog/trajectory-columns").json()  # the trajectory's own declaration
     assert [(c["name"], c["unit"], c["description"]) for c in columns] == list(COLUMNS)
     assert next(c for c in columns if c["name"] == "r_deg_s")["unit"] == "deg/s"
+    modes = client.get("/catalog/sweep-modes").json()  # the modes the study reader takes, its default first
+    assert [m["name"] for m in modes] == list(MODES) and MODES[0] == "grid"
+    axes = [{"path": "maneuver.rudder_deg", "values": [5.0, 10.0]}]
+    assert api.parse_study({"scenario": "turning", "axes": axes}, "sweep").spec.mode == MODES[0]
     for kind in ("designs", "scenarios"):  # the shipped documents, as the core reads them
         shipped = client.get(f"/catalog/{kind}").json()
         assert [d["name"] for d in shipped] == api.library.names(kind)

@@ -72,6 +72,7 @@ from auvsim_core.explore import (  # no simulator at import: the studies' docume
     parse_study,
     run_study,
     study_names,
+    sweep_modes,
 )
 from auvsim_core.explore.optimize import optimize  # from its module of the same name: the package's
 from auvsim_core.explore.tornado import tornado  # `optimize` and `tornado` read as the modules in the docs
@@ -155,6 +156,7 @@ __all__ = [
     "stability",
     "study_names",
     "summarize",
+    "sweep_modes",
     "table_model_version",
     "tornado",
     "trajectory_columns",

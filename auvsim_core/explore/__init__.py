@@ -14,7 +14,7 @@ from auvsim_core.explore.evaluate import PointResult, evaluate_points
 from auvsim_core.explore.optimize import Evaluation, OptimizationResult, optimize
 from auvsim_core.explore.result import StudyResult
 from auvsim_core.explore.run import run_study
-from auvsim_core.explore.sampling import MAX_POINTS
+from auvsim_core.explore.sampling import MAX_POINTS, sweep_modes
 from auvsim_core.explore.specs import Point
 from auvsim_core.explore.study import KINDS, Study, parse_study
 from auvsim_core.explore.tornado import Tornado, tornado
@@ -38,5 +38,6 @@ __all__ = [
     "parse_study",
     "run_study",
     "study_names",
+    "sweep_modes",
     "tornado",
 ]

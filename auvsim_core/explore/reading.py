@@ -125,7 +125,7 @@ def _unique(paths_: Sequence[str], field_: str) -> None:
 
 
 def _sweep(doc: Mapping[str, Any], raw: dict[str, Any], normalised: dict[str, Any]) -> Sweep:
-    mode = choice(doc, "mode", MODES, default="grid")
+    mode = choice(doc, "mode", MODES, default=MODES[0])
     samples = integer(doc, "samples", default=100, ge=1, le=MAX_POINTS)
     seed = integer(doc, "seed", default=0, ge=0, le=2**32 - 1)
     axes = [

@@ -13,7 +13,32 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-MODES = ("grid", "list", "lhs")
+MODE_DESCRIPTIONS = {
+    "grid": "every combination of the axes' values",
+    "list": "the axes' values zipped, one point per position",
+    "lhs": "a Latin hypercube sample of the axes' ranges",
+}
+"""A sweep's modes (its ``mode``), each in a few words, the default first: the reader's choices and
+the GUI's menu (``GET /catalog/sweep-modes``)."""
+MODES = tuple(MODE_DESCRIPTIONS)
+
+
+def sweep_modes() -> list[dict[str, str]]:
+    """A sweep's modes, the default first (``GET /catalog/sweep-modes``).
+
+    Returns
+    -------
+    list of dict
+        Each mode's ``name`` and ``description``, as :data:`MODE_DESCRIPTIONS` declares them.
+
+    Examples
+    --------
+    >>> [m["name"] for m in sweep_modes()]
+    ['grid', 'list', 'lhs']
+    """
+    return [{"name": name, "description": text} for name, text in MODE_DESCRIPTIONS.items()]
+
+
 MAX_POINTS = 10_000
 """The most points a sweep (or an optimisation's budget) may have."""
 

@@ -91,11 +91,13 @@ class Tornado:
         Returns
         -------
         dict[str, Any]
-            ``step_percent``, ``metrics`` (each with its ranked ``bars``) and ``skipped``.
+            ``step_percent``, ``sensitivity_definition`` and ``sensitivity_unit`` (of S), ``metrics``
+            (each with its ranked ``bars``) and ``skipped``.
         """
         return {
             "step_percent": self.step_percent,
             "sensitivity_definition": "(delta / base) / (2 p), delta = high - low, p = step_percent / 100",
+            "sensitivity_unit": "-",  # a ratio of relative changes
             "metrics": [
                 {"metric": m.metric, "unit": m.unit, "base": m.base, "bars": [vars(b) for b in m.bars]}
                 for m in self.metrics

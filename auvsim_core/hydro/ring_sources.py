@@ -195,7 +195,20 @@ def axial_added_mass(hull: Hull, rho: float, n_axial: int = N_AXIAL) -> tuple[fl
 @functools.lru_cache(maxsize=256)
 def per_unit_density(hull: Hull, n_axial: int) -> tuple[float, float, float]:
     """:func:`axial_added_mass` at ρ = 1 kg/m³ (m11 is linear in ρ), kept per hull: a study that varies
-    anything but the hull estimates many designs of one hull (``cache_clear`` empties it)."""
+    anything but the hull estimates many designs of one hull (``cache_clear`` empties it).
+
+    Parameters
+    ----------
+    hull : Hull
+        The hull of revolution (a frozen dataclass: equal hulls share an entry).
+    n_axial : int
+        Bands along the meridian of the finer mesh [-].
+
+    Returns
+    -------
+    tuple of float
+        (m11 extrapolated, m11 on n_axial/2, m11 on n_axial bands) per unit density [m³].
+    """
     coarse = panel_added_mass(*meridian(hull, n_axial // 2), 1.0)
     fine = panel_added_mass(*meridian(hull, n_axial), 1.0)
     return 2.0 * fine - coarse, coarse, fine

@@ -61,6 +61,12 @@ def list_trajectory_columns(team: TeamDep) -> list[dict[str, Any]]:
     return api.trajectory_columns()
 
 
+@router.get("/sweep-modes")
+def list_sweep_modes(team: TeamDep) -> list[dict[str, str]]:
+    """A sweep's modes (its ``mode``), the default first: name and description."""
+    return api.sweep_modes()
+
+
 @router.get("/export-targets")
 def list_export_targets(team: TeamDep) -> list[dict[str, Any]]:
     """The simulators a design exports to (``/designs/{id}/exports/{target}``): name, title, media

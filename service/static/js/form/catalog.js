@@ -7,16 +7,16 @@
 export const DEMO_DESIGN = "fig5-myring"; // the paper's Fig. 5 inputs
 export const DEMO_SCENARIO = "turning"; // and its turning maneuver (section 6.1)
 
-export const catalog = { families: [], sections: [], switches: [], designFields: [], scenarioSettings: null, maneuvers: [], columns: [], design: null, scenario: null };
+export const catalog = { families: [], sections: [], switches: [], designFields: [], scenarioSettings: null, maneuvers: [], columns: [], sweepModes: [], design: null, scenario: null };
 
 export async function loadCatalog(api) {
-  const [families, sections, switches, designFields, scenarioSettings, maneuvers, columns, designs, scenarios] = await Promise.all(
-    ["hull-families", "fin-sections", "hydro-switches", "design-fields", "scenario-settings", "maneuvers", "trajectory-columns", "designs", "scenarios"].map((what) =>
+  const [families, sections, switches, designFields, scenarioSettings, maneuvers, columns, sweepModes, designs, scenarios] = await Promise.all(
+    ["hull-families", "fin-sections", "hydro-switches", "design-fields", "scenario-settings", "maneuvers", "trajectory-columns", "sweep-modes", "designs", "scenarios"].map((what) =>
       api.get(`/catalog/${what}`),
     ),
   );
   const named = (list, name) => list.find((d) => d.name === name)?.document ?? null;
-  Object.assign(catalog, { families, sections, switches, designFields, scenarioSettings, maneuvers, columns, design: named(designs, DEMO_DESIGN), scenario: named(scenarios, DEMO_SCENARIO) });
+  Object.assign(catalog, { families, sections, switches, designFields, scenarioSettings, maneuvers, columns, sweepModes, design: named(designs, DEMO_DESIGN), scenario: named(scenarios, DEMO_SCENARIO) });
   return catalog;
 }
 

@@ -2,6 +2,7 @@
 
 import { api } from "../api.js";
 import { $, el, fillSelect, fmt, headRow } from "../dom.js";
+import { shownUnit } from "../form/catalog.js";
 import { drawTornado } from "../studyplots.js";
 import { learnMetrics, nameOf, state } from "./state.js";
 import { title } from "./status.js";
@@ -17,7 +18,7 @@ export async function showTornado(s) {
   const names = table.metrics.map((m) => m.metric);
   fillSelect($("#tornado-metric"), names, previous ? $("#tornado-metric").value : names[0], (m) => m.replaceAll("_", " "));
   const skipped = Object.entries(table.skipped || {}).map(([p, why]) => `${nameOf(p)} skipped: ${why}`);
-  $("#tornado-note").textContent = [out.partial ? "Partial: from the points stored so far." : "", `Step p = ${table.step_percent} %; S = (Δ / base) / (2 p).`, ...skipped].filter(Boolean).join(" ");
+  $("#tornado-note").textContent = [out.partial ? "Partial: from the points stored so far." : "", `Step p = ${table.step_percent} %; S = ${table.sensitivity_definition}.`, ...skipped].filter(Boolean).join(" ");
   requestAnimationFrame(drawTornadoNow);
 }
 
@@ -26,7 +27,7 @@ export function drawTornadoNow() {
   const entry = t.table.metrics.find((m) => m.metric === $("#tornado-metric").value);
   if (!entry) return;
   drawTornado($("#tornado"), entry, t.table.step_percent, state.names);
-  const head = ["rank", "parameter", `low [${entry.unit}]`, `high [${entry.unit}]`, `Δ [${entry.unit}]`, "S [–]"];
+  const head = ["rank", "parameter", `low [${entry.unit}]`, `high [${entry.unit}]`, `Δ [${entry.unit}]`, `S [${shownUnit(t.table.sensitivity_unit)}]`];
   const body = el("tbody");
   entry.bars.forEach((b, k) => {
     body.append(

@@ -5,7 +5,8 @@
 // result view, an optimisation's history and best design; the results table to download.
 
 import { api, explain } from "../api.js";
-import { $, banner } from "../dom.js";
+import { $, banner, fillSelect } from "../dom.js";
+import { catalog } from "../form/catalog.js";
 import { markInvalid } from "../form/errors.js";
 import { refreshFields } from "./fields.js";
 import { refreshDesigns, refreshList } from "./list.js";
@@ -33,6 +34,8 @@ export function initStudies(given) {
   const axes = $("#sweep-axes");
   $("#add-axis").addEventListener("click", () => pathRow(axes, "axis", sweepCount));
   pathRow(axes, "axis", sweepCount, state.fields.some((f) => f.path === "maneuver.rudder_deg") ? "maneuver.rudder_deg" : undefined);
+  const modes = catalog.sweepModes; // the core's, its default first
+  fillSelect($("#sweep-mode"), modes.map((m) => m.name), modes[0].name, (name) => `${name}: ${modes.find((m) => m.name === name).description}`);
   for (const id of ["#sweep-mode", "#sweep-samples"]) $(id).addEventListener("input", sweepCount);
   const variables = $("#opt-variables");
   $("#add-variable").addEventListener("click", () => pathRow(variables, "variable", () => {}));
