@@ -11,6 +11,7 @@ the main entry points. Then every ``>>>`` example of these modules runs as a doc
 from __future__ import annotations
 
 import doctest
+import functools
 import importlib
 import re
 from collections.abc import Iterator
@@ -59,20 +60,40 @@ VAR_POSITIONAL, VAR_KEYWORD = griffe.ParameterKind.var_positional, griffe.Parame
 FLOAT = re.compile(r"\bfloat\b|FloatArray|NDArray")
 
 
-def _modules() -> list[griffe.Module]:
-    found: list[griffe.Module] = []
+def _module_names() -> list[str]:
+    """The dotted names of the modules of CHECKED, from their files: cheap, at collection (griffe reads
+    the modules once, in the test process that runs these tests, not in each that collects them)."""
+    names: list[str] = []
+    for name in CHECKED:
+        path = ROOT.joinpath(*name.split("."))
+        if path.with_suffix(".py").is_file():
+            names.append(name)
+            continue
+        for file in path.rglob("*.py"):
+            parts = file.relative_to(ROOT).with_suffix("").parts
+            names.append(".".join(parts[:-1] if parts[-1] == "__init__" else parts))
+    return sorted(names)
+
+
+NAMES = _module_names()
+
+
+@functools.cache
+def _modules() -> dict[str, griffe.Module]:
+    found: dict[str, griffe.Module] = {}
     for name in CHECKED:
         root = griffe.load(name, docstring_parser="numpy", search_paths=[str(ROOT)])
         stack = [root]
         while stack:
             module = stack.pop()
             if isinstance(module, griffe.Module):
-                found.append(module)
+                found[module.path] = module
                 stack.extend(m for m in module.modules.values() if not m.is_alias)
-    return sorted(found, key=lambda m: m.path)
+    return found
 
 
-MODULES = _modules()
+def test_the_named_modules_are_those_griffe_reads() -> None:
+    assert sorted(_modules()) == NAMES
 
 
 def _public(module: griffe.Module) -> Iterator[griffe.Function]:
@@ -141,19 +162,20 @@ def _problems(fn: griffe.Function) -> list[str]:
     return problems
 
 
-@pytest.mark.parametrize("module", MODULES, ids=[m.path for m in MODULES])
-def test_public_functions_have_numpydoc_docstrings(module: griffe.Module) -> None:
+@pytest.mark.parametrize("name", NAMES, ids=NAMES)
+def test_public_functions_have_numpydoc_docstrings(name: str) -> None:
+    module = _modules()[name]
     found = {fn.path: _problems(fn) for fn in _public(module)}
     bad = {path: p for path, p in found.items() if p}
     assert not bad, "\n".join(f"{path}: {'; '.join(p)}" for path, p in sorted(bad.items()))
 
 
-@pytest.mark.parametrize("module", MODULES, ids=[m.path for m in MODULES])
-def test_docstring_examples_run(module: griffe.Module) -> None:
-    imported = importlib.import_module(module.path)
+@pytest.mark.parametrize("name", NAMES, ids=NAMES)
+def test_docstring_examples_run(name: str) -> None:
+    imported = importlib.import_module(name)
     flags = doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE
     failed, _ = doctest.testmod(imported, optionflags=flags, report=True)
-    assert failed == 0, f"{failed} example(s) of {module.path} printed something else (see above)"
+    assert failed == 0, f"{failed} example(s) of {name} printed something else (see above)"
 
 
 def test_entry_points_have_examples_that_run() -> None:
