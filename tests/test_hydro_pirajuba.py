@@ -8,6 +8,9 @@ hull shape is not published; the demo design assumes one (docs/pirajuba.md says 
 
 from __future__ import annotations
 
+import importlib.util
+from pathlib import Path
+
 import pytest
 
 from auvsim_core import library
@@ -66,3 +69,15 @@ def test_seed_coupling_is_the_fins_alone_about_the_cb() -> None:
     body = d.components["body"]["Yrdot"]
     assert abs(body) < 1e-5 * d.mass_properties.mass_kg * d.geometry.length_m
     assert d.values["Yrdot"] == pytest.approx(d.components["rudders"]["Yrdot"], rel=1e-5)
+
+
+def test_the_pirajuba_page_is_what_its_script_prints(capsys: pytest.CaptureFixture[str]) -> None:
+    """docs/pirajuba.md is generated (``python bench/pirajuba_table.py > docs/pirajuba.md``): a change of
+    the model that moves its figures must regenerate it."""
+    root = Path(__file__).resolve().parents[1]
+    spec = importlib.util.spec_from_file_location("pirajuba_table", root / "bench" / "pirajuba_table.py")
+    assert spec is not None and spec.loader is not None
+    script = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(script)
+    script.main()
+    assert capsys.readouterr().out == (root / "docs" / "pirajuba.md").read_text()
