@@ -40,6 +40,7 @@ import sys
 import tempfile
 import threading
 import time
+from contextlib import suppress
 from pathlib import Path
 from typing import IO, Any
 
@@ -78,7 +79,7 @@ def _child(request: dict[str, Any], fds: list[int]) -> int:
     os.chdir(request["cwd"])
     os.environ.clear()
     os.environ.update(request["env"])
-    sys.argv = [request["argv"][0], *request["argv"][1:]]
+    sys.argv = list(request["argv"])
     from auvsim_cli.main import main
 
     try:
@@ -122,9 +123,11 @@ def serve(path: str, owner: int) -> None:
                         each.close()
                     code = _child(json.loads(message), fds)
                 finally:
-                    for stream in (sys.stdout, sys.stderr):
-                        stream.flush()
-                    os._exit(code)
+                    try:  # a closed pipe may refuse the last of its output, as it would at any exit
+                        for stream in (sys.stdout, sys.stderr):
+                            stream.flush()
+                    finally:
+                        os._exit(code)  # whatever happened: a child never returns to this loop
             for fd in fds:
                 os.close(fd)
             connection.sendall(str(pid).encode())
@@ -133,19 +136,9 @@ def serve(path: str, owner: int) -> None:
             done, status = os.waitpid(pid, os.WNOHANG)
             if done:
                 connection = waiting.pop(pid)
-                with _quiet():
+                with suppress(OSError):  # a client that went away (its connection closed)
                     connection.sendall(str(os.waitstatus_to_exitcode(status)).encode())
                 connection.close()
-
-
-class _quiet:
-    """Ignore a client that went away (its connection closed) when telling it an exit status."""
-
-    def __enter__(self) -> None:
-        return None
-
-    def __exit__(self, kind: type[BaseException] | None, *_: object) -> bool:
-        return kind is not None and issubclass(kind, OSError)
 
 
 # -- the client ------------------------------------------------------------------------------------
